@@ -1,0 +1,1 @@
+# dispatcher: library centibots::dispatcher and its executable.

@@ -1,0 +1,1 @@
+# map_publisher: library centibots::map_publisher and its executable.

@@ -1,0 +1,1 @@
+# robot_agent: library centibots::robot_agent and its executable.

@@ -1,0 +1,1 @@
+# sim_world: library centibots::sim_world and its executable.

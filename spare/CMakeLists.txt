@@ -1,0 +1,1 @@
+# spare: library centibots::spare and its executable.
