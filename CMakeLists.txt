@@ -26,6 +26,14 @@ add_subdirectory(map_publisher)
 add_subdirectory(dispatcher)
 add_subdirectory(robot_agent)
 
+# The processes: thin DDS adapters around the component libraries, one skeleton for all.
+add_subdirectory(robot_agent/process)
+add_subdirectory(dispatcher/process_dispatcher)
+add_subdirectory(dispatcher/process_commander)
+add_subdirectory(map_publisher/process)
+add_subdirectory(spare/process)
+add_subdirectory(sim_world/process)
+
 if(CENTIBOTS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)

@@ -1,1 +1,18 @@
-# services
+# centibots::services — the DDS layer: participant factory, service registry, radio
+# transports, clock, and the process skeleton every executable runs.
+centibots_add_library(services
+  SOURCES
+    src/dds_config.cpp
+    src/participant.cpp
+    src/registry_table.cpp
+    src/registry.cpp
+    src/dds_clock.cpp
+    src/radio_frame_convert.cpp
+    src/direct_radio.cpp
+    src/process.cpp
+  DEPS centibots::common centibots::idl spdlog::spdlog CLI11::CLI11 Threads::Threads)
+target_compile_definitions(centibots_services PRIVATE CENTIBOTS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
+# Command-line tools: list live services, watch joins and leaves.
+centibots_add_executable(centibots_list SOURCES tools/list.cpp DEPS centibots::services)
+centibots_add_executable(centibots_watch SOURCES tools/watch.cpp DEPS centibots::services)

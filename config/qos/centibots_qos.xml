@@ -1,0 +1,57 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- QoS of every centibots endpoint, in one file (STYLE.md, "Names live in one place").
+     The participant factory applies what the run's config decides on top of these:
+     participant id, Discovery Server client, loopback-only UDP, reader resource limits
+     sized for the number of robots. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <participant profile_name="centibots_participant">
+      <rtps>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>20</sec></leaseDuration>
+            <leaseAnnouncement><sec>3</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Service heartbeats: lossy by design, the registry's lease tolerates lost samples.
+         Best effort keeps 200 heartbeat writers from costing acknowledgements. -->
+    <data_writer profile_name="announcement_writer">
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="announcement_reader">
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- The sim clock: only the newest sample matters. -->
+    <data_writer profile_name="clock_writer">
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="clock_reader">
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- Radio frames: the radio is lossy in the model (sim_world decides what is lost);
+         the DDS hop underneath must not add its own losses, so it is reliable. -->
+    <data_writer profile_name="radio_writer">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="radio_reader">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_reader>
+  </profiles>
+</dds>

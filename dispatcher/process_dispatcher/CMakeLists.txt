@@ -1,0 +1,1 @@
+centibots_add_executable(dispatcher SOURCES main.cpp DEPS centibots::services)

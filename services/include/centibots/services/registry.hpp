@@ -1,0 +1,78 @@
+#pragma once
+// The service registry over DDS (the Jini lookup): announcers heartbeat their ServiceInfo;
+// registries keep a live view and report joins and leaves. Liveness is the application
+// heartbeat (RegistryConfig), not the 20 s participant lease, so a SIGKILLed process leaves
+// every view within lease_s (startup_lease_s while it is new).
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "centibots/services/participant.hpp"
+#include "centibots/services/registry_table.hpp"
+
+namespace centibots {
+
+class ServiceAnnouncer {
+ public:
+  ServiceAnnouncer(Participant& participant, ServiceInfo info, RegistryConfig config);
+  /// Says goodbye (dispose) so views drop this service at once, not after a lease.
+  ~ServiceAnnouncer();
+  ServiceAnnouncer(const ServiceAnnouncer&) = delete;
+  ServiceAnnouncer& operator=(const ServiceAnnouncer&) = delete;
+
+  /// Changes what is announced from the next heartbeat on (e.g. capabilities).
+  void update(const std::function<void(ServiceInfo&)>& change);
+  [[nodiscard]] ServiceInfo info() const;
+
+ private:
+  void run();
+  void publish_locked();
+
+  Participant& participant_;
+  RegistryConfig config_;
+  mutable std::mutex mutex_;
+  ServiceInfo info_;
+  dds::DataWriter* writer_ = nullptr;
+  std::atomic<bool> stop_{false};
+  std::mutex wake_mutex_;
+  std::condition_variable wake_;
+  std::thread thread_;
+};
+
+class ServiceRegistry {
+ public:
+  using OnChange = std::function<void(const RegistryChange&)>;
+  ServiceRegistry(Participant& participant, RegistryConfig config, OnChange on_change = {});
+  ~ServiceRegistry();
+  ServiceRegistry(const ServiceRegistry&) = delete;
+  ServiceRegistry& operator=(const ServiceRegistry&) = delete;
+
+  [[nodiscard]] std::vector<RegistryEntry> list() const;
+  [[nodiscard]] std::size_t size() const;
+  [[nodiscard]] bool contains(const std::string& key) const;
+  /// Seconds on the registry's steady clock (the clock of RegistryEntry times).
+  static double steady_now_s();
+
+ private:
+  class Listener;
+  void on_data();
+  void sweep_loop();
+  void emit(const std::optional<RegistryChange>& c);
+
+  Participant& participant_;
+  RegistryConfig config_;
+  OnChange on_change_;
+  mutable std::mutex mutex_;
+  RegistryTable table_;
+  std::unique_ptr<Listener> listener_;
+  dds::DataReader* reader_ = nullptr;
+  std::atomic<bool> stop_{false};
+  std::mutex wake_mutex_;
+  std::condition_variable wake_;
+  std::thread sweeper_;
+};
+
+}  // namespace centibots

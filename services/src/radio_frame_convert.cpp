@@ -1,0 +1,28 @@
+#include "centibots/services/radio_frame_convert.hpp"
+
+namespace centibots {
+
+msg::RadioFrame to_dds_frame(const radio::Frame& f) {
+  msg::RadioFrame m;
+  m.source(f.source);
+  m.destination(f.destination);
+  m.kind(f.kind);
+  m.sequence_number(f.sequence_number);
+  m.sent_time_s(f.sent_time_s);
+  m.body(f.body);
+  return m;
+}
+
+std::optional<radio::Frame> from_dds_frame(const msg::RadioFrame& m) {
+  if (m.source() < 0 || m.destination() < radio::kBroadcast) return std::nullopt;
+  radio::Frame f;
+  f.source = m.source();
+  f.destination = m.destination();
+  f.kind = m.kind();
+  f.sequence_number = m.sequence_number();
+  f.sent_time_s = m.sent_time_s();
+  f.body = m.body();
+  return f;
+}
+
+}  // namespace centibots
