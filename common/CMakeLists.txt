@@ -3,4 +3,9 @@
 centibots_add_library(common
   SOURCES
     src/config.cpp
-  DEPS Eigen3::Eigen yaml-cpp opencv_core opencv_imgcodecs opencv_imgproc)
+    src/clock.cpp
+    src/radio.cpp
+    src/inflation.cpp
+    src/map_io.cpp
+    src/office_generator.cpp
+  DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgcodecs opencv_imgproc)

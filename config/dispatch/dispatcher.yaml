@@ -1,0 +1,27 @@
+# Example configuration of one team dispatcher and of the robots' dispatcher chooser
+# (centibots::dispatch; read with read_dispatcher_config / read_chooser_config).
+dispatcher:
+  team: 0
+  mode: managed            # managed | auction | auction_as_managed
+  strategy: partition      # closest | farthest | clustering | partition (ours)
+  start: {x_m: 0.0, y_m: 0.0}
+  requeue_after_s: 30.0    # jobs of a robot silent this long go back in the queue
+  # full_charge_range_m: 800.0   # set to drop jobs beyond battery * range from rankings
+  auction:
+    timeout_s: 2.0         # a round closes at the latest this long after it opened
+    # max_bid_jobs: 20     # omit for whole rankings
+  nearby:
+    enabled: true
+    radius_m: 6.0
+    max_jobs: 4
+  partition:
+    max_iterations: 20
+    # regions: 20          # omit for one region per robot heard from
+  protect:
+    enabled: false
+    replace_below_battery: 0.25
+    guard_silent_after_s: 10.0
+chooser:
+  answer_timeout_s: 3.0
+  retry_unreachable_after_s: 20.0
+  retry_empty_after_s: 10.0

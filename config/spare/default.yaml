@@ -1,0 +1,35 @@
+# SPARE (task inference) settings; see spare/include/centibots/spare/*.hpp for each field.
+spare:
+  sensor_range_m: 5.0            # camera range R: added-vertex spacing, c5, coverage
+  visibility_min_seen_fraction: 0.8
+  graph:
+    robot_radius_m: 0.2
+    extra_vertex_spacing_ratio: 0.5   # added vertices every 0.5 R along each edge (fig. 7)
+    merge_length_m: 0.6
+    spur_min_length_m: 0.6
+    spur_clearance_ratio: 1.5
+    working_resolution_m: 0.1
+    corridor_half_width_min_m: 0.45
+    corridor_half_width_max_m: 1.6
+    corridor_min_length_m: 8.0
+  costs:
+    # c5 on (d - R) / R: overlap is penalised, d in (0.7 R, R] rewarded, farther neutral;
+    # an unallocated vertex no robot sees costs c5_uncovered_cost (c5's deallocate value).
+    c5_intervals:
+      - {max_ratio: -0.6, cost: 4.0}
+      - {max_ratio: -0.3, cost: 1.0}
+      - {max_ratio: 0.0, cost: -2.0}
+    c5_far_cost: 0.0
+    c5_uncovered_cost: 3.0
+    ooi_threshold_m: 6.0           # c7: path distance to the OOI
+  annealing:
+    cooling_steps: 60
+    initial_acceptance: 0.3
+    relocate_probability: 0.6
+    polish: true
+  # Each weight vector is a task type (paper, 3.1). w1..w10 = c1..c10.
+  missions:
+    search:
+      weights: {c1: 0, c2: 0, c3: 0, c4: 0, c5: 10, c6: 0, c7: 0, c8: 2, c9: 0, c10: 30}
+    protect:
+      weights: {c1: 4, c2: 0, c3: 0, c4: 0, c5: 6, c6: 8, c7: 10, c8: 1, c9: 4, c10: 30}

@@ -1,0 +1,109 @@
+#pragma once
+// One team's dispatcher (paper section 4: "the metaphor ... is that of a taxi dispatcher").
+// Sans-IO: a state machine fed with typed messages and the sim time, returning the messages
+// to send. The process adapter and the in-process twin move them; this class never blocks,
+// never reads a clock and knows nothing of DDS or the radio.
+//
+// Contract with the robots:
+// - a robot holds at most one job of a dispatcher; asking again while holding one re-sends
+//   it (the reply may have been lost on the radio), so a robot reports JobDone first;
+// - a guard job is done when the robot reaches its post; it then keeps guarding;
+// - JobDone may arrive more than once or for a re-queued job: the first report is recorded.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "centibots/dispatch/auction.hpp"
+#include "centibots/dispatch/dispatcher_config.hpp"
+#include "centibots/dispatch/guard_roster.hpp"
+#include "centibots/dispatch/job_book.hpp"
+#include "centibots/dispatch/messages.hpp"
+#include "centibots/dispatch/partition_plan.hpp"
+#include "centibots/dispatch/robot_registry.hpp"
+#include "centibots/dispatch/strategy.hpp"
+#include "centibots/dispatch/travel_cost.hpp"
+
+namespace centibots::dispatch {
+
+struct DispatchStats {
+  std::size_t assignments = 0;
+  std::size_t duplicate_completions = 0;  ///< reports of a job already done (not re-recorded)
+  std::size_t unknown_completions = 0;    ///< reports of a job this dispatcher never had
+  std::size_t requeued_jobs = 0;          ///< taken back from silent robots
+  std::size_t abandoned_jobs = 0;
+  std::size_t rounds_opened = 0;
+  std::size_t rounds_closed_all_answered = 0;
+  std::size_t rounds_closed_timeout = 0;
+  std::size_t bids_rejected = 0;
+  std::size_t late_bids = 0;  ///< part of bids_rejected: the round had closed
+  std::size_t claims_accepted = 0;
+  std::size_t claims_rejected = 0;
+  std::size_t replacements_created = 0;
+  std::size_t reassigned_jobs = 0;  ///< held jobs given to a much closer robot (partition)
+};
+
+class Dispatcher {
+ public:
+  Dispatcher(DispatcherConfig config, std::shared_ptr<const TravelCost> cost);
+
+  /// Jobs from the commander's split or a hand-over; known ids are ignored. They become this
+  /// team's jobs. Returns how many were new.
+  std::size_t add_jobs(const std::vector<Job>& jobs);
+  /// One incoming message at sim time now_s.
+  std::vector<Outgoing> handle(const Incoming& message, double now_s);
+  /// Time passes: auction deadlines, re-queue on silence, guard replacement.
+  std::vector<Outgoing> tick(double now_s);
+  /// Hand-over: every open or held job leaves this dispatcher (it stops dispatching them).
+  std::vector<Job> release_unfinished();
+
+  [[nodiscard]] const DispatcherConfig& config() const { return config_; }
+  [[nodiscard]] const JobBook& jobs() const { return book_; }
+  [[nodiscard]] const RobotRegistry& robots() const { return robots_; }
+  [[nodiscard]] const GuardRoster& guards() const { return roster_; }
+  [[nodiscard]] const PartitionPlan& partition() const { return plan_; }
+  [[nodiscard]] const DispatchStats& stats() const { return stats_; }
+  [[nodiscard]] std::optional<RoundId> open_round() const;
+  /// No job is open or held.
+  [[nodiscard]] bool finished() const;
+  /// The preference input the dispatcher would use for `robot` (auction-as-managed ranks
+  /// with it; exposed so tests and logs can see the overheard state).
+  [[nodiscard]] PreferenceInput overheard_preference(RobotId robot, double now_s);
+
+ private:
+  using Out = std::vector<Outgoing>;
+  void on_status(const RobotStatus& m, double now_s, Out& out);
+  void on_request(const JobRequest& m, double now_s, Out& out);
+  void on_query(const OpenJobsQuery& m, double now_s, Out& out);
+  void on_bid(const Bid& m, double now_s, Out& out);
+  void on_done(const JobDone& m, double now_s, Out& out);
+  void on_claim(const JobClaim& m, double now_s, Out& out);
+  void on_abandoned(const JobAbandoned& m, double now_s, Out& out);
+
+  /// Partition, managed modes: held jobs whose holder is still far away (stuck in a crowd)
+  /// and that `robot` at `from_m` could reach in under half the holder's travel.
+  std::vector<Job> overtakeable(RobotId robot, const Point2& from_m) const;
+  void close_round(bool timed_out, Out& out);
+  void requeue_silent(double now_s, Out& out);
+  void replace_guards(double now_s, Out& out);
+  /// Re-sends the held job, if any; true when it did.
+  bool resend_held(RobotId robot, Out& out);
+  void assign(RobotId robot, JobId job, Out& out);
+  [[nodiscard]] std::vector<Job> nearby_of(const Job& job) const;
+  [[nodiscard]] PreferenceParams params() const;
+  void ensure_partition(double now_s);
+  std::vector<JobId> home_jobs(RobotId robot, double now_s);
+  /// Where a robot is or will be: its held job's position, else its last known position.
+  [[nodiscard]] std::optional<Point2> whereabouts(RobotId robot) const;
+
+  DispatcherConfig config_;
+  std::shared_ptr<const TravelCost> cost_;
+  JobBook book_;
+  RobotRegistry robots_;
+  GuardRoster roster_;
+  PartitionPlan plan_;
+  std::optional<AuctionRound> round_;
+  RoundId last_round_ = 0;  ///< ids start at 1
+  DispatchStats stats_;
+};
+
+}  // namespace centibots::dispatch

@@ -1,0 +1,92 @@
+#pragma once
+// Typed configuration of a team dispatcher and of the robot-side dispatcher chooser
+// (STYLE.md: defaults as member initializers, one validation function reporting every error
+// with its key path, e.g. "dispatcher.auction.timeout_s: must be > 0, got -1").
+#include <optional>
+#include <string>
+#include <yaml-cpp/yaml.h>
+
+#include "centibots/common/config.hpp"
+#include "centibots/common/expected.hpp"
+#include "centibots/dispatch/job.hpp"
+#include "centibots/dispatch/strategy.hpp"
+
+namespace centibots::dispatch {
+
+enum class DispatchMode : std::uint8_t {
+  managed,             ///< robot reports position and battery, gets one job (paper 4)
+  auction,             ///< robot fetches the open jobs and bids its ranked list (paper 4)
+  auction_as_managed,  ///< dispatcher ranks on the robot's behalf from overheard status (4.2)
+};
+std::string_view to_string(DispatchMode mode);
+
+struct AuctionConfig {
+  /// A round closes this long after it opened even if some bidders never answered.
+  double timeout_s = 2.0;
+  /// Longest bid a robot sends; unset: the whole ranking.
+  std::optional<int> max_bid_jobs;
+};
+
+struct NearbyConfig {
+  bool enabled = true;
+  /// Jobs within this travel distance of a robot's job are offered for later claims.
+  double radius_m = 6.0;
+  /// At most this many nearby jobs ride along with an assignment.
+  int max_jobs = 4;
+};
+
+struct PartitionConfig {
+  int max_iterations = 20;
+  /// Number of regions; unset: the number of robots heard from when the plan is built.
+  std::optional<int> regions;
+};
+
+struct ProtectConfig {
+  bool enabled = false;
+  /// A guard whose charge falls below this is replaced (paper: replace(agent1, agent2)).
+  double replace_below_battery = 0.25;
+  /// A guard not heard from for this long is presumed dead and replaced.
+  double guard_silent_after_s = 10.0;
+};
+
+struct DispatcherConfig {
+  TeamId team = 0;
+  DispatchMode mode = DispatchMode::managed;
+  StrategyKind strategy = StrategyKind::clustering;
+  /// Where the robots start (the command center); the far/near reference of strategies.
+  Point2 start_m;
+  /// Jobs of a robot not heard from for this long go back in the queue (paper 4.2).
+  double requeue_after_s = 30.0;
+  /// Distance a full charge drives; unset: battery does not limit the ranking.
+  std::optional<double> full_charge_range_m;
+  AuctionConfig auction;
+  NearbyConfig nearby;
+  PartitionConfig partition;
+  ProtectConfig protect;
+};
+
+/// Robot side: how a robot picks among its dispatchers (hierarchical dispatching, 4.2).
+struct ChooserConfig {
+  /// No answer from a dispatcher within this long: it is unreachable for now.
+  double answer_timeout_s = 3.0;
+  /// An unreachable dispatcher is tried again after this long.
+  double retry_unreachable_after_s = 20.0;
+  /// A dispatcher that said "no jobs" is tried again after this long (it may get a hand-over).
+  double retry_empty_after_s = 10.0;
+};
+
+/// Reads the mapping at `path` (e.g. "dispatcher"); errors go to `errors` with key paths.
+DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::string& path,
+                                        ConfigErrors& errors);
+void validate(const DispatcherConfig& config, const std::string& path, ConfigErrors& errors);
+
+ChooserConfig read_chooser_config(const YAML::Node& node, const std::string& path,
+                                  ConfigErrors& errors);
+void validate(const ChooserConfig& config, const std::string& path, ConfigErrors& errors);
+
+/// Reads and validates the `key` subtree (default "dispatcher") of a YAML file; every error
+/// is prefixed with the file name.
+Expected<DispatcherConfig, ConfigErrors> load_dispatcher_config(
+    const std::string& file, const std::string& key = "dispatcher");
+
+}  // namespace centibots::dispatch

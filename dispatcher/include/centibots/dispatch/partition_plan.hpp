@@ -1,0 +1,56 @@
+#pragma once
+// The partition strategy's state inside one dispatcher: the regions (partition.hpp), which
+// robot owns which, and which jobs of other regions a robot may steal.
+#include <functional>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "centibots/dispatch/partition.hpp"
+
+namespace centibots::dispatch {
+
+/// The partition strategy's state inside a dispatcher: the regions and who owns which.
+class PartitionPlan {
+ public:
+  [[nodiscard]] bool built() const { return !clusters_.empty(); }
+  /// The number of regions asked for at the last build (before clamping to the jobs).
+  [[nodiscard]] std::size_t regions_requested() const { return requested_; }
+  /// (Re)builds the regions. Robots bound before keep a region: `where` gives their current
+  /// position (or their job's), and each gets the free region nearest to it (greedy over all
+  /// robot-region pairs by travel), so a rebuild does not send robots across the building.
+  void build(const std::vector<Job>& jobs, std::size_t k, const Point2& start_m,
+             const TravelCost& cost, const PartitionParams& params,
+             const std::function<std::optional<Point2>(RobotId)>& where = {});
+  /// A job that arrives later (hand-over) joins the region of the nearest medoid, at the
+  /// cheapest place in its tour.
+  void add_job(const Job& job, const TravelCost& cost);
+  /// The robot's region, bound on first use: the unowned region farthest from the start, or
+  /// when all are owned the one with the most open jobs per owner.
+  std::size_t home_of(RobotId robot, const std::function<bool(JobId)>& is_open,
+                      const TravelCost& cost);
+  /// The open jobs of the robot's region in tour order (binding it if needed).
+  std::vector<JobId> home_jobs(RobotId robot, const std::function<bool(JobId)>& is_open,
+                               const TravelCost& cost);
+  /// The open jobs of other regions the robot may steal: those it is closer to than every
+  /// owner of their region (`where` locates the owners; unlocated owners do not object).
+  /// Without this rule every idle robot converges on the last open jobs and they jam there.
+  [[nodiscard]] std::vector<JobId> stealable(
+      RobotId robot, const Point2& from_m, const std::vector<Job>& open,
+      const std::function<std::optional<Point2>(RobotId)>& where, const TravelCost& cost) const;
+  [[nodiscard]] std::optional<std::size_t> region_of(JobId job) const;
+  /// The robot is gone: its region becomes free for a newcomer.
+  void release(RobotId robot);
+  [[nodiscard]] const std::vector<JobCluster>& clusters() const { return clusters_; }
+
+ private:
+  std::vector<JobCluster> clusters_;
+  std::vector<std::size_t> owners_;         ///< owner count per cluster
+  std::map<RobotId, std::size_t> home_;     ///< robot -> cluster
+  std::map<JobId, Job> jobs_;
+  std::map<JobId, std::size_t> region_of_;
+  Point2 start_m_;
+  std::size_t requested_ = 0;
+};
+
+}  // namespace centibots::dispatch

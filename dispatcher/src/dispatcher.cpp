@@ -1,0 +1,281 @@
+// Dispatcher: construction, managed mode, completions, claims, statuses.
+// Auction rounds and timed work (re-queue, guard replacement) are in dispatcher_timed.cpp.
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "centibots/dispatch/dispatcher.hpp"
+
+namespace centibots::dispatch {
+
+Dispatcher::Dispatcher(DispatcherConfig config, std::shared_ptr<const TravelCost> cost)
+    : config_(std::move(config)), cost_(std::move(cost)), roster_(config_.team, config_.protect) {
+  if (!cost_) cost_ = std::make_shared<EuclideanTravelCost>();
+}
+
+std::size_t Dispatcher::add_jobs(const std::vector<Job>& jobs) {
+  std::size_t added = 0;
+  for (Job j : jobs) {
+    j.team = config_.team;
+    if (!book_.add(j)) continue;
+    ++added;
+    if (plan_.built()) plan_.add_job(j, *cost_);
+  }
+  return added;
+}
+
+std::vector<Outgoing> Dispatcher::handle(const Incoming& message, double now_s) {
+  Out out;
+  std::visit(
+      [&](const auto& m) {
+        using T = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<T, RobotStatus>) on_status(m, now_s, out);
+        else if constexpr (std::is_same_v<T, JobRequest>) on_request(m, now_s, out);
+        else if constexpr (std::is_same_v<T, OpenJobsQuery>) on_query(m, now_s, out);
+        else if constexpr (std::is_same_v<T, Bid>) on_bid(m, now_s, out);
+        else if constexpr (std::is_same_v<T, JobDone>) on_done(m, now_s, out);
+        else if constexpr (std::is_same_v<T, JobClaim>) on_claim(m, now_s, out);
+        else if constexpr (std::is_same_v<T, JobAbandoned>) on_abandoned(m, now_s, out);
+      },
+      message);
+  return out;
+}
+
+std::vector<Job> Dispatcher::release_unfinished() {
+  round_.reset();
+  return book_.release_unfinished();
+}
+
+std::optional<RoundId> Dispatcher::open_round() const {
+  if (!round_) return std::nullopt;
+  return round_->id();
+}
+
+bool Dispatcher::finished() const {
+  return book_.count(JobState::open) == 0 && book_.count(JobState::assigned) == 0;
+}
+
+PreferenceParams Dispatcher::params() const {
+  PreferenceParams p;
+  p.strategy = config_.strategy;
+  p.full_charge_range_m = config_.full_charge_range_m;
+  if (config_.auction.max_bid_jobs) {
+    p.max_ranked = static_cast<std::size_t>(*config_.auction.max_bid_jobs);
+  }
+  return p;
+}
+
+void Dispatcher::ensure_partition(double now_s) {
+  if (config_.strategy != StrategyKind::partition) return;
+  if (plan_.built() && config_.partition.regions) return;
+  // One region per robot that works for this dispatcher (the paper has no a priori number of
+  // salesmen, 4.1). Robots ask one after the other at the start, so the plan is rebuilt while
+  // their number grows, geometrically (k grows by a quarter) to bound the rebuilds to
+  // O(log N); robots beyond k share the region with the most open jobs per owner.
+  const std::size_t clients =
+      std::max<std::size_t>(1, robots_.active_clients(now_s, config_.requeue_after_s));
+  std::size_t k = clients;
+  if (config_.partition.regions) k = static_cast<std::size_t>(*config_.partition.regions);
+  if (plan_.built()) {
+    const std::size_t have = plan_.regions_requested();
+    if (clients < have + std::max<std::size_t>(1, have / 4)) return;
+  }
+  const auto open = book_.open_jobs();
+  if (open.empty()) return;
+  PartitionParams pp;
+  pp.max_iterations = static_cast<std::size_t>(config_.partition.max_iterations);
+  plan_.build(open, k, config_.start_m, *cost_, pp,
+              [this](RobotId robot) { return whereabouts(robot); });
+}
+
+std::optional<Point2> Dispatcher::whereabouts(RobotId robot) const {
+  if (const auto held = book_.held_by(robot); !held.empty()) {
+    return book_.find(held.front())->position_m;  // where it will be when it asks again
+  }
+  const RobotRecord* r = robots_.find(robot);
+  if (r == nullptr || !r->has_position) return std::nullopt;
+  return r->position_m;
+}
+
+std::vector<JobId> Dispatcher::home_jobs(RobotId robot, double now_s) {
+  if (config_.strategy != StrategyKind::partition) return {};
+  ensure_partition(now_s);
+  return plan_.home_jobs(
+      robot, [this](JobId id) { return book_.is_open(id); }, *cost_);
+}
+
+PreferenceInput Dispatcher::overheard_preference(RobotId robot, double now_s) {
+  PreferenceInput in;
+  in.position_m = config_.start_m;
+  if (const RobotRecord* r = robots_.find(robot)) {
+    if (r->has_position) in.position_m = r->position_m;
+    in.battery = r->battery;
+    in.jobs_done = r->jobs_done;
+  }
+  in.home_jobs = home_jobs(robot, now_s);
+  if (config_.strategy == StrategyKind::partition && plan_.built()) {
+    // Owners are located where they are now (not at their target): an owner still stuck in
+    // the crowd at the start must not keep its region from robots already nearby.
+    auto now_at = [this](RobotId other) -> std::optional<Point2> {
+      const RobotRecord* r = robots_.find(other);
+      if (r != nullptr && r->has_position && !r->lost) return r->position_m;
+      return std::nullopt;
+    };
+    in.stealable = plan_.stealable(robot, in.position_m, book_.open_jobs(), now_at, *cost_);
+  }
+  return in;
+}
+
+std::vector<Job> Dispatcher::nearby_of(const Job& job) const {
+  if (!config_.nearby.enabled || config_.nearby.max_jobs <= 0) return {};
+  std::vector<std::pair<double, Job>> near;
+  for (const Job& other : book_.open_jobs()) {
+    if (other.id == job.id) continue;
+    const double c = cost_->between_jobs_m(job, other);
+    if (std::isfinite(c) && c <= config_.nearby.radius_m) near.emplace_back(c, other);
+  }
+  std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : a.second.id < b.second.id;
+  });
+  if (near.size() > static_cast<std::size_t>(config_.nearby.max_jobs)) {
+    near.resize(static_cast<std::size_t>(config_.nearby.max_jobs));
+  }
+  std::vector<Job> jobs;
+  for (auto& [c, j] : near) jobs.push_back(j);
+  return jobs;
+}
+
+void Dispatcher::assign(RobotId robot, JobId job, Out& out) {
+  if (!book_.assign(job, robot)) return;
+  ++stats_.assignments;
+  const Job& j = *book_.find(job);
+  out.emplace_back(JobAssignment{robot, j, nearby_of(j)});
+}
+
+bool Dispatcher::resend_held(RobotId robot, Out& out) {
+  const auto held = book_.held_by(robot);
+  if (held.empty()) return false;
+  const Job& j = *book_.find(held.front());
+  out.emplace_back(JobAssignment{robot, j, nearby_of(j)});
+  return true;
+}
+
+void Dispatcher::on_status(const RobotStatus& m, double now_s, Out& out) {
+  const bool was_lost = robots_.find(m.robot) != nullptr && robots_.find(m.robot)->lost;
+  robots_.update(m, now_s);
+  if (!was_lost || !m.current_job) return;
+  const bool busy = m.task_status == TaskStatus::travelling || m.task_status == TaskStatus::working;
+  if (!busy) return;
+  // A robot we gave up on is back and still on the job we re-queued: give it back to it if
+  // nobody took it meanwhile, otherwise tell it to stop (somebody else is on the way).
+  const auto state = book_.state(*m.current_job);
+  if (state == JobState::open) {
+    if (book_.assign(*m.current_job, m.robot)) ++stats_.assignments;
+  } else if (state == JobState::assigned && book_.holder(*m.current_job) != m.robot) {
+    out.emplace_back(JobRevoked{m.robot, *m.current_job});
+  }
+}
+
+void Dispatcher::on_request(const JobRequest& m, double now_s, Out& out) {
+  if (config_.mode == DispatchMode::auction) {
+    out.emplace_back(NoJob{m.robot, NoJobReason::wrong_mode});
+    return;
+  }
+  RobotRecord& r = robots_.heard(m.robot, now_s);
+  r.client = true;
+  // Managed: the request carries the freshest position. Auction-as-managed: the request may
+  // be tiny and the dispatcher ranks from what it overheard (paper 4.2); a position in the
+  // request is used only when no status was ever heard.
+  const bool use_request = config_.mode == DispatchMode::managed || !r.has_position;
+  if (use_request && m.position_m) {
+    r.position_m = *m.position_m;
+    r.has_position = true;
+  }
+  if (use_request && m.battery) r.battery = *m.battery;
+  r.jobs_done = std::max(r.jobs_done, m.jobs_done);
+  if (resend_held(m.robot, out)) return;
+
+  PreferenceInput in = overheard_preference(m.robot, now_s);
+  auto candidates = book_.open_jobs();
+  if (in.stealable) {
+    for (const Job& j : overtakeable(m.robot, in.position_m)) {
+      candidates.push_back(j);
+      in.stealable->push_back(j.id);
+    }
+  }
+  const auto choice = choose_job(in, candidates, params(), *cost_);
+  if (!choice) {
+    out.emplace_back(NoJob{m.robot, NoJobReason::queue_empty});
+    return;
+  }
+  if (const auto holder = book_.holder(choice->job);
+      holder && *holder != m.robot && book_.reopen(choice->job)) {
+    ++stats_.reassigned_jobs;
+    out.emplace_back(JobRevoked{*holder, choice->job});
+  }
+  assign(m.robot, choice->job, out);
+}
+
+std::vector<Job> Dispatcher::overtakeable(RobotId robot, const Point2& from_m) const {
+  // The departure from a common start is staggered by the crowd: a robot that got a far job
+  // at t = 0 may still be at the start when others are done nearby. Its job goes to a robot
+  // that is clearly closer; the holder asks again and gets work near where it really is.
+  std::vector<Job> out;
+  for (const auto& [job, holder] : book_.assigned_jobs()) {
+    if (holder == robot || job.kind == JobKind::replace) continue;
+    const RobotRecord* h = robots_.find(holder);
+    if (h == nullptr || !h->has_position) continue;
+    const double mine = cost_->to_job_m(from_m, job);
+    if (2.0 * mine < cost_->to_job_m(h->position_m, job)) out.push_back(job);
+  }
+  return out;
+}
+
+void Dispatcher::on_done(const JobDone& m, double now_s, Out& out) {
+  robots_.heard(m.robot, now_s);
+  const Job* job = book_.find(m.job);
+  if (job == nullptr) {
+    ++stats_.unknown_completions;
+    return;
+  }
+  const auto holder = book_.holder(m.job);
+  if (!book_.complete(m.job, m.robot, now_s)) {
+    ++stats_.duplicate_completions;
+    return;
+  }
+  if (RobotRecord* r = robots_.find(m.robot)) ++r->jobs_done;
+  if (holder && *holder != m.robot) out.emplace_back(JobRevoked{*holder, m.job});
+  if (config_.protect.enabled) {
+    if (job->kind == JobKind::guard) roster_.post_taken(*job, m.robot);
+    if (job->kind == JobKind::replace) {
+      if (auto relieve = roster_.replacement_arrived(*job, m.robot)) out.emplace_back(*relieve);
+    }
+  }
+}
+
+void Dispatcher::on_claim(const JobClaim& m, double now_s, Out& out) {
+  robots_.heard(m.robot, now_s).client = true;
+  const auto state = book_.state(m.job);
+  auto reject = [&](ClaimRejectReason reason, std::optional<RobotId> holder) {
+    ++stats_.claims_rejected;
+    out.emplace_back(ClaimRejected{m.robot, m.job, reason, holder});
+  };
+  if (!state) return reject(ClaimRejectReason::unknown_job, std::nullopt);
+  if (*state == JobState::done) return reject(ClaimRejectReason::already_done, std::nullopt);
+  if (*state == JobState::handed_over) return reject(ClaimRejectReason::taken, std::nullopt);
+  if (*state == JobState::assigned) {
+    const auto holder = book_.holder(m.job);
+    if (holder != m.robot) return reject(ClaimRejectReason::taken, holder);
+  } else {
+    book_.assign(m.job, m.robot);
+  }
+  ++stats_.claims_accepted;
+  out.emplace_back(ClaimAccepted{m.robot, m.job});
+}
+
+void Dispatcher::on_abandoned(const JobAbandoned& m, double now_s, Out& /*out*/) {
+  robots_.heard(m.robot, now_s);
+  if (book_.holder(m.job) == m.robot && book_.reopen(m.job)) ++stats_.abandoned_jobs;
+}
+
+}  // namespace centibots::dispatch

@@ -1,0 +1,122 @@
+// Dispatcher: auction rounds, and the work driven by time (round deadlines, re-queue of the
+// jobs of silent robots, replacement of guards).
+#include <limits>
+
+#include "centibots/dispatch/dispatcher.hpp"
+
+namespace centibots::dispatch {
+
+void Dispatcher::on_query(const OpenJobsQuery& m, double now_s, Out& out) {
+  if (config_.mode != DispatchMode::auction) {
+    out.emplace_back(NoJob{m.robot, NoJobReason::wrong_mode});
+    return;
+  }
+  robots_.heard(m.robot, now_s).client = true;
+  if (resend_held(m.robot, out)) return;
+  auto open = book_.open_jobs();
+  if (open.empty()) {
+    out.emplace_back(NoJob{m.robot, NoJobReason::queue_empty});
+    return;
+  }
+  if (!round_) {
+    round_.emplace(++last_round_, now_s, now_s + config_.auction.timeout_s);
+    ++stats_.rounds_opened;
+  }
+  round_->add_bidder(m.robot);
+  OpenJobsOffer offer;
+  offer.robot = m.robot;
+  offer.round = round_->id();
+  offer.closes_at_s = round_->closes_at_s();
+  offer.jobs = std::move(open);
+  const PreferenceInput in = overheard_preference(m.robot, now_s);
+  offer.home_jobs = in.home_jobs;
+  offer.stealable = in.stealable;
+  out.emplace_back(std::move(offer));
+}
+
+void Dispatcher::on_bid(const Bid& m, double now_s, Out& out) {
+  robots_.heard(m.robot, now_s);
+  auto reject = [&](BidRejectReason reason) {
+    ++stats_.bids_rejected;
+    if (reason == BidRejectReason::round_closed) ++stats_.late_bids;
+    out.emplace_back(BidRejected{m.robot, m.round, reason});
+  };
+  // A deadline that passed before this bid arrived closes the round first: the bid is late
+  // even if tick() has not run yet.
+  if (round_ && round_->expired(now_s)) close_round(true, out);
+  if (!round_ || m.round != round_->id()) {
+    const bool past = m.round >= 1 && m.round <= last_round_;
+    return reject(past ? BidRejectReason::round_closed : BidRejectReason::unknown_round);
+  }
+  switch (round_->add_bid(m)) {
+    case BidOutcome::not_a_bidder: return reject(BidRejectReason::not_a_bidder);
+    case BidOutcome::duplicate: return reject(BidRejectReason::duplicate_bid);
+    case BidOutcome::accepted: break;
+  }
+  if (round_->all_answered()) close_round(false, out);
+}
+
+void Dispatcher::close_round(bool timed_out, Out& out) {
+  if (!round_) return;
+  ++(timed_out ? stats_.rounds_closed_timeout : stats_.rounds_closed_all_answered);
+  const auto allocations = round_->allocate([this](JobId id) { return book_.is_open(id); });
+  round_.reset();
+  for (const auto& a : allocations) {
+    if (resend_held(a.robot, out)) continue;  // it claimed a job while the round was open
+    if (a.job) {
+      assign(a.robot, *a.job, out);
+    } else {
+      const bool empty = book_.count(JobState::open) == 0;
+      out.emplace_back(NoJob{a.robot, empty ? NoJobReason::queue_empty : NoJobReason::bids_exhausted});
+    }
+  }
+}
+
+std::vector<Outgoing> Dispatcher::tick(double now_s) {
+  Out out;
+  if (round_ && round_->expired(now_s)) close_round(true, out);
+  requeue_silent(now_s, out);
+  if (config_.protect.enabled) replace_guards(now_s, out);
+  return out;
+}
+
+void Dispatcher::requeue_silent(double now_s, Out& out) {
+  // Paper 4.2: "put jobs back in the queue if a robot is not heard from for an extended
+  // period of time". The revocation is sent in case the robot is alive but unheard.
+  for (const auto& [id, r] : robots_.all()) {
+    if (r.lost || now_s - r.last_heard_s <= config_.requeue_after_s) continue;
+    for (JobId job : book_.held_by(id)) {
+      if (book_.reopen(job)) {
+        ++stats_.requeued_jobs;
+        out.emplace_back(JobRevoked{id, job});
+      }
+    }
+    plan_.release(id);
+    if (RobotRecord* rec = robots_.find(id)) rec->lost = true;
+  }
+}
+
+void Dispatcher::replace_guards(double now_s, Out& out) {
+  for (const Job& j : roster_.needs_replacement(robots_, now_s)) {
+    if (book_.add(j)) ++stats_.replacements_created;
+  }
+  // Each open replace job goes at once to the closest idle robot that is fit for the post.
+  for (const Job& j : book_.open_jobs()) {
+    if (j.kind != JobKind::replace) continue;
+    std::optional<RobotId> best;
+    double best_c = std::numeric_limits<double>::infinity();
+    for (const auto& [id, r] : robots_.all()) {
+      const bool fit = !r.lost && r.has_position && r.task_status == TaskStatus::idle &&
+                       now_s - r.last_heard_s <= config_.protect.guard_silent_after_s &&
+                       r.battery >= config_.protect.replace_below_battery &&
+                       !roster_.is_guarding(id) && book_.held_by(id).empty() &&
+                       j.replaces != id;
+      if (!fit) continue;
+      const double c = cost_->to_job_m(r.position_m, j);
+      if (c < best_c) best_c = c, best = id;
+    }
+    if (best) assign(*best, j.id, out);
+  }
+}
+
+}  // namespace centibots::dispatch

@@ -1,0 +1,184 @@
+#include "centibots/world/wall_map.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <deque>
+#include <limits>
+
+namespace centibots::world {
+
+WallMap::WallMap(const OccupancyGrid& grid) : grid_(grid), blocked_(grid.cell_count(), 0) {
+  const int w = grid_.width();
+  const int h = grid_.height();
+  cv::Mat free_mask(h + 2, w + 2, CV_8U, cv::Scalar(0));  // border blocked
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const bool is_free = grid_.is_free({x, y});
+      blocked_[grid_.index({x, y})] = is_free ? 0 : 1;
+      free_mask.at<std::uint8_t>(y + 1, x + 1) = is_free ? 255 : 0;
+    }
+  }
+  cv::Mat dist;
+  cv::distanceTransform(free_mask, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  center_clearance_mm_.resize(grid_.cell_count());
+  const double mm_per_cell = grid_.resolution_m() * 1000.0;
+  for (int y = 0; y < h; ++y) {
+    const float* row = dist.ptr<float>(y + 1) + 1;
+    for (int x = 0; x < w; ++x) {
+      const double mm = std::floor(static_cast<double>(row[x]) * mm_per_cell);
+      center_clearance_mm_[grid_.index({x, y})] =
+          static_cast<std::uint16_t>(std::min(mm, 65535.0));
+    }
+  }
+}
+
+double WallMap::center_clearance_m(CellIndex c) const {
+  if (!grid_.in_bounds(c)) return 0.0;
+  return 1e-3 * static_cast<double>(center_clearance_mm_[grid_.index(c)]);
+}
+
+bool WallMap::disc_overlaps_wall(const Eigen::Vector2d& p, double r) const {
+  const double res = grid_.resolution_m();
+  const CellIndex c = grid_.cell_at(p);
+  if (!grid_.in_bounds(c)) return true;
+  // One lookup: 0 for a blocked cell; otherwise any blocked square is at least (centre
+  // distance - half diagonal of both cells) away.
+  const double clearance = 1e-3 * static_cast<double>(center_clearance_mm_[grid_.index(c)]);
+  if (clearance - res * M_SQRT2 >= r) return false;
+  if (clearance == 0.0) return true;
+  const CellIndex lo = grid_.cell_at(p - Eigen::Vector2d(r, r));
+  const CellIndex hi = grid_.cell_at(p + Eigen::Vector2d(r, r));
+  const Eigen::Vector2d& o = grid_.origin_m();
+  const double r2 = r * r;
+  for (int y = lo.y; y <= hi.y; ++y) {
+    const double y0 = o.y() + y * res;
+    const double dy = std::max({y0 - p.y(), 0.0, p.y() - (y0 + res)});
+    const double dy2 = dy * dy;
+    if (dy2 >= r2) continue;
+    const bool row_inside = y >= 0 && y < grid_.height();
+    for (int x = lo.x; x <= hi.x; ++x) {
+      const bool is_blocked = !row_inside || x < 0 || x >= grid_.width() ||
+                              blocked_[static_cast<std::size_t>(y) *
+                                           static_cast<std::size_t>(grid_.width()) +
+                                       static_cast<std::size_t>(x)] != 0;
+      if (!is_blocked) continue;
+      const double x0 = o.x() + x * res;
+      const double dx = std::max({x0 - p.x(), 0.0, p.x() - (x0 + res)});
+      if (dx * dx + dy2 < r2) return true;
+    }
+  }
+  return false;
+}
+
+template <class Visit>
+void WallMap::traverse(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit) const {
+  const double res = grid_.resolution_m();
+  const Eigen::Vector2d delta = b - a;
+  const double len = delta.norm();
+  CellIndex c = grid_.cell_at(a);
+  if (!visit(c, 0.0) || len <= 0.0) return;
+  const Eigen::Vector2d d = delta / len;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const int step_x = d.x() > 0 ? 1 : (d.x() < 0 ? -1 : 0);
+  const int step_y = d.y() > 0 ? 1 : (d.y() < 0 ? -1 : 0);
+  const Eigen::Vector2d& o = grid_.origin_m();
+  double t_max_x = kInf;
+  double t_max_y = kInf;
+  if (step_x != 0) t_max_x = (o.x() + (c.x + (step_x > 0 ? 1 : 0)) * res - a.x()) / d.x();
+  if (step_y != 0) t_max_y = (o.y() + (c.y + (step_y > 0 ? 1 : 0)) * res - a.y()) / d.y();
+  const double t_delta_x = step_x != 0 ? res / std::abs(d.x()) : kInf;
+  const double t_delta_y = step_y != 0 ? res / std::abs(d.y()) : kInf;
+  while (true) {
+    double t = 0.0;
+    if (t_max_x < t_max_y) {
+      t = t_max_x;
+      if (t > len) return;
+      c.x += step_x;
+      t_max_x += t_delta_x;
+    } else {
+      t = t_max_y;
+      if (t > len) return;
+      c.y += step_y;
+      t_max_y += t_delta_y;
+    }
+    if (!visit(c, std::max(t, 0.0))) return;
+  }
+}
+
+double WallMap::cast_ray(const Eigen::Vector2d& origin, double angle, double max_range) const {
+  const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+  const double res = grid_.resolution_m();
+  // Jump through open space using the clearance map (any point of a cell is at least
+  // clearance - res*sqrt(2) from every blocked square), then walk the last cells exactly
+  // with the grid traversal, a few cells at a time.
+  constexpr int kWalkCells = 8;
+  double t = 0.0;
+  while (t < max_range) {
+    const Eigen::Vector2d p = origin + t * dir;
+    const CellIndex c = grid_.cell_at(p);
+    if (!grid_.in_bounds(c)) return t;
+    const double safe = center_clearance_m(c) - res * M_SQRT2;
+    if (safe > 2.0 * res) {
+      t += safe;
+      continue;
+    }
+    const double len = std::min(max_range - t, kWalkCells * res);
+    double hit = -1.0;
+    traverse(p, p + len * dir, [&](CellIndex cell, double s) {
+      if (!blocked(cell)) return true;
+      hit = s;
+      return false;
+    });
+    if (hit >= 0.0) return std::min(t + hit, max_range);
+    t += len;
+  }
+  return max_range;
+}
+
+bool WallMap::line_of_sight(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  bool clear = true;
+  traverse(a, b, [&](CellIndex c, double) {
+    if (blocked(c)) clear = false;
+    return clear;
+  });
+  return clear;
+}
+
+int WallMap::walls_crossed(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int cap) const {
+  int walls = 0;
+  bool inside = false;
+  traverse(a, b, [&](CellIndex c, double) {
+    const bool now = blocked(c);
+    if (now && !inside) ++walls;
+    inside = now;
+    return walls <= cap;
+  });
+  return walls;
+}
+
+std::vector<std::uint8_t> WallMap::reachable_cells(const Eigen::Vector2d& start,
+                                                   double clearance_m) const {
+  const double res = grid_.resolution_m();
+  const auto clear = [&](CellIndex c) {
+    return !blocked(c) && center_clearance_m(c) - res * M_SQRT1_2 >= clearance_m;
+  };
+  const CellIndex s = grid_.cell_at(start);
+  if (!clear(s)) return {};
+  std::vector<std::uint8_t> seen(grid_.cell_count(), 0);
+  std::deque<CellIndex> queue{s};
+  seen[grid_.index(s)] = 1;
+  while (!queue.empty()) {
+    const CellIndex c = queue.front();
+    queue.pop_front();
+    for (const CellIndex n : {CellIndex{c.x + 1, c.y}, CellIndex{c.x - 1, c.y},
+                              CellIndex{c.x, c.y + 1}, CellIndex{c.x, c.y - 1}}) {
+      if (!grid_.in_bounds(n) || seen[grid_.index(n)] || !clear(n)) continue;
+      seen[grid_.index(n)] = 1;
+      queue.push_back(n);
+    }
+  }
+  return seen;
+}
+
+}  // namespace centibots::world

@@ -1,0 +1,57 @@
+#pragma once
+// Task resolution (paper, section 3.2): simulated annealing over allocations with the paper's
+// linear cooling (T <- T - dt), a random start that respects the robot count when w10 != 0,
+// n random picks per temperature, local deltas and acceptance with exp(-dC / T). Beyond the
+// paper: a relocation move (a robot moves to a vertex near it, so N_R is kept and the search
+// does not have to cross the w10 barrier twice), the best allocation seen is kept, and a short
+// steepest descent polishes the result. Plus the baselines the paper compares against.
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "centibots/common/config.hpp"
+#include "centibots/common/expected.hpp"
+#include "centibots/spare/costs.hpp"
+#include "centibots/spare/errors.hpp"
+
+namespace centibots::spare {
+
+struct AnnealOptions {
+  int cooling_steps = 60;  ///< temperature levels from T0 down to 0
+  /// T0; when absent it is estimated so that an average uphill move is first accepted with
+  /// probability initial_acceptance
+  std::optional<double> initial_temperature;
+  double initial_acceptance = 0.3;
+  /// fraction of picks that relocate a robot to a vertex within c5's horizon
+  double relocate_probability = 0.6;
+  bool polish = true;
+};
+
+void read_config(ConfigReader& reader, AnnealOptions& options);
+void validate(const AnnealOptions& options, const std::string& path, ConfigErrors& errors);
+
+struct StopWhen {
+  std::optional<std::chrono::steady_clock::time_point> deadline;  ///< best-so-far is returned
+  CancelFn cancel;                                                  ///< kCancelled is returned
+};
+
+struct AnnealResult {
+  std::vector<std::uint8_t> alloc;  ///< 1 on allocated vertices
+  std::vector<int> placements;      ///< the allocated vertex ids
+  double cost = 0.0;                ///< C(alpha), fully recomputed
+  long moves = 0;
+  bool deadline_reached = false;
+};
+
+Expected<AnnealResult, SpareError> anneal(const CostModel& model, const AnnealOptions& options,
+                                          std::uint64_t seed, const StopWhen& stop = {});
+
+/// The paper's comparison: the mean cost of `samples` uniformly random allocations of
+/// N_R* robots (and one of them as the allocation).
+AnnealResult random_baseline(const CostModel& model, std::uint64_t seed, int samples = 20);
+
+/// Adds the vertex with the best delta while it lowers the cost.
+AnnealResult greedy_baseline(const CostModel& model);
+
+}  // namespace centibots::spare

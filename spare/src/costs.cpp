@@ -1,0 +1,296 @@
+#include "centibots/spare/costs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace centibots::spare {
+
+void read_config(ConfigReader& r, CostParams& p) {
+  r.get("sensor_range_m", p.sensor_range_m);
+  r.get("c5_far_cost", p.c5_far_cost);
+  r.get("c5_uncovered_cost", p.c5_uncovered_cost);
+  r.get("ooi_threshold_m", p.ooi_threshold_m);
+  r.get("desired_robots", p.desired_robots);
+  const YAML::Node list = r.raw("c5_intervals");
+  if (!list) return;
+  if (!list.IsSequence()) {
+    r.require(false, "c5_intervals", "expected a list of {max_ratio, cost}");
+    return;
+  }
+  p.c5_intervals.clear();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    C5Interval iv;
+    ConfigReader item(list[i], r.path_of("c5_intervals[" + std::to_string(i) + "]"), r.errors());
+    item.get("max_ratio", iv.max_ratio);
+    item.get("cost", iv.cost);
+    p.c5_intervals.push_back(iv);
+  }
+}
+
+void validate(const CostParams& p, const std::string& path, ConfigErrors& e) {
+  const auto key = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
+  if (!(p.sensor_range_m > 0)) e.add(key("sensor_range_m"), "must be > 0, got " + std::to_string(p.sensor_range_m));
+  if (p.ooi_threshold_m < 0) e.add(key("ooi_threshold_m"), "must be >= 0");
+  if (p.desired_robots < 0) e.add(key("desired_robots"), "must be >= 0, got " + std::to_string(p.desired_robots));
+  for (std::size_t i = 1; i < p.c5_intervals.size(); ++i) {
+    if (p.c5_intervals[i].max_ratio <= p.c5_intervals[i - 1].max_ratio) {
+      e.add(key("c5_intervals[" + std::to_string(i) + "].max_ratio"), "bounds must increase");
+    }
+  }
+  if (!p.c5_intervals.empty() && p.c5_intervals.front().max_ratio < -1.0) {
+    e.add(key("c5_intervals[0].max_ratio"), "must be >= -1 (d >= 0)");
+  }
+}
+
+CostModel::CostModel(const TopoGraph& g, const GraphFacts& facts, const CostWeights& weights,
+                     const CostParams& params, const MissionFacts& mission)
+    : n_(g.vertex_count()), w_(weights), params_(params) {
+  const double R = params.sensor_range_m;
+  // c5's horizon: past the last interval whose cost differs from the far cost, the nearest
+  // robot's distance no longer matters, so only vertices within it need tracking.
+  horizon_m_ = 0.0;
+  for (const C5Interval& iv : params.c5_intervals) {
+    if (iv.cost != params.c5_far_cost) horizon_m_ = R * (1.0 + iv.max_ratio);
+  }
+  const auto n = static_cast<std::size_t>(n_);
+  c_.assign(n, {});
+  static_.assign(n, 0.0);
+  near_.assign(n, {});
+  sees_.assign(n, {});
+  const int max_deg = facts.size() == n_ ? facts.max_degree() : g.max_degree();
+  for (int v = 0; v < n_; ++v) {
+    const TgVertex& tv = g.vertex(v);
+    auto& c = c_[static_cast<std::size_t>(v)];
+    const bool corridor = tv.type == AreaType::kCorridor;
+    c[0] = corridor ? -1.0F : 1.0F;
+    c[1] = corridor ? 1.0F : -1.0F;
+    c[2] = c[0];
+    c[3] = c[1];
+    const bool bb = !mission.backbone.empty() && mission.backbone[static_cast<std::size_t>(v)] != 0;
+    c[5] = bb ? -1.0F : 1.0F;
+    if (mission.ooi_vertex) {
+      c[6] = facts.distance_m(v, *mission.ooi_vertex) > params.ooi_threshold_m ? 1.0F : -1.0F;
+    }
+    c[7] = static_cast<float>(max_deg - g.degree(v));
+    c[8] = facts.is_articulation(v) ? 0.0F : 1.0F;
+    double s = 0.0;
+    for (int i = 0; i < kCostCount; ++i) {
+      if (i != 4 && i != 9) s += w_[static_cast<std::size_t>(i)] * c[static_cast<std::size_t>(i)];
+    }
+    static_[static_cast<std::size_t>(v)] = s;
+    // c5's horizon: beyond it the cost is constant, so only nearer vertices matter.
+    auto& nl = near_[static_cast<std::size_t>(v)];
+    for (int u = 0; u < n_; ++u) {
+      const double d = facts.distance_m(v, u);
+      if (u != v && d <= horizon_m_) nl.push_back({static_cast<float>(d), u, static_cast<float>(c5_of(d))});
+    }
+    std::sort(nl.begin(), nl.end(), [](const Near& a, const Near& b) { return a.d != b.d ? a.d < b.d : a.v < b.v; });
+    if (params.c5_uncovered_cost != 0.0) {
+      if (mission.sees != nullptr && mission.sees->size() == n) {
+        sees_[static_cast<std::size_t>(v)] = (*mission.sees)[static_cast<std::size_t>(v)];
+      } else {
+        for (int u = 0; u < n_; ++u) {
+          if (u != v && (g.vertex(u).position_m - tv.position_m).norm() <= R) sees_[static_cast<std::size_t>(v)].push_back(u);
+        }
+      }
+    }
+  }
+}
+
+double CostModel::static_cost(int i, int v) const {
+  return c_[static_cast<std::size_t>(v)][static_cast<std::size_t>(i)];
+}
+
+double CostModel::c5_of(double d) const {
+  if (!std::isfinite(d)) return params_.c5_far_cost;
+  const double R = params_.sensor_range_m;
+  const double x = (d - R) / R;
+  for (const C5Interval& iv : params_.c5_intervals) {
+    if (x <= iv.max_ratio) return iv.cost;
+  }
+  return params_.c5_far_cost;
+}
+
+std::array<double, kCostCount> CostModel::breakdown(const std::vector<std::uint8_t>& alloc) const {
+  std::array<double, kCostCount> out{};
+  int count = 0;
+  std::vector<std::uint8_t> seen(alloc.begin(), alloc.end());
+  for (int v = 0; v < n_; ++v) {
+    if (alloc[static_cast<std::size_t>(v)] == 0) continue;
+    for (const int u : sees(v)) seen[static_cast<std::size_t>(u)] = 1;
+  }
+  for (int v = 0; v < n_; ++v) {
+    if (seen[static_cast<std::size_t>(v)] == 0) out[4] += params_.c5_uncovered_cost;
+  }
+  for (int v = 0; v < n_; ++v) {
+    if (alloc[static_cast<std::size_t>(v)] == 0) continue;
+    ++count;
+    for (int i = 0; i < kCostCount; ++i) out[static_cast<std::size_t>(i)] += static_cost(i, v);
+    double d = std::numeric_limits<double>::infinity();
+    for (const Near& nb : near(v)) {
+      if (alloc[static_cast<std::size_t>(nb.v)] != 0) {
+        d = nb.d;
+        break;
+      }
+    }
+    out[4] += c5_of(d);
+  }
+  out[9] = std::abs(params_.desired_robots - count);
+  return out;
+}
+
+double CostModel::total(const std::vector<std::uint8_t>& alloc) const {
+  const auto b = breakdown(alloc);
+  double t = 0.0;
+  for (int i = 0; i < kCostCount; ++i) t += w_[static_cast<std::size_t>(i)] * b[static_cast<std::size_t>(i)];
+  return t;
+}
+
+Allocation::Allocation(const CostModel& model, std::vector<std::uint8_t> alloc)
+    : m_(&model), on_(std::move(alloc)) {
+  const auto n = static_cast<std::size_t>(model.size());
+  on_.resize(n, 0);
+  nn_.assign(n, -1);
+  nn_d_.assign(n, std::numeric_limits<float>::infinity());
+  nn_c5_.assign(n, static_cast<float>(model.c5_of(std::numeric_limits<double>::infinity())));
+  seen_by_.assign(n, 0);
+  for (int v = 0; v < model.size(); ++v) {
+    if (!allocated(v)) continue;
+    ++count_;
+    for (const int u : model.sees(v)) ++seen_by_[static_cast<std::size_t>(u)];
+    const auto [u, d] = nearest(v, -1);
+    nn_[static_cast<std::size_t>(v)] = u;
+    nn_d_[static_cast<std::size_t>(v)] = d;
+    nn_c5_[static_cast<std::size_t>(v)] = static_cast<float>(model.c5_of(d));
+  }
+  cost_ = model.total(on_);
+}
+
+std::pair<int, float> Allocation::nearest(int v, int except) const {
+  for (const CostModel::Near& nb : m_->near(v)) {
+    if (nb.v != except && on_[static_cast<std::size_t>(nb.v)] != 0) return {nb.v, nb.d};
+  }
+  return {-1, std::numeric_limits<float>::infinity()};
+}
+
+double Allocation::c10_delta(int change) const {
+  const int want = m_->desired_robots();
+  return std::abs(want - (count_ + change)) - std::abs(want - count_);
+}
+
+double Allocation::delta_toggle(int v) const {
+  const auto& w = m_->weights();
+  const auto sv = static_cast<std::size_t>(v);
+  double c5 = 0.0;
+  double d = 0.0;
+  if (on_[sv] == 0) {
+    bool own = false;
+    for (const CostModel::Near& nb : m_->near(v)) {
+      const auto su = static_cast<std::size_t>(nb.v);
+      if (on_[su] == 0) continue;
+      if (!own) {
+        c5 += nb.c5;  // v's own nearest robot
+        own = true;
+      }
+      if (nb.d < nn_d_[su]) c5 += nb.c5 - nn_c5_[su];
+    }
+    if (!own) c5 += m_->c5_of(std::numeric_limits<double>::infinity());
+    // Coverage: v and the vertices only v will see stop being charged.
+    if (seen_by_[sv] == 0) c5 -= m_->uncovered_cost();
+    for (const int u : m_->sees(v)) {
+      const auto su = static_cast<std::size_t>(u);
+      if (seen_by_[su] == 0 && on_[su] == 0) c5 -= m_->uncovered_cost();
+    }
+    d = m_->static_weighted(v) + w[9] * c10_delta(+1);
+  } else {
+    c5 -= nn_c5_[sv];
+    for (const CostModel::Near& nb : m_->near(v)) {
+      const auto su = static_cast<std::size_t>(nb.v);
+      if (on_[su] == 0 || nn_[su] != v) continue;
+      const auto [u2, d2] = nearest(nb.v, v);
+      c5 += m_->c5_of(d2) - nn_c5_[su];
+      (void)u2;
+    }
+    if (seen_by_[sv] == 0) c5 += m_->uncovered_cost();
+    for (const int u : m_->sees(v)) {
+      const auto su = static_cast<std::size_t>(u);
+      if (seen_by_[su] == 1 && on_[su] == 0) c5 += m_->uncovered_cost();
+    }
+    d = -m_->static_weighted(v) + w[9] * c10_delta(-1);
+  }
+  return d + w[4] * c5;
+}
+
+double Allocation::toggle(int v) {
+  // One pass that applies the change and accumulates its delta (the same terms as
+  // delta_toggle), so an accepted move costs a single walk over v's neighbourhood.
+  const auto& w = m_->weights();
+  const auto sv = static_cast<std::size_t>(v);
+  const double unc = m_->uncovered_cost();
+  double c5 = 0.0;
+  double d = 0.0;
+  if (on_[sv] == 0) {
+    on_[sv] = 1;
+    nn_[sv] = -1;
+    nn_d_[sv] = std::numeric_limits<float>::infinity();
+    nn_c5_[sv] = static_cast<float>(m_->c5_of(std::numeric_limits<double>::infinity()));
+    bool own = false;
+    for (const CostModel::Near& nb : m_->near(v)) {
+      const auto su = static_cast<std::size_t>(nb.v);
+      if (on_[su] == 0) continue;
+      if (!own) {
+        nn_[sv] = nb.v;
+        nn_d_[sv] = nb.d;
+        nn_c5_[sv] = nb.c5;
+        own = true;
+      }
+      if (nb.d < nn_d_[su]) {
+        c5 += nb.c5 - nn_c5_[su];
+        nn_[su] = v;
+        nn_d_[su] = nb.d;
+        nn_c5_[su] = nb.c5;
+      }
+    }
+    c5 += nn_c5_[sv];
+    if (seen_by_[sv] == 0) c5 -= unc;
+    for (const int u : m_->sees(v)) {
+      const auto su = static_cast<std::size_t>(u);
+      if (seen_by_[su]++ == 0 && on_[su] == 0) c5 -= unc;
+    }
+    d = m_->static_weighted(v) + w[9] * c10_delta(+1);
+    ++count_;
+  } else {
+    on_[sv] = 0;
+    c5 -= nn_c5_[sv];
+    nn_[sv] = -1;
+    for (const CostModel::Near& nb : m_->near(v)) {
+      const auto su = static_cast<std::size_t>(nb.v);
+      if (on_[su] == 0 || nn_[su] != v) continue;
+      const CostModel::Near* best = nullptr;
+      for (const CostModel::Near& nb2 : m_->near(nb.v)) {
+        if (on_[static_cast<std::size_t>(nb2.v)] != 0) {
+          best = &nb2;
+          break;
+        }
+      }
+      const float nc5 = best != nullptr ? best->c5 : static_cast<float>(m_->c5_of(std::numeric_limits<double>::infinity()));
+      c5 += nc5 - nn_c5_[su];
+      nn_[su] = best != nullptr ? best->v : -1;
+      nn_d_[su] = best != nullptr ? best->d : std::numeric_limits<float>::infinity();
+      nn_c5_[su] = nc5;
+    }
+    if (seen_by_[sv] == 0) c5 += unc;
+    for (const int u : m_->sees(v)) {
+      const auto su = static_cast<std::size_t>(u);
+      if (--seen_by_[su] == 0 && on_[su] == 0) c5 += unc;
+    }
+    d = -m_->static_weighted(v) + w[9] * c10_delta(-1);
+    --count_;
+  }
+  const double delta = d + w[4] * c5;
+  cost_ += delta;
+  return delta;
+}
+
+}  // namespace centibots::spare

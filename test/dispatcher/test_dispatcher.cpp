@@ -1,0 +1,219 @@
+// Managed mode, auction-as-managed, completions, re-queue on silence, nearby claims.
+#include <gtest/gtest.h>
+
+#include "fixtures.hpp"
+
+namespace centibots::dispatch {
+namespace {
+using testing::job_at;
+using testing::of_type;
+using testing::request;
+using testing::status;
+
+DispatcherConfig managed(StrategyKind s = StrategyKind::closest) {
+  DispatcherConfig c;
+  c.mode = DispatchMode::managed;
+  c.strategy = s;
+  c.requeue_after_s = 30.0;
+  c.nearby.enabled = false;
+  return c;
+}
+
+Dispatcher with_line_jobs(DispatcherConfig c) {
+  Dispatcher d(std::move(c), testing::euclid());
+  d.add_jobs({job_at(1, 1, 0), job_at(2, 5, 0), job_at(3, 10, 0), job_at(4, 0, 3)});
+  return d;
+}
+
+std::optional<JobId> assigned(const std::vector<Outgoing>& out) {
+  const auto a = of_type<JobAssignment>(out);
+  if (a.empty()) return std::nullopt;
+  return a.front().job.id;
+}
+
+TEST(Managed, AssignsOneJobByTheStrategy) {
+  Dispatcher d = with_line_jobs(managed(StrategyKind::closest));
+  EXPECT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 1U);
+  EXPECT_EQ(assigned(d.handle(request(2, 0, 0), 0.0)), 4U);  // job 1 is taken
+  EXPECT_EQ(d.jobs().holder(1), 1U);
+  EXPECT_EQ(d.stats().assignments, 2U);
+}
+
+TEST(Managed, ClusteringGoesFarFirstThenClose) {
+  Dispatcher d = with_line_jobs(managed(StrategyKind::clustering));
+  EXPECT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 3U);
+  d.handle(JobDone{1, 3}, 20.0);
+  // The dispatcher counted the completion: the next job is a follow-on, the closest to (10,0).
+  EXPECT_EQ(assigned(d.handle(request(1, 10, 0), 20.0)), 2U);
+}
+
+TEST(Managed, AskingWhileHoldingResendsTheSameJob) {
+  Dispatcher d = with_line_jobs(managed());
+  EXPECT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 1U);
+  EXPECT_EQ(assigned(d.handle(request(1, 0, 0), 1.0)), 1U);  // the reply was lost: same job
+  EXPECT_EQ(d.stats().assignments, 1U);
+  EXPECT_EQ(d.jobs().count(JobState::assigned), 1U);
+}
+
+TEST(Managed, EmptyQueueSaysSo) {
+  Dispatcher d(managed(), testing::euclid());
+  const auto no = of_type<NoJob>(d.handle(request(1, 0, 0), 0.0));
+  ASSERT_EQ(no.size(), 1U);
+  EXPECT_EQ(no[0].reason, NoJobReason::queue_empty);
+}
+
+TEST(Managed, AuctionAsManagedRanksFromTheOverheardStatus) {
+  DispatcherConfig c = managed(StrategyKind::closest);
+  c.mode = DispatchMode::auction_as_managed;
+  Dispatcher d = with_line_jobs(c);
+  d.handle(status(1, 10, 0), 0.0);
+  JobRequest tiny;  // no position: the dispatcher knows it already
+  tiny.robot = 1;
+  EXPECT_EQ(assigned(d.handle(tiny, 0.5)), 3U);
+  EXPECT_EQ(d.overheard_preference(1, 0.5).position_m, (Point2{10, 0}));
+}
+
+TEST(Requeue, JobsOfASilentRobotGoBackInTheQueue) {
+  Dispatcher d = with_line_jobs(managed());
+  EXPECT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 1U);
+  d.handle(status(2, 50, 50), 0.0);
+  for (double t = 1.0; t <= 30.0; t += 1.0) {
+    EXPECT_TRUE(of_type<JobRevoked>(d.tick(t)).empty()) << t;
+    d.handle(status(2, 50, 50), t);  // robot 2 keeps talking; robot 1 is silent
+  }
+  const auto revoked = of_type<JobRevoked>(d.tick(30.5));
+  ASSERT_EQ(revoked.size(), 1U);
+  EXPECT_EQ(revoked[0].robot, 1U);
+  EXPECT_EQ(revoked[0].job, 1U);
+  EXPECT_EQ(d.jobs().state(1), JobState::open);
+  EXPECT_TRUE(d.robots().find(1)->lost);
+  EXPECT_FALSE(d.robots().find(2)->lost);
+  EXPECT_EQ(d.stats().requeued_jobs, 1U);
+  EXPECT_TRUE(d.tick(31.0).empty());  // re-queued once
+  EXPECT_EQ(assigned(d.handle(request(3, 0, 0), 31.0)), 1U);  // someone else takes it
+}
+
+TEST(Requeue, ARobotBackOnItsRequeuedJobGetsItBack) {
+  Dispatcher d = with_line_jobs(managed());
+  d.handle(request(1, 0, 0), 0.0);
+  d.tick(40.0);
+  ASSERT_EQ(d.jobs().state(1), JobState::open);
+  RobotStatus back = status(1, 0.5, 0, 0.9, TaskStatus::travelling);
+  back.current_job = 1;
+  EXPECT_TRUE(d.handle(back, 41.0).empty());
+  EXPECT_EQ(d.jobs().holder(1), 1U);
+}
+
+TEST(Completion, RecordedOnceAndDuplicatesCounted) {
+  Dispatcher d = with_line_jobs(managed());
+  d.handle(request(1, 0, 0), 0.0);
+  d.handle(JobDone{1, 1}, 12.0);
+  d.handle(JobDone{1, 1}, 13.0);  // relayed twice
+  d.handle(JobDone{2, 1}, 14.0);  // another robot also did it
+  d.handle(JobDone{2, 77}, 15.0); // not ours
+  ASSERT_EQ(d.jobs().completions().size(), 1U);
+  EXPECT_EQ(d.jobs().completions()[0].job, 1U);
+  EXPECT_EQ(d.jobs().completions()[0].robot, 1U);
+  EXPECT_DOUBLE_EQ(d.jobs().completions()[0].time_s, 12.0);
+  EXPECT_EQ(d.stats().duplicate_completions, 2U);
+  EXPECT_EQ(d.stats().unknown_completions, 1U);
+}
+
+TEST(Completion, RecordsAreInTimeOrderForPlots) {
+  Dispatcher d = with_line_jobs(managed());
+  double t = 0.0;
+  for (RobotId r = 1; r <= 4; ++r) {
+    const auto job = assigned(d.handle(request(r, 0, 0), t));
+    ASSERT_TRUE(job);
+    t += 3.0;
+    d.handle(JobDone{r, *job}, t);
+  }
+  const auto& rec = d.jobs().completions();
+  ASSERT_EQ(rec.size(), 4U);
+  for (std::size_t i = 1; i < rec.size(); ++i) EXPECT_LE(rec[i - 1].time_s, rec[i].time_s);
+  EXPECT_TRUE(d.finished());
+}
+
+TEST(Completion, DoneByAnotherRobotRevokesTheHolder) {
+  Dispatcher d = with_line_jobs(managed());
+  d.handle(request(1, 0, 0), 0.0);  // robot 1 holds job 1
+  const auto revoked = of_type<JobRevoked>(d.handle(JobDone{2, 1}, 5.0));
+  ASSERT_EQ(revoked.size(), 1U);
+  EXPECT_EQ(revoked[0].robot, 1U);
+}
+
+TEST(Nearby, AssignmentsCarryNearbyJobsAndClaimsNeedNoRoundTrip) {
+  DispatcherConfig c = managed();
+  c.nearby.enabled = true;
+  c.nearby.radius_m = 4.5;
+  Dispatcher d = with_line_jobs(c);
+  const auto a = of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
+  ASSERT_EQ(a.size(), 1U);
+  ASSERT_EQ(a[0].nearby_open.size(), 2U);  // jobs 4 (3.2 m) and 2 (4 m) from job 1
+  EXPECT_EQ(a[0].nearby_open[0].id, 4U);
+  d.handle(JobDone{1, 1}, 5.0);
+  // The robot claims a nearby job on its own (e.g. out of radio range), and tells later.
+  const auto pick = pick_nearby_job({1, 0}, a[0].nearby_open, c.nearby.radius_m,
+                                    EuclideanTravelCost{});
+  ASSERT_TRUE(pick);
+  EXPECT_EQ(of_type<ClaimAccepted>(d.handle(JobClaim{1, pick->job}, 9.0)).size(), 1U);
+  EXPECT_EQ(d.jobs().holder(pick->job), 1U);
+  const auto taken = of_type<ClaimRejected>(d.handle(JobClaim{2, pick->job}, 9.5));
+  ASSERT_EQ(taken.size(), 1U);
+  EXPECT_EQ(taken[0].reason, ClaimRejectReason::taken);
+  EXPECT_EQ(taken[0].holder, 1U);
+  EXPECT_EQ(of_type<ClaimRejected>(d.handle(JobClaim{2, 1}, 9.6))[0].reason,
+            ClaimRejectReason::already_done);
+  EXPECT_EQ(of_type<ClaimRejected>(d.handle(JobClaim{2, 99}, 9.7))[0].reason,
+            ClaimRejectReason::unknown_job);
+}
+
+TEST(Abandon, TheJobGoesBackInTheQueue) {
+  Dispatcher d = with_line_jobs(managed());
+  d.handle(request(1, 0, 0), 0.0);
+  d.handle(JobAbandoned{2, 1}, 1.0);  // not the holder: ignored
+  EXPECT_EQ(d.jobs().holder(1), 1U);
+  d.handle(JobAbandoned{1, 1}, 2.0);
+  EXPECT_EQ(d.jobs().state(1), JobState::open);
+  EXPECT_EQ(d.stats().abandoned_jobs, 1U);
+}
+
+TEST(Partition, AHeldJobOfAStuckRobotGoesToAMuchCloserOne) {
+  DispatcherConfig c = managed(StrategyKind::partition);
+  c.partition.regions = 2;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(0, -20, 0), job_at(1, -19, 0), job_at(5, 30, 0)});
+  EXPECT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 5U);  // far region bound first
+  EXPECT_EQ(assigned(d.handle(request(2, 0, 0), 0.0)), 0U);
+  d.handle(JobDone{2, 0}, 20.0);
+  EXPECT_EQ(assigned(d.handle(request(2, -20, 0), 20.0)), 1U);
+  d.handle(JobDone{2, 1}, 22.0);
+  d.handle(status(1, 0.5, 0, 1.0, TaskStatus::travelling), 60.0);  // robot 1 stuck at start
+  const auto out = d.handle(request(2, 28, 0), 60.0);
+  EXPECT_EQ(assigned(out), 5U);
+  const auto revoked = of_type<JobRevoked>(out);
+  ASSERT_EQ(revoked.size(), 1U);
+  EXPECT_EQ(revoked[0].robot, 1U);
+  EXPECT_EQ(d.jobs().holder(5), 2U);
+  EXPECT_EQ(d.stats().reassigned_jobs, 1U);
+}
+
+TEST(HandOver, ReleaseGivesEveryUnfinishedJobAndAddIgnoresKnownIds) {
+  Dispatcher d = with_line_jobs(managed());
+  d.handle(request(1, 0, 0), 0.0);
+  d.handle(JobDone{1, 1}, 3.0);
+  d.handle(request(1, 0, 0), 3.0);  // holds job 4
+  const auto released = d.release_unfinished();
+  EXPECT_EQ(released.size(), 3U);  // 2, 3 open and 4 held
+  EXPECT_TRUE(d.finished());
+  EXPECT_EQ(of_type<NoJob>(d.handle(request(2, 0, 0), 4.0)).size(), 1U);
+  DispatcherConfig other = managed();
+  other.team = 7;
+  Dispatcher e(other, testing::euclid());
+  EXPECT_EQ(e.add_jobs(released), 3U);
+  EXPECT_EQ(e.add_jobs(released), 0U);
+  EXPECT_EQ(e.jobs().find(2)->team, 7U);
+}
+
+}  // namespace
+}  // namespace centibots::dispatch

@@ -1,0 +1,217 @@
+// Our partition strategy's regions, their binding to robots, and the mission lower bound.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "centibots/dispatch/lower_bound.hpp"
+#include "centibots/dispatch/partition_plan.hpp"
+#include "fixtures.hpp"
+
+namespace centibots::dispatch {
+namespace {
+using testing::job_at;
+const EuclideanTravelCost kEuclid;
+
+// Two groups of five far apart: around (-20, 0) and (30, 0); start at the origin.
+std::vector<Job> two_groups() {
+  std::vector<Job> jobs;
+  for (JobId i = 0; i < 5; ++i) jobs.push_back(job_at(i, -20.0 + i * 0.5, i * 0.3));
+  for (JobId i = 5; i < 10; ++i) jobs.push_back(job_at(i, 30.0 + (i - 5) * 0.5, (i - 5) * 0.3));
+  return jobs;
+}
+
+std::vector<Job> grid_jobs(int w, int h, double step_m) {
+  std::vector<Job> jobs;
+  JobId id = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) jobs.push_back(job_at(id++, x * step_m, y * step_m));
+  }
+  return jobs;
+}
+
+TEST(Partition, EveryJobInExactlyOneBalancedRegion) {
+  const auto jobs = grid_jobs(7, 5, 2.0);  // 35 jobs
+  const auto clusters = partition_jobs(jobs, 4, {0, 0}, kEuclid, {});
+  ASSERT_EQ(clusters.size(), 4U);
+  std::multiset<JobId> seen;
+  for (const auto& c : clusters) {
+    EXPECT_LE(c.jobs.size(), (jobs.size() + 3) / 4);  // capacity ceil(n/k)
+    EXPECT_TRUE(std::find(c.jobs.begin(), c.jobs.end(), c.medoid.id) != c.jobs.end());
+    seen.insert(c.jobs.begin(), c.jobs.end());
+  }
+  EXPECT_EQ(seen.size(), jobs.size());
+  for (const auto& j : jobs) EXPECT_EQ(seen.count(j.id), 1U);
+}
+
+TEST(Partition, SeparatedGroupsBecomeSeparateRegions) {
+  const auto clusters = partition_jobs(two_groups(), 2, {0, 0}, kEuclid, {});
+  ASSERT_EQ(clusters.size(), 2U);
+  for (const auto& c : clusters) {
+    const bool left = c.jobs.front() < 5;
+    for (JobId id : c.jobs) EXPECT_EQ(id < 5, left) << "job " << id << " crosses regions";
+  }
+}
+
+TEST(Partition, IsDeterministicAndClampsK) {
+  const auto jobs = grid_jobs(4, 4, 1.0);
+  const auto a = partition_jobs(jobs, 3, {0, 0}, kEuclid, {});
+  const auto b = partition_jobs(jobs, 3, {0, 0}, kEuclid, {});
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].jobs, b[i].jobs);
+  EXPECT_EQ(partition_jobs(jobs, 100, {0, 0}, kEuclid, {}).size(), jobs.size());
+  EXPECT_EQ(partition_jobs(jobs, 0, {0, 0}, kEuclid, {}).size(), 1U);
+  EXPECT_TRUE(partition_jobs({}, 3, {0, 0}, kEuclid, {}).empty());
+}
+
+TEST(Partition, CancelStillReturnsACompletePartition) {
+  const auto jobs = grid_jobs(6, 6, 1.0);
+  PartitionParams p;
+  p.cancel = [] { return true; };
+  std::size_t total = 0;
+  for (const auto& c : partition_jobs(jobs, 5, {0, 0}, kEuclid, p)) total += c.jobs.size();
+  EXPECT_EQ(total, jobs.size());
+}
+
+TEST(PartitionPlan, FarRegionsAreBoundFirstThenShared) {
+  PartitionPlan plan;
+  plan.build(two_groups(), 2, {0, 0}, kEuclid, {});
+  auto open = [](JobId) { return true; };
+  // The right group (around x = 30) is farther from the start: the first robot gets it.
+  const auto first = plan.home_jobs(1, open, kEuclid);
+  ASSERT_FALSE(first.empty());
+  EXPECT_GE(first.front(), 5U);
+  const auto second = plan.home_jobs(2, open, kEuclid);
+  ASSERT_FALSE(second.empty());
+  EXPECT_LT(second.front(), 5U);
+  // All regions owned: a third robot shares the one with more open jobs per owner.
+  auto left_done = [](JobId id) { return id >= 5 || id == 0; };  // left region nearly done
+  const auto third = plan.home_jobs(3, left_done, kEuclid);
+  ASSERT_FALSE(third.empty());
+  EXPECT_GE(third.front(), 5U);
+  // A lost robot frees its region for a newcomer.
+  plan.release(2);
+  const auto fourth = plan.home_jobs(4, open, kEuclid);
+  ASSERT_FALSE(fourth.empty());
+  EXPECT_LT(fourth.front(), 5U);
+}
+
+TEST(PartitionPlan, LateJobsJoinTheNearestRegion) {
+  PartitionPlan plan;
+  plan.build(two_groups(), 2, {0, 0}, kEuclid, {});
+  plan.add_job(job_at(42, -19, 1), kEuclid);
+  auto open = [](JobId) { return true; };
+  const auto right = plan.home_jobs(1, open, kEuclid);
+  const auto left = plan.home_jobs(2, open, kEuclid);
+  EXPECT_TRUE(std::find(left.begin(), left.end(), 42U) != left.end());
+  EXPECT_TRUE(std::find(right.begin(), right.end(), 42U) == right.end());
+}
+
+TEST(Partition, RegionsAreBalancedByTimeNotCount) {
+  // 40 jobs on a line away from the start: the far region costs its robot the drive there,
+  // so it gets fewer jobs; by count both get 20.
+  std::vector<Job> jobs;
+  for (JobId i = 0; i < 40; ++i) jobs.push_back(job_at(i, 1.0 + i, 0));
+  const auto by_time = partition_jobs(jobs, 2, {0, 0}, kEuclid, {});
+  ASSERT_EQ(by_time.size(), 2U);
+  const auto& near = by_time[0].medoid.position_m.x_m < by_time[1].medoid.position_m.x_m
+                         ? by_time[0] : by_time[1];
+  const auto& far = &near == &by_time[0] ? by_time[1] : by_time[0];
+  EXPECT_GT(near.jobs.size(), far.jobs.size());
+  PartitionParams by_count;
+  by_count.balance_by_time = false;
+  for (const auto& c : partition_jobs(jobs, 2, {0, 0}, kEuclid, by_count)) {
+    EXPECT_EQ(c.jobs.size(), 20U);
+  }
+}
+
+TEST(Partition, RegionJobsComeInTourOrderFromTheStart) {
+  // Collinear jobs with shuffled ids: the best open path from the start sweeps outwards.
+  const std::vector<Job> jobs{job_at(3, 4, 0), job_at(0, 2, 0), job_at(5, 6, 0),
+                              job_at(1, 1, 0), job_at(4, 5, 0), job_at(2, 3, 0)};
+  const auto clusters = partition_jobs(jobs, 1, {0, 0}, kEuclid, {});
+  ASSERT_EQ(clusters.size(), 1U);
+  EXPECT_EQ(clusters[0].jobs, (std::vector<JobId>{1, 0, 2, 3, 4, 5}));
+}
+
+TEST(PartitionPlan, OnlyJobsTheRobotIsCloserToThanTheOwnerMayBeStolen) {
+  PartitionPlan plan;
+  plan.build(two_groups(), 2, {0, 0}, kEuclid, {});
+  auto open = [](JobId) { return true; };
+  plan.home_jobs(1, open, kEuclid);  // robot 1 owns the right group (x around 30)
+  plan.home_jobs(2, open, kEuclid);  // robot 2 owns the left group
+  Point2 owner_at{0, 0};
+  auto where = [&](RobotId r) -> std::optional<Point2> {
+    return r == 1 ? std::optional<Point2>(owner_at) : std::nullopt;
+  };
+  const auto right = two_groups();
+  // Robot 2 at (29, 0) is closer to the right group than its owner at the start.
+  auto steal = plan.stealable(2, {29, 0}, right, where, kEuclid);
+  EXPECT_EQ(steal.size(), 5U);
+  for (JobId id : steal) EXPECT_GE(id, 5U);  // never its own jobs
+  owner_at = {30.5, 0.5};  // the owner is there already: nothing to steal
+  EXPECT_TRUE(plan.stealable(2, {29, 0}, right, where, kEuclid).empty());
+}
+
+// --- lower bound ---------------------------------------------------------------------------
+
+TEST(LowerBound, OneRobotOneJobIsTravelPlusRotation) {
+  LowerBoundInput in;
+  in.jobs = {job_at(0, 10, 0)};
+  in.speed_mps = 2.0;
+  in.rotation_s = 4.0;
+  const auto lb = mission_lower_bound(in, kEuclid);
+  ASSERT_TRUE(lb) << lb.error().message;
+  EXPECT_DOUBLE_EQ(lb->farthest_job_s, 10.0 / 2.0 + 4.0);
+  EXPECT_DOUBLE_EQ(lb->bound_s, lb->farthest_job_s);
+}
+
+TEST(LowerBound, IsTheLargerTermAndBelowAFeasibleSchedule) {
+  LowerBoundInput in;
+  in.jobs = grid_jobs(5, 4, 3.0);
+  in.speed_mps = 1.0;
+  in.rotation_s = 2.0;
+  for (std::size_t robots : {1U, 2U, 5U, 50U}) {
+    in.robots = robots;
+    const auto lb = mission_lower_bound(in, kEuclid);
+    ASSERT_TRUE(lb);
+    EXPECT_DOUBLE_EQ(lb->bound_s, std::max(lb->farthest_job_s, lb->mst_share_s));
+    // A feasible schedule: robot r does jobs r, r + k, ... in id order, from the start.
+    double makespan = 0.0;
+    for (std::size_t r = 0; r < robots; ++r) {
+      Point2 at = in.start_m;
+      double t = 0.0;
+      for (std::size_t j = r; j < in.jobs.size(); j += robots) {
+        t += euclidean_m(at, in.jobs[j].position_m) / in.speed_mps + in.rotation_s;
+        at = in.jobs[j].position_m;
+      }
+      makespan = std::max(makespan, t);
+    }
+    EXPECT_LE(lb->bound_s, makespan + 1e-9) << robots << " robots";
+  }
+  // The MST of collinear points is their extent.
+  in.jobs = {job_at(0, 1, 0), job_at(1, 4, 0), job_at(2, 2, 0)};
+  in.robots = 1;
+  EXPECT_DOUBLE_EQ(mission_lower_bound(in, kEuclid)->mst_m, 4.0);
+}
+
+TEST(LowerBound, BadInputHasATypedError) {
+  LowerBoundInput in;
+  in.jobs = {job_at(0, 1, 0)};
+  in.robots = 0;
+  EXPECT_EQ(mission_lower_bound(in, kEuclid).error().code, LowerBoundErrorCode::no_robots);
+  in.robots = 1;
+  in.speed_mps = 0.0;
+  EXPECT_EQ(mission_lower_bound(in, kEuclid).error().code, LowerBoundErrorCode::bad_speed);
+  in.speed_mps = 1.0;
+  in.rotation_s = -1.0;
+  EXPECT_EQ(mission_lower_bound(in, kEuclid).error().code, LowerBoundErrorCode::bad_rotation);
+  in.jobs.clear();
+  in.rotation_s = 1.0;
+  EXPECT_DOUBLE_EQ(mission_lower_bound(in, kEuclid)->bound_s, 0.0);
+}
+
+}  // namespace
+}  // namespace centibots::dispatch
