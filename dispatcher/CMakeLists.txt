@@ -4,6 +4,7 @@
 centibots_add_library(dispatch
   SOURCES
     src/auction.cpp
+    src/completion_csv.cpp
     src/dispatcher.cpp
     src/dispatcher_chooser.cpp
     src/dispatcher_config.cpp

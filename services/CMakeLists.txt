@@ -9,6 +9,8 @@ centibots_add_library(services
     src/dds_clock.cpp
     src/radio_frame_convert.cpp
     src/direct_radio.cpp
+    src/sim_radio.cpp
+    src/body_link.cpp
     src/process.cpp
   DEPS centibots::common centibots::idl spdlog::spdlog CLI11::CLI11 Threads::Threads)
 target_compile_definitions(centibots_services PRIVATE CENTIBOTS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

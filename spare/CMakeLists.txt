@@ -7,10 +7,13 @@ centibots_add_library(spare
     src/tg_trace.cpp
     src/tg_simplify.cpp
     src/tg_finalize.cpp
+    src/tg_complete.cpp
     src/topo_graph.cpp
     src/costs.cpp
+    src/costs_move.cpp
     src/draw.cpp
     src/annealer.cpp
+    src/baselines.cpp
     src/spare_config.cpp
     src/planner.cpp
     src/coverage.cpp
@@ -21,6 +24,3 @@ centibots_add_executable(spare_tool SOURCES app/spare_tool.cpp
   DEPS centibots::spare CLI11::CLI11)
 centibots_add_executable(generate_office SOURCES app/generate_office.cpp
   DEPS centibots::common CLI11::CLI11)
-if(EXISTS /tmp/sparedev/main.cpp)
-  centibots_add_executable(spare_dev SOURCES /tmp/sparedev/main.cpp DEPS centibots::spare)
-endif()

@@ -3,6 +3,7 @@
 //   bench_spare [--config FILE] MAP.yaml...
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -18,8 +19,15 @@ using namespace centibots::spare;
 
 namespace {
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+// Thread CPU time: the machine is shared, and wall time would measure the neighbours too.
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
+
+double wall_ms() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 double median(std::vector<double> v) {
@@ -40,9 +48,12 @@ int robots_for(const OccupancyGrid& g) {
 int main(int argc, char** argv) {
   SpareConfig cfg;
   std::vector<std::string> maps;
+  bool quick = false;  // --quick: skip the 20 long runs (best_of_20 = the short run)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--config" && i + 1 < argc) {
+    if (a == "--quick") {
+      quick = true;
+    } else if (a == "--config" && i + 1 < argc) {
       auto c = load_spare_config(argv[++i]);
       if (!c) {
         std::fprintf(stderr, "bench_spare: %s\n", c.error().c_str());
@@ -55,8 +66,10 @@ int main(int argc, char** argv) {
   }
   nlohmann::json out;
   out["maps"] = nlohmann::json::array();
-  std::printf("%-16s %9s %5s %6s %7s %8s %8s %9s %9s %9s %9s %8s %6s\n", "map", "cells", "nodes", "robots",
-              "tg_ms", "sa_s_ms", "sa_p_ms", "search", "s_random", "s_best20", "protect", "p_random", "cover");
+  // CPU columns are thread CPU time (the figures); *_w columns are wall time.
+  std::printf("%-16s %9s %5s %6s %7s %7s %8s %8s %8s %8s %9s %9s %9s %9s %8s %6s %8s %8s %8s %8s\n", "map", "cells", "nodes",
+              "robots", "tg_ms", "tg_w", "sa_s_ms", "sa_s_w", "sa_p_ms", "sa_p_w", "search", "s_random", "s_best20",
+              "protect", "p_random", "cover", "s_greedy", "p_greedy", "s_med7", "s_worst7");
   for (const std::string& path : maps) {
     auto grid = load_map_server(path);
     if (!grid) {
@@ -64,6 +77,19 @@ int main(int argc, char** argv) {
       return 2;
     }
     const std::string name = std::filesystem::path(path).stem().string();
+    // tg_ms: skeleton, TG and graph facts (all-pairs paths, articulation points), timed alone.
+    double tg_cpu_ms = 0.0;
+    double tg_wall_ms = 0.0;
+    {
+      const double t0 = cpu_ms();
+      const double w0 = wall_ms();
+      auto built = build_topo_graph(*grid, cfg.graph);
+      if (built) {
+        const GraphFacts facts(built->graph);
+        tg_cpu_ms = cpu_ms() - t0;
+        tg_wall_ms = wall_ms() - w0;
+      }
+    }
     auto planner = Planner::create(*grid, cfg);
     if (!planner) {
       std::fprintf(stderr, "bench_spare: %s: %s\n", name.c_str(), planner.error().message.c_str());
@@ -81,11 +107,14 @@ int main(int argc, char** argv) {
     rq.ooi_m = tg.vertex(ooi).position_m;
     rq.command_center_m = tg.vertex(cc).position_m;
     nlohmann::json row;
-    row["name"] = name;
+    row["name"] = name;  // exactly the keys; the extras are printed in the row
     row["cells"] = grid->cell_count();
     row["tg_nodes"] = tg.vertex_count();
-    row["tg_ms"] = planner->build_ms();
-    row["robots"] = rq.robots;
+    // TG construction and graph facts; the visibility for c5 is timed apart (per map, once).
+    row["tg_ms"] = tg_cpu_ms;
+    nlohmann::json extra;
+    extra["robots"] = rq.robots;
+    extra["visibility_ms"] = planner->visibility_ms();
     for (const std::string mission : {"search", "protect"}) {
       rq.mission = mission;
       auto model = planner->model_for(rq);
@@ -94,34 +123,47 @@ int main(int argc, char** argv) {
         return 2;
       }
       std::vector<double> times;
+      std::vector<double> walls;
+      std::vector<double> costs;
       AnnealResult first;
       for (int s = 1; s <= 7; ++s) {
-        const auto t0 = std::chrono::steady_clock::now();
+        const double t0 = cpu_ms();
+        const double w0 = wall_ms();
         auto r = anneal(**model, cfg.annealing, static_cast<std::uint64_t>(s));
-        times.push_back(ms_since(t0));
+        times.push_back(cpu_ms() - t0);
+        walls.push_back(wall_ms() - w0);
+        costs.push_back(r->cost);
         if (s == 1) first = *r;
       }
       row["sa_" + mission + "_ms"] = median(times);
+      extra["sa_" + mission + "_wall_ms"] = median(walls);
+      extra[mission + "_median7_cost"] = median(costs);  // seed 1 alone can be lucky
+      extra[mission + "_worst7_cost"] = *std::max_element(costs.begin(), costs.end());
       row[mission + "_cost"] = first.cost;
       row[mission + "_random_cost"] = random_baseline(**model, 1).cost;
-      row[mission + "_greedy_cost"] = greedy_baseline(**model).cost;
+      extra[mission + "_greedy_cost"] = greedy_baseline(**model).cost;
       if (mission == "search") {
         AnnealOptions longer = cfg.annealing;
         longer.cooling_steps *= 20;
         double best = first.cost;
-        for (int s = 101; s <= 120; ++s) best = std::min(best, anneal(**model, longer, static_cast<std::uint64_t>(s))->cost);
+        for (int s = 101; s <= (quick ? 100 : 120); ++s) best = std::min(best, anneal(**model, longer, static_cast<std::uint64_t>(s))->cost);
         row["best_of_20_search_cost"] = best;
         std::vector<Eigen::Vector2d> views;
         for (const int v : first.placements) views.push_back(tg.vertex(v).position_m);
-        row["coverage"] = camera_coverage(*grid, views, cfg.costs.sensor_range_m, tg.vertex(cc).position_m).fraction();
+        row["coverage"] = camera_coverage(*grid, views, cfg.costs.sensor_range_m, tg.vertex(cc).position_m,
+                                          cfg.graph.robot_radius_m)
+                              .fraction();
       }
     }
-    std::printf("%-16s %9zu %5d %6d %7.1f %8.2f %8.2f %9.0f %9.0f %9.0f %9.0f %8.0f %6.3f\n", name.c_str(),
-                grid->cell_count(), tg.vertex_count(), rq.robots, row["tg_ms"].get<double>(),
-                row["sa_search_ms"].get<double>(), row["sa_protect_ms"].get<double>(), row["search_cost"].get<double>(),
+    std::printf("%-16s %9zu %5d %6d %7.1f %7.1f %8.2f %8.2f %8.2f %8.2f %9.0f %9.0f %9.0f %9.0f %8.0f %6.3f %8.0f %8.0f %8.0f %8.0f\n",
+                name.c_str(), grid->cell_count(), tg.vertex_count(), rq.robots, row["tg_ms"].get<double>(), tg_wall_ms,
+                row["sa_search_ms"].get<double>(), extra["sa_search_wall_ms"].get<double>(),
+                row["sa_protect_ms"].get<double>(), extra["sa_protect_wall_ms"].get<double>(), row["search_cost"].get<double>(),
                 row["search_random_cost"].get<double>(), row["best_of_20_search_cost"].get<double>(),
                 row["protect_cost"].get<double>(), row["protect_random_cost"].get<double>(),
-                row["coverage"].get<double>());
+                row["coverage"].get<double>(), extra["search_greedy_cost"].get<double>(),
+                extra["protect_greedy_cost"].get<double>(), extra["search_median7_cost"].get<double>(),
+                extra["search_worst7_cost"].get<double>());
     std::fflush(stdout);
     out["maps"].push_back(row);
   }

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <random>
@@ -36,22 +37,40 @@ MapChoice largest_map(const std::string& dir) {
     }
     std::size_t free_cells = 0;
     for (const auto v : grid->data()) free_cells += (v >= 0 && v < 50) ? 1 : 0;
-    if (free_cells > best.free_cells) best = {entry.path().string(), std::move(grid).value(), free_cells};
+    if (free_cells > best.free_cells)
+      best = {entry.path().string(), std::move(grid).value(), free_cells};
   }
   return best;
 }
 
-/// A waypoint in straight line of sight: a random heading, somewhere short of the first wall.
-Eigen::Vector2d random_goal(const cw::World& w, const Eigen::Vector2d& from, centibots::Rng& rng) {
+/// A waypoint in straight line of sight, as a planner would give: a random heading, short of
+/// the first wall that a disc of `radius_m` driving that way would touch (five parallel rays
+/// across the body's width).
+Eigen::Vector2d random_goal(const cw::World& w, const Eigen::Vector2d& from, double radius_m,
+                            centibots::Rng& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double a = 2.0 * M_PI * unit(rng);
-  const double free_m = w.walls().cast_ray(from, a, 15.0) - 0.4;
-  const double d = std::max(0.0, free_m) * unit(rng);
-  return from + d * Eigen::Vector2d(std::cos(a), std::sin(a));
+  const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+  const Eigen::Vector2d side(-dir.y(), dir.x());
+  double free_m = 15.0;
+  for (const double k : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
+    free_m = std::min(free_m, w.walls().cast_ray(from + k * radius_m * side, dir, 15.0));
+  }
+  const double d = std::max(0.0, free_m - radius_m - 0.2) * unit(rng);
+  return from + d * dir;
+}
+
+/// CPU time of this thread: the world is single-threaded, so this is what a step costs even
+/// when other jobs share the machine (wall-clock figures are reported beside it).
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 struct Result {
-  double rtf = 0.0;
+  double rtf = 0.0;       ///< sim time / thread CPU time
+  double rtf_wall = 0.0;  ///< sim time / wall time
   double setup_s = 0.0;
   double moved_fraction = 0.0;
   std::uint64_t delivered = 0;
@@ -86,7 +105,7 @@ Result run(const centibots::OccupancyGrid& grid, int robots, int mappers, double
       auto& st = stuck[static_cast<std::size_t>(i)];
       st = s->bumped ? st + 1 : 0;
       if (s->waypoints_done || st > 3 * ticks_per_s) {
-        w.set_waypoints(id, {random_goal(w, s->pose.position(), rng)});
+        w.set_waypoints(id, {random_goal(w, s->pose.position(), i < mappers ? 0.25 : 0.14, rng)});
         st = 0;
       }
       if (static_cast<int>(tick % static_cast<std::uint64_t>(ticks_per_s)) == i % ticks_per_s) {
@@ -98,14 +117,18 @@ Result run(const centibots::OccupancyGrid& grid, int robots, int mappers, double
   };
   const auto warm_ticks = static_cast<std::uint64_t>(warmup_s * ticks_per_s);
   for (std::uint64_t k = 0; k < warm_ticks; ++k) drive_tick(w.tick());
-  for (int i = 0; i < robots; ++i) last[static_cast<std::size_t>(i)] = w.robot(static_cast<cw::RobotId>(i))->pose.position();
+  for (int i = 0; i < robots; ++i)
+    last[static_cast<std::size_t>(i)] = w.robot(static_cast<cw::RobotId>(i))->pose.position();
   const auto t1 = std::chrono::steady_clock::now();
+  const double cpu1 = thread_cpu_s();
   const double sim_start = w.time_s();
   const auto measure_ticks = static_cast<std::uint64_t>(measure_s * ticks_per_s);
   for (std::uint64_t k = 0; k < measure_ticks; ++k) drive_tick(w.tick());
   const auto t2 = std::chrono::steady_clock::now();
+  const double cpu2 = thread_cpu_s();
   Result r;
-  r.rtf = (w.time_s() - sim_start) / std::chrono::duration<double>(t2 - t1).count();
+  r.rtf = (w.time_s() - sim_start) / (cpu2 - cpu1);
+  r.rtf_wall = (w.time_s() - sim_start) / std::chrono::duration<double>(t2 - t1).count();
   r.setup_s = std::chrono::duration<double>(t1 - t0).count();
   int moved = 0;
   for (int i = 0; i < robots; ++i) {
@@ -142,20 +165,28 @@ int main(int argc, char** argv) {
   std::cout << "map " << map.path << " (" << map.grid.width() << " x " << map.grid.height()
             << " cells, " << map.free_cells << " free)\n";
   std::string json = "{";
+  std::string wall_json;
   for (const int n : counts) {
     // Long enough to cover several connectivity updates; shorter for the big crowds.
     const double measure_s = scale * (n <= 100 ? 120.0 : n <= 1000 ? 30.0 : 10.0);
     const Result r = run(map.grid, n, mappers, 5.0, measure_s);
-    std::printf("robots %d: rtf %.1f (setup %.2f s, %.0f%% moved > 0.5 m, %llu frames delivered, "
-                "%llu dropped, %d radio components)\n",
-                n, r.rtf, r.setup_s, 100.0 * r.moved_fraction,
-                static_cast<unsigned long long>(r.delivered),
-                static_cast<unsigned long long>(r.dropped), r.components);
+    std::printf(
+        "robots %d: rtf %.1f by CPU time, %.1f by wall clock (setup %.2f s, %.0f%% moved "
+        "> 0.5 m, %llu frames delivered, %llu dropped, %d radio components)\n",
+        n, r.rtf, r.rtf_wall, r.setup_s, 100.0 * r.moved_fraction,
+        static_cast<unsigned long long>(r.delivered), static_cast<unsigned long long>(r.dropped),
+        r.components);
     json += "\"rtf_" + std::to_string(n) + "\": " + std::to_string(r.rtf) + ", ";
+    wall_json += "\"rtf_wall_" + std::to_string(n) + "\": " + std::to_string(r.rtf_wall) + ", ";
   }
-  json += "\"relay_frames_per_s\": null, \"rtf_200_processes\": null, "
-          "\"note\": \"relay_frames_per_s and rtf_200_processes need the sim_world process\", "
-          "\"map\": \"" + std::filesystem::path(map.path).filename().string() + "\"}";
+  json += wall_json;
+  json +=
+      "\"relay_frames_per_s\": null, \"rtf_200_processes\": null, "
+      "\"note\": \"relay_frames_per_s and rtf_200_processes need the sim_world process; rtf_N "
+      "is sim time over the world thread's CPU time (robust to other load), rtf_wall_N over "
+      "wall time\", \"mappers\": " +
+      std::to_string(mappers) + ", \"map\": \"" +
+      std::filesystem::path(map.path).filename().string() + "\"}";
   std::fflush(stdout);
   std::cout << json << std::endl;
   return 0;

@@ -16,7 +16,8 @@ dispatcher:
     max_jobs: 4
   partition:
     max_iterations: 20
-    # regions: 20          # omit for one region per robot heard from
+    # regions: 20          # omit for one region per robot asking for work
+    rebuild_interval_s: 1.0
   protect:
     enabled: false
     replace_below_battery: 0.25

@@ -53,5 +53,40 @@
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_reader>
+
+    <!-- sim_world's end of the uplink: every robot's frames into one reader; deep enough
+         that a flood is queued and dropped by the radio model, not by DDS. -->
+    <data_reader profile_name="radio_uplink_reader">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- Body commands: each robot's latest command per key; reliable so that a waypoint list
+         is never silently lost on the way to sim_world. -->
+    <data_writer profile_name="body_command_writer">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="body_command_reader">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+    </data_reader>
+    <!-- Body state, laser, camera: the newest sample of each robot is what counts. -->
+    <data_writer profile_name="body_state_writer">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="body_state_reader">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+    </data_reader>
+    <data_writer profile_name="ground_truth_writer">
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="ground_truth_reader">
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
   </profiles>
 </dds>

@@ -7,8 +7,10 @@ spare:
     extra_vertex_spacing_ratio: 0.5   # added vertices every 0.5 R along each edge (fig. 7)
     merge_length_m: 0.6
     spur_min_length_m: 0.6
-    spur_clearance_ratio: 1.5
+    spur_clearance_ratio: 1.0
     working_resolution_m: 0.1
+    max_unseen_fraction: 0.005      # completeness: add off-skeleton vertices until <= 0.5 % unseen
+    max_coverage_vertices: 200
     corridor_half_width_min_m: 0.45
     corridor_half_width_max_m: 1.6
     corridor_min_length_m: 8.0
@@ -24,8 +26,12 @@ spare:
     ooi_threshold_m: 6.0           # c7: path distance to the OOI
   annealing:
     cooling_steps: 60
-    initial_acceptance: 0.3
+    min_moves: 20000               # small TGs get more picks per level (>= n per level always)
+    initial_acceptance: 0.03
     relocate_probability: 0.6
+    relocate_local_fraction: 1.0
+    greedy_start: false            # the paper's random start
+    greedy_guard: true             # the polished greedy allocation competes: never worse than greedy
     polish: true
   # Each weight vector is a task type (paper, 3.1). w1..w10 = c1..c10.
   missions:

@@ -7,14 +7,16 @@ namespace centibots::dispatch {
 
 BidOutcome AuctionRound::add_bid(const Bid& bid) {
   if (!bidders_.contains(bid.robot)) return BidOutcome::not_a_bidder;
-  const bool seen = std::any_of(bids_.begin(), bids_.end(),
-                                [&](const Bid& b) { return b.robot == bid.robot; });
+  const bool seen =
+      std::any_of(bids_.begin(), bids_.end(), [&](const Bid& b) { return b.robot == bid.robot; });
   if (seen) return BidOutcome::duplicate;
   bids_.push_back(bid);
   return BidOutcome::accepted;
 }
 
-bool AuctionRound::all_answered() const { return !bidders_.empty() && bids_.size() == bidders_.size(); }
+bool AuctionRound::all_answered() const {
+  return !bidders_.empty() && bids_.size() == bidders_.size();
+}
 
 std::vector<Allocation> AuctionRound::allocate(const std::function<bool(JobId)>& is_open) const {
   std::vector<Allocation> out(bids_.size());

@@ -1,10 +1,10 @@
 // Dispatcher: construction, managed mode, completions, claims, statuses.
 // Auction rounds and timed work (re-queue, guard replacement) are in dispatcher_timed.cpp.
+#include "centibots/dispatch/dispatcher.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
-
-#include "centibots/dispatch/dispatcher.hpp"
 
 namespace centibots::dispatch {
 
@@ -29,13 +29,20 @@ std::vector<Outgoing> Dispatcher::handle(const Incoming& message, double now_s) 
   std::visit(
       [&](const auto& m) {
         using T = std::decay_t<decltype(m)>;
-        if constexpr (std::is_same_v<T, RobotStatus>) on_status(m, now_s, out);
-        else if constexpr (std::is_same_v<T, JobRequest>) on_request(m, now_s, out);
-        else if constexpr (std::is_same_v<T, OpenJobsQuery>) on_query(m, now_s, out);
-        else if constexpr (std::is_same_v<T, Bid>) on_bid(m, now_s, out);
-        else if constexpr (std::is_same_v<T, JobDone>) on_done(m, now_s, out);
-        else if constexpr (std::is_same_v<T, JobClaim>) on_claim(m, now_s, out);
-        else if constexpr (std::is_same_v<T, JobAbandoned>) on_abandoned(m, now_s, out);
+        if constexpr (std::is_same_v<T, RobotStatus>)
+          on_status(m, now_s, out);
+        else if constexpr (std::is_same_v<T, JobRequest>)
+          on_request(m, now_s, out);
+        else if constexpr (std::is_same_v<T, OpenJobsQuery>)
+          on_query(m, now_s, out);
+        else if constexpr (std::is_same_v<T, Bid>)
+          on_bid(m, now_s, out);
+        else if constexpr (std::is_same_v<T, JobDone>)
+          on_done(m, now_s, out);
+        else if constexpr (std::is_same_v<T, JobClaim>)
+          on_claim(m, now_s, out);
+        else if constexpr (std::is_same_v<T, JobAbandoned>)
+          on_abandoned(m, now_s, out);
       },
       message);
   return out;
@@ -70,15 +77,19 @@ void Dispatcher::ensure_partition(double now_s) {
   if (plan_.built() && config_.partition.regions) return;
   // One region per robot that works for this dispatcher (the paper has no a priori number of
   // salesmen, 4.1). Robots ask one after the other at the start, so the plan is rebuilt while
-  // their number grows, geometrically (k grows by a quarter) to bound the rebuilds to
-  // O(log N); robots beyond k share the region with the most open jobs per owner.
+  // their number grows: at once when it grew by a quarter, otherwise at most once per
+  // rebuild_interval_s (the burst of first requests then costs few rebuilds). Robots beyond
+  // k share the region with the most open jobs per owner.
   const std::size_t clients =
       std::max<std::size_t>(1, robots_.active_clients(now_s, config_.requeue_after_s));
   std::size_t k = clients;
   if (config_.partition.regions) k = static_cast<std::size_t>(*config_.partition.regions);
   if (plan_.built()) {
     const std::size_t have = plan_.regions_requested();
-    if (clients < have + std::max<std::size_t>(1, have / 4)) return;
+    const bool grew_a_lot = clients >= have + std::max<std::size_t>(1, have / 4);
+    const bool grew_a_while =
+        clients > have && now_s - plan_built_at_s_ >= config_.partition.rebuild_interval_s;
+    if (!grew_a_lot && !grew_a_while) return;
   }
   const auto open = book_.open_jobs();
   if (open.empty()) return;
@@ -86,6 +97,7 @@ void Dispatcher::ensure_partition(double now_s) {
   pp.max_iterations = static_cast<std::size_t>(config_.partition.max_iterations);
   plan_.build(open, k, config_.start_m, *cost_, pp,
               [this](RobotId robot) { return whereabouts(robot); });
+  plan_built_at_s_ = now_s;
 }
 
 std::optional<Point2> Dispatcher::whereabouts(RobotId robot) const {
@@ -273,7 +285,7 @@ void Dispatcher::on_claim(const JobClaim& m, double now_s, Out& out) {
   out.emplace_back(ClaimAccepted{m.robot, m.job});
 }
 
-void Dispatcher::on_abandoned(const JobAbandoned& m, double now_s, Out& /*out*/) {
+void Dispatcher::on_abandoned(const JobAbandoned& m, double now_s, [[maybe_unused]] Out& out) {
   robots_.heard(m.robot, now_s);
   if (book_.holder(m.job) == m.robot && book_.reopen(m.job)) ++stats_.abandoned_jobs;
 }

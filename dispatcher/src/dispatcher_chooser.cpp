@@ -45,7 +45,7 @@ std::optional<DispatcherId> DispatcherChooser::begin_request(double now_s) {
   return ask_next(now_s);
 }
 
-void DispatcherChooser::on_job(DispatcherId from, double /*now_s*/) {
+void DispatcherChooser::on_job(DispatcherId from, [[maybe_unused]] double now_s) {
   marks_.erase(from);
   current_ = from;
   if (pending_ == from) pending_.reset();

@@ -18,9 +18,12 @@ std::string join(const std::string& path, const std::string& key) {
 
 std::string_view to_string(DispatchMode mode) {
   switch (mode) {
-    case DispatchMode::managed: return "managed";
-    case DispatchMode::auction: return "auction";
-    case DispatchMode::auction_as_managed: return "auction_as_managed";
+    case DispatchMode::managed:
+      return "managed";
+    case DispatchMode::auction:
+      return "auction";
+    case DispatchMode::auction_as_managed:
+      return "auction_as_managed";
   }
   return "unknown";
 }
@@ -62,6 +65,7 @@ DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::strin
       auto p = r.child("partition");
       p.get("max_iterations", c.partition.max_iterations);
       p.get("regions", c.partition.regions);
+      p.get("rebuild_interval_s", c.partition.rebuild_interval_s);
     }
     {
       auto p = r.child("protect");
@@ -98,9 +102,12 @@ void validate(const DispatcherConfig& c, const std::string& path, ConfigErrors& 
                "must be >= 0, got " + std::to_string(c.partition.max_iterations));
   }
   if (c.partition.regions && *c.partition.regions < 1) {
-    errors.add(join(path, "partition.regions"),
-               "must be >= 1 (omit it for one per robot), got " +
-                   std::to_string(*c.partition.regions));
+    errors.add(join(path, "partition.regions"), "must be >= 1 (omit it for one per robot), got " +
+                                                    std::to_string(*c.partition.regions));
+  }
+  if (c.partition.rebuild_interval_s < 0.0) {
+    errors.add(join(path, "partition.rebuild_interval_s"),
+               "must be >= 0, got " + num(c.partition.rebuild_interval_s));
   }
   const double b = c.protect.replace_below_battery;
   if (!(b >= 0.0 && b <= 1.0)) {

@@ -49,9 +49,12 @@ void Dispatcher::on_bid(const Bid& m, double now_s, Out& out) {
     return reject(past ? BidRejectReason::round_closed : BidRejectReason::unknown_round);
   }
   switch (round_->add_bid(m)) {
-    case BidOutcome::not_a_bidder: return reject(BidRejectReason::not_a_bidder);
-    case BidOutcome::duplicate: return reject(BidRejectReason::duplicate_bid);
-    case BidOutcome::accepted: break;
+    case BidOutcome::not_a_bidder:
+      return reject(BidRejectReason::not_a_bidder);
+    case BidOutcome::duplicate:
+      return reject(BidRejectReason::duplicate_bid);
+    case BidOutcome::accepted:
+      break;
   }
   if (round_->all_answered()) close_round(false, out);
 }
@@ -67,7 +70,8 @@ void Dispatcher::close_round(bool timed_out, Out& out) {
       assign(a.robot, *a.job, out);
     } else {
       const bool empty = book_.count(JobState::open) == 0;
-      out.emplace_back(NoJob{a.robot, empty ? NoJobReason::queue_empty : NoJobReason::bids_exhausted});
+      out.emplace_back(
+          NoJob{a.robot, empty ? NoJobReason::queue_empty : NoJobReason::bids_exhausted});
     }
   }
 }
@@ -109,11 +113,13 @@ void Dispatcher::replace_guards(double now_s, Out& out) {
       const bool fit = !r.lost && r.has_position && r.task_status == TaskStatus::idle &&
                        now_s - r.last_heard_s <= config_.protect.guard_silent_after_s &&
                        r.battery >= config_.protect.replace_below_battery &&
-                       !roster_.is_guarding(id) && book_.held_by(id).empty() &&
-                       j.replaces != id;
+                       !roster_.is_guarding(id) && book_.held_by(id).empty() && j.replaces != id;
       if (!fit) continue;
       const double c = cost_->to_job_m(r.position_m, j);
-      if (c < best_c) best_c = c, best = id;
+      if (c < best_c) {
+        best_c = c;
+        best = id;
+      }
     }
     if (best) assign(*best, j.id, out);
   }

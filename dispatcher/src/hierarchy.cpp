@@ -94,7 +94,10 @@ std::vector<TeamJobs> TeamLedger::team_died(TeamId team, const TravelCost& cost)
     double best_c = std::numeric_limits<double>::infinity();
     for (TeamId t : live) {
       const double c = cost.between_jobs_m(centre_.at(t), j);
-      if (c < best_c) best_c = c, best = t;
+      if (c < best_c) {
+        best_c = c;
+        best = t;
+      }
     }
     j.team = best;
     jobs_[j.id] = j;

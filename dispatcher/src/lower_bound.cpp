@@ -42,7 +42,10 @@ Expected<LowerBound, LowerBoundError> mission_lower_bound(const LowerBoundInput&
     std::size_t next = 0;
     double best = kInf;
     for (std::size_t v = 1; v <= n; ++v) {
-      if (!in_tree[v] && dist[v] < best) best = dist[v], next = v;
+      if (!in_tree[v] && dist[v] < best) {
+        best = dist[v];
+        next = v;
+      }
     }
     in_tree[next] = true;
     mst_m += best;

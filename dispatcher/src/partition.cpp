@@ -22,7 +22,10 @@ std::vector<std::size_t> seed_medoids(const std::vector<Job>& jobs, std::size_t 
   double best = -1.0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const double c = finite(cost.to_job_m(start_m, jobs[i]));
-    if (c > best) best = c, first = i;
+    if (c > best) {
+      best = c;
+      first = i;
+    }
   }
   seeds.push_back(first);
   while (seeds.size() < k) {
@@ -31,7 +34,10 @@ std::vector<std::size_t> seed_medoids(const std::vector<Job>& jobs, std::size_t 
     double far = -1.0;
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       nearest[i] = std::min(nearest[i], finite(cost.between_jobs_m(last, jobs[i])));
-      if (nearest[i] > far) far = nearest[i], next = i;
+      if (nearest[i] > far) {
+        far = nearest[i];
+        next = i;
+      }
     }
     seeds.push_back(next);
   }
@@ -39,26 +45,35 @@ std::vector<std::size_t> seed_medoids(const std::vector<Job>& jobs, std::size_t 
 }
 
 // Capacity-constrained assignment: all (job, medoid) pairs by increasing cost, each job to the
-// first cluster with room. Returns the cluster of each job.
+// first cluster with room, but never at more than max_detour_m beyond its nearest medoid (a
+// job in a room of its own is not dragged across the building to even out the counts); jobs
+// left over go to their nearest cluster. Returns the cluster of each job.
 std::vector<std::size_t> assign_balanced(const std::vector<Job>& jobs,
                                          const std::vector<std::size_t>& medoids,
                                          const std::vector<std::size_t>& capacity,
-                                         const TravelCost& cost) {
+                                         double max_detour_m, const TravelCost& cost) {
   const std::size_t k = medoids.size();
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
   pairs.reserve(jobs.size() * k);
+  std::vector<double> nearest(jobs.size(), kInf);
+  std::vector<std::size_t> nearest_c(jobs.size(), 0);
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     for (std::size_t c = 0; c < k; ++c) {
-      pairs.emplace_back(finite(cost.between_jobs_m(jobs[medoids[c]], jobs[i])), i, c);
+      const double d = finite(cost.between_jobs_m(jobs[medoids[c]], jobs[i]));
+      pairs.emplace_back(d, i, c);
+      if (d < nearest[i]) nearest[i] = d, nearest_c[i] = c;
     }
   }
   std::sort(pairs.begin(), pairs.end());
   std::vector<std::size_t> cluster(jobs.size(), k);
   std::vector<std::size_t> size(k, 0);
-  for (const auto& [c_m, i, c] : pairs) {
-    if (cluster[i] != k || size[c] >= capacity[c]) continue;
+  for (const auto& [d_m, i, c] : pairs) {
+    if (cluster[i] != k || size[c] >= capacity[c] || d_m > nearest[i] + max_detour_m) continue;
     cluster[i] = c;
     ++size[c];
+  }
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (cluster[i] == k) cluster[i] = nearest_c[i];
   }
   return cluster;
 }
@@ -79,9 +94,9 @@ double mean_spacing_m(const std::vector<Job>& jobs, const TravelCost& cost) {
 // Capacities summing to at least n. By time: x_c = (T - a_c) / per_job with T such that
 // sum x_c = n, at least one job each; rounded up.
 std::vector<std::size_t> capacities(const std::vector<Job>& jobs,
-                                    const std::vector<std::size_t>& medoids,
-                                    const Point2& start_m, double per_job_m,
-                                    const PartitionParams& params, const TravelCost& cost) {
+                                    const std::vector<std::size_t>& medoids, const Point2& start_m,
+                                    double per_job_m, const PartitionParams& params,
+                                    const TravelCost& cost) {
   const std::size_t k = medoids.size();
   const double n = static_cast<double>(jobs.size());
   if (!params.balance_by_time || per_job_m <= 0.0) {
@@ -114,7 +129,10 @@ std::size_t medoid_of(const std::vector<Job>& jobs, const std::vector<std::size_
   for (std::size_t a : members) {
     double sum = 0.0;
     for (std::size_t b : members) sum += finite(cost.between_jobs_m(jobs[a], jobs[b]));
-    if (sum < best_sum) best_sum = sum, best = a;
+    if (sum < best_sum) {
+      best_sum = sum;
+      best = a;
+    }
   }
   return best;
 }
@@ -132,13 +150,18 @@ std::vector<std::size_t> open_tour(const std::vector<Job>& jobs, std::vector<std
     for (std::size_t m = 0; m < members.size(); ++m) {
       const Job& j = jobs[members[m]];
       const double c = finite(last ? cost.between_jobs_m(*last, j) : cost.to_job_m(at, j));
-      if (c < best_c) best_c = c, best = m;
+      if (c < best_c) {
+        best_c = c;
+        best = m;
+      }
     }
     tour.push_back(members[best]);
     last = &jobs[members[best]];
     members.erase(members.begin() + static_cast<std::ptrdiff_t>(best));
   }
-  auto d = [&](std::size_t a, std::size_t b) { return finite(cost.between_jobs_m(jobs[a], jobs[b])); };
+  auto d = [&](std::size_t a, std::size_t b) {
+    return finite(cost.between_jobs_m(jobs[a], jobs[b]));
+  };
   auto d0 = [&](std::size_t b) { return finite(cost.to_job_m(from, jobs[b])); };
   const std::size_t m = tour.size();
   for (int pass = 0; pass < 20; ++pass) {
@@ -170,11 +193,13 @@ std::vector<JobCluster> partition_jobs(const std::vector<Job>& jobs, std::size_t
   if (jobs.empty()) return {};
   k = std::clamp<std::size_t>(k, 1, jobs.size());
   std::vector<std::size_t> medoids = seed_medoids(jobs, k, start_m, cost);
-  const double per_job_m =
-      params.balance_by_time ? params.job_cost_m + mean_spacing_m(jobs, cost) : 0.0;
+  const double spacing_m = mean_spacing_m(jobs, cost);
+  const double per_job_m = params.balance_by_time ? params.job_cost_m + spacing_m : 0.0;
+  const double max_detour_m = 2.0 * (params.job_cost_m + spacing_m);
   auto assign = [&] {
     return assign_balanced(jobs, medoids,
-                           capacities(jobs, medoids, start_m, per_job_m, params, cost), cost);
+                           capacities(jobs, medoids, start_m, per_job_m, params, cost),
+                           max_detour_m, cost);
   };
   std::vector<std::size_t> cluster = assign();
   for (std::size_t it = 0; it < params.max_iterations; ++it) {
@@ -194,7 +219,8 @@ std::vector<JobCluster> partition_jobs(const std::vector<Job>& jobs, std::size_t
   std::vector<std::vector<std::size_t>> members(k);
   for (std::size_t i = 0; i < jobs.size(); ++i) members[cluster[i]].push_back(i);
   for (std::size_t c = 0; c < k; ++c) {
-    for (std::size_t i : open_tour(jobs, members[c], start_m, cost)) out[c].jobs.push_back(jobs[i].id);
+    for (std::size_t i : open_tour(jobs, members[c], start_m, cost))
+      out[c].jobs.push_back(jobs[i].id);
   }
   return out;
 }

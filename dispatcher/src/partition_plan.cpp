@@ -33,6 +33,7 @@ void PartitionPlan::build(const std::vector<Job>& jobs, std::size_t k, const Poi
   }
   start_m_ = start_m;
   requested_ = k;
+  job_cost_m_ = params.job_cost_m;
   std::vector<std::tuple<double, RobotId, std::size_t>> pairs;
   for (const auto& [robot, at] : previous) {
     for (std::size_t c = 0; c < clusters_.size(); ++c) {
@@ -60,19 +61,26 @@ void PartitionPlan::add_job(const Job& job, const TravelCost& cost) {
   double best_c = kInf;
   for (std::size_t c = 0; c < clusters_.size(); ++c) {
     const double d = finite(cost.between_jobs_m(clusters_[c].medoid, job));
-    if (d < best_c) best_c = d, best = c;
+    if (d < best_c) {
+      best_c = d;
+      best = c;
+    }
   }
   // Cheapest insertion into the region's planned tour (the end counts as a free edge).
   auto& tour = clusters_[best].jobs;
   std::size_t at = tour.size();
   double at_c = tour.empty() ? 0.0 : finite(cost.between_jobs_m(jobs_.at(tour.back()), job));
   for (std::size_t i = 0; i < tour.size(); ++i) {
-    const double before = i == 0 ? finite(cost.to_job_m(start_m_, jobs_.at(tour[0])))
-                                 : finite(cost.between_jobs_m(jobs_.at(tour[i - 1]), jobs_.at(tour[i])));
+    const double before =
+        i == 0 ? finite(cost.to_job_m(start_m_, jobs_.at(tour[0])))
+               : finite(cost.between_jobs_m(jobs_.at(tour[i - 1]), jobs_.at(tour[i])));
     const double via = (i == 0 ? finite(cost.to_job_m(start_m_, job))
                                : finite(cost.between_jobs_m(jobs_.at(tour[i - 1]), job))) +
                        finite(cost.between_jobs_m(job, jobs_.at(tour[i])));
-    if (via - before < at_c) at_c = via - before, at = i;
+    if (via - before < at_c) {
+      at_c = via - before;
+      at = i;
+    }
   }
   tour.insert(tour.begin() + static_cast<std::ptrdiff_t>(at), job.id);
   region_of_[job.id] = best;
@@ -86,7 +94,10 @@ std::size_t PartitionPlan::home_of(RobotId robot, const std::function<bool(JobId
   for (std::size_t c = 0; c < clusters_.size(); ++c) {
     if (owners_[c] != 0) continue;
     const double far = finite(cost.to_job_m(start_m_, clusters_[c].medoid));
-    if (far > pick_far) pick_far = far, pick = c;
+    if (far > pick_far) {
+      pick_far = far;
+      pick = c;
+    }
   }
   if (!pick) {
     double best_load = -1.0;
@@ -94,7 +105,10 @@ std::size_t PartitionPlan::home_of(RobotId robot, const std::function<bool(JobId
       const auto open = static_cast<double>(
           std::count_if(clusters_[c].jobs.begin(), clusters_[c].jobs.end(), is_open));
       const double load = open / static_cast<double>(owners_[c] + 1);
-      if (load > best_load) best_load = load, pick = c;
+      if (load > best_load) {
+        best_load = load;
+        pick = c;
+      }
     }
   }
   const std::size_t c = pick.value_or(0);
@@ -124,6 +138,30 @@ std::vector<JobId> PartitionPlan::stealable(
     if (other == robot) continue;
     if (auto at = where ? where(other) : std::nullopt) owner_at[c].push_back(*at);
   }
+  std::map<JobId, const Job*> open_by_id;
+  for (const Job& j : open) open_by_id[j.id] = &j;
+  // When would the owners reach each open job of their region, working along its tour?
+  // (travel-equivalent metres; several owners share the tour.)
+  std::map<JobId, double> owner_eta_m;
+  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+    if (owner_at[c].empty() || (mine != home_.end() && mine->second == c)) continue;
+    const Job* prev = nullptr;
+    double eta = 0.0;
+    for (JobId id : clusters_[c].jobs) {
+      auto it = open_by_id.find(id);
+      if (it == open_by_id.end()) continue;
+      const Job& j = *it->second;
+      if (prev == nullptr) {
+        eta = kInf;
+        for (const Point2& at : owner_at[c]) eta = std::min(eta, finite(cost.to_job_m(at, j)));
+      } else {
+        eta += (job_cost_m_ + finite(cost.between_jobs_m(*prev, j))) /
+               static_cast<double>(owner_at[c].size());
+      }
+      owner_eta_m[id] = eta;
+      prev = &j;
+    }
+  }
   std::vector<JobId> out;
   for (const Job& j : open) {
     auto r = region_of_.find(j.id);
@@ -132,10 +170,8 @@ std::vector<JobId> PartitionPlan::stealable(
       continue;
     }
     if (mine != home_.end() && r->second == mine->second) continue;  // own, not stolen
-    const double me = cost.to_job_m(from_m, j);
-    bool closer = true;
-    for (const Point2& at : owner_at[r->second]) closer = closer && me < cost.to_job_m(at, j);
-    if (closer) out.push_back(j.id);
+    auto eta = owner_eta_m.find(j.id);
+    if (eta == owner_eta_m.end() || cost.to_job_m(from_m, j) < eta->second) out.push_back(j.id);
   }
   return out;
 }

@@ -8,24 +8,36 @@ namespace centibots::dispatch {
 
 std::string_view to_string(StrategyKind kind) {
   switch (kind) {
-    case StrategyKind::closest: return "closest";
-    case StrategyKind::farthest: return "farthest";
-    case StrategyKind::clustering: return "clustering";
-    case StrategyKind::partition: return "partition";
+    case StrategyKind::closest:
+      return "closest";
+    case StrategyKind::farthest:
+      return "farthest";
+    case StrategyKind::clustering:
+      return "clustering";
+    case StrategyKind::partition:
+      return "partition";
   }
   return "unknown";
 }
 
 std::string_view to_string(ChoiceReason reason) {
   switch (reason) {
-    case ChoiceReason::closest: return "closest";
-    case ChoiceReason::farthest: return "farthest";
-    case ChoiceReason::first_job_farthest: return "first_job_farthest";
-    case ChoiceReason::follow_on_closest: return "follow_on_closest";
-    case ChoiceReason::home_region: return "home_region";
-    case ChoiceReason::stolen: return "stolen";
-    case ChoiceReason::nearby: return "nearby";
-    case ChoiceReason::replacement: return "replacement";
+    case ChoiceReason::closest:
+      return "closest";
+    case ChoiceReason::farthest:
+      return "farthest";
+    case ChoiceReason::first_job_farthest:
+      return "first_job_farthest";
+    case ChoiceReason::follow_on_closest:
+      return "follow_on_closest";
+    case ChoiceReason::home_region:
+      return "home_region";
+    case ChoiceReason::stolen:
+      return "stolen";
+    case ChoiceReason::nearby:
+      return "nearby";
+    case ChoiceReason::replacement:
+      return "replacement";
   }
   return "unknown";
 }
@@ -80,8 +92,8 @@ std::vector<RankedJob> rank_jobs(const PreferenceInput& robot, const std::vector
         break;
       case StrategyKind::clustering:
         // Paper 4.1: disperse the group with a far first job, then stay local.
-        k.ranked.reason = first_job ? ChoiceReason::first_job_farthest
-                                    : ChoiceReason::follow_on_closest;
+        k.ranked.reason =
+            first_job ? ChoiceReason::first_job_farthest : ChoiceReason::follow_on_closest;
         k.descending = first_job;
         break;
       case StrategyKind::partition:

@@ -1,20 +1,64 @@
 // robot_agent --id N --role mapper|explorer|link: one robot's brain as its own process.
-// Today it runs the skeleton and announces itself; behaviours come with the search issue.
+// It announces itself, gets its body from sim_world (body I/O) and its radio (relayed by
+// sim_world, or direct on a real network). Today's behaviour: idle, or a scripted path with
+// radio probes (robot_agent.script); the mission behaviours come with the search issue.
+#include <atomic>
+
+#include "centibots/common/radio_ping.hpp"
+#include "centibots/services/body_link.hpp"
+#include "centibots/services/direct_radio.hpp"
 #include "centibots/services/process.hpp"
+#include "centibots/services/sim_radio.hpp"
+#include "robot_agent_config.hpp"
 
 using namespace centibots;
+
+namespace {
+
+void run_script(ProcessContext& ctx, int id, const RobotScript& script, BodyLink& body, radio::Radio& radio) {
+  // Wait for the body's first state: the start pose.
+  std::optional<BodyStateSample> start;
+  while (!ctx.stop_requested() && !(start = body.latest_state())) ctx.clock().sleep_for(0.2, ctx.stop_flag());
+  if (!start) return;
+  std::vector<std::pair<double, double>> path;
+  for (const auto& [dx, dy] : script.waypoints_m) path.emplace_back(start->x_m + dx, start->y_m + dy);
+  std::uint32_t path_command = 0;
+  if (!path.empty()) path_command = body.follow(path);
+  std::uint32_t sequence = 0;
+  PeriodicTimer ping_timer(ctx.clock(), script.ping_period_s);
+  while (ping_timer.wait(ctx.stop_flag())) {
+    const auto s = body.latest_state();
+    if (s && !s->alive) {
+      ctx.log().info("body dead (battery {:.2f}): stopping the script", s->battery_level);
+      ctx.wait_for_stop();
+      return;
+    }
+    if (script.loop && !path.empty() && s && s->waypoints_done && s->last_command_sequence >= path_command) {
+      path_command = body.follow(path);
+    }
+    ++sequence;
+    for (int target : script.ping_targets) {
+      const auto result = radio.send(target, radio::Ping{id, sequence, ctx.clock().now_s()});
+      ctx.log().debug("ping {} to {}: {}", sequence, target, radio::to_string(result));
+    }
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   int id = -1;
   std::string role = "explorer";
+  RobotAgentConfig config;
   ProcessDefinition def;
   def.kind = "robot_agent";
   def.description = "One robot's brain: behaviours, path planner, radio.";
   def.add_flags = [&](CLI::App& app) {
-    app.add_option("--id", id, "Robot id (also its radio address)")->required()->check(CLI::Range(0, 100000));
+    app.add_option("--id", id, "Robot id (also its radio address)")->required()->check(CLI::Range(0, 99999));
     app.add_option("--role", role, "Agent role")->check(CLI::IsMember({"mapper", "explorer", "link"}));
   };
   def.flags_to_config = [&](YAML::Node& root) { root["_process_name"] = "robot-" + std::to_string(id); };
+  def.read_config = [&](const YAML::Node& root, ConfigErrors& errors) { config = read_robot_agent_config(root, errors); };
   def.run = [&](ProcessContext& ctx) {
     ServiceInfo info;
     info.id = id;
@@ -23,8 +67,40 @@ int main(int argc, char** argv) {
     info.radio_location = RadioLocation::kRobot;
     info.radio_id = id;
     ctx.announce(info);
-    ctx.log().info("robot {} up as {}", id, role);
+
+    std::unique_ptr<radio::Transport> transport;
+    if (config.radio == RadioTransportKind::kSim) transport = std::make_unique<SimRadioTransport>(ctx.participant(), id);
+    else transport = std::make_unique<DirectRadioTransport>(ctx.participant(), id);
+    auto logger = ctx.logger();
+    radio::Radio radio(*transport, ctx.services_config().radio, [&ctx] { return ctx.clock().now_s(); },
+                       [logger](const std::string& s) { logger->warn("{}", s); });
+    radio.on<radio::Ping>([&ctx](const radio::Envelope& e, const radio::Ping& p) {
+      ctx.log().info("ping {} from {} received (sent {:.2f}, now {:.2f})", p.sequence, e.source, p.sent_s,
+                     ctx.clock().now_s());
+    });
+
+    std::unique_ptr<BodyLink> body;
+    if (config.body) {
+      body = std::make_unique<BodyLink>(ctx.participant(), id, BodyLink::Handlers{}, role == "mapper");
+      const std::string type = config.robot_type.value_or(role == "mapper" ? "pioneer2" : "amigobot");
+      WallClock wall;
+      while (!ctx.stop_requested() && !body->latest_state()) {
+        body->hello(type);
+        ctx.log().debug("hello to sim_world ({} matched)", body->matched_sim_worlds());
+        wall.sleep_for(config.hello_period_s, ctx.stop_flag());
+      }
+      if (const auto s = body->latest_state()) {
+        ctx.log().info("robot {} up as {}: body {} at ({:.2f}, {:.2f})", id, role, type, s->x_m, s->y_m);
+      }
+    } else {
+      ctx.log().info("robot {} up as {} (no body)", id, role);
+    }
+    if (config.script && body) run_script(ctx, id, *config.script, *body, radio);
     ctx.wait_for_stop();
+    const auto st = radio.stats();
+    ctx.log().info("radio: sent {} received {} refused {} dropped {}", st.sent, st.received,
+                   st.refused_oversize + st.refused_rate + st.refused_transport,
+                   st.dropped_malformed + st.dropped_unknown_kind + st.dropped_oversize);
     return 0;
   };
   return run_process(argc, argv, std::move(def));

@@ -115,6 +115,13 @@ dds::DataWriter* Participant::make_writer(dds::Topic* topic, const std::string& 
   // Data sharing would give every writer its own /dev/shm segment, which `fastdds shm clean`
   // does not reclaim after a SIGKILL; the shared-memory transport is enough for our sizes.
   qos.data_sharing().off();
+  // Keyed writers (one instance per robot) need room for every robot too.
+  const int instances = config_.max_robots + 64;
+  const int depth = qos.history().depth > 0 ? qos.history().depth : 1;
+  qos.resource_limits().max_instances = instances;
+  qos.resource_limits().max_samples_per_instance = depth;
+  qos.resource_limits().max_samples = instances * depth;
+  qos.resource_limits().allocated_samples = std::min(instances * depth, 64);
   return publisher_->create_datawriter(topic, qos, listener);
 }
 

@@ -57,7 +57,7 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& name, const std::
   auto logger = std::make_shared<spdlog::logger>(name, sinks.begin(), sinks.end());
   logger->set_level(spdlog::level::from_str(level));
   logger->set_pattern("%Y-%m-%dT%H:%M:%S.%e [%n] %^%l%$ %v");
-  logger->flush_on(spdlog::level::info);
+  logger->flush_on(spdlog::level::trace);  // a SIGKILLed process keeps its last lines
   spdlog::set_default_logger(logger);
   return logger;
 }

@@ -1,27 +1,47 @@
-// sim_world: The ground truth: building, robot bodies, sensors, radio medium, sim clock.
-// Today it runs the skeleton, announces itself and watches the registry; its real work
-// comes with its own issue.
+// sim_world: the ground truth — building, robot bodies (motion, collisions, batteries),
+// sensors, the radio medium and the sim clock — served to the robot processes over DDS.
+#include "centibots/common/map_io.hpp"
 #include "centibots/services/process.hpp"
+#include "sim_loop.hpp"
+#include "sim_world_config.hpp"
 
 using namespace centibots;
 
 int main(int argc, char** argv) {
-  int instance = 0;
+  SimWorldConfig config;
   ProcessDefinition def;
   def.kind = "sim_world";
   def.description = "The ground truth: building, robot bodies, sensors, radio medium, sim clock.";
-  def.add_flags = [&](CLI::App& app) { app.add_option("--instance", instance, "Instance id")->check(CLI::Range(0, 1000)); };
+  def.read_config = [&](const YAML::Node& root, ConfigErrors& errors) { config = read_sim_world_config(root, errors); };
   def.run = [&](ProcessContext& ctx) {
+    const std::string map_file = config.map.value_or(std::string(CENTIBOTS_CONFIG_DIR) + "/buildings/office.yaml");
+    auto grid = load_map_server(map_file);
+    if (!grid) {
+      ctx.log().error("cannot load the building: {}", grid.error().to_string());
+      return 2;
+    }
+    auto world = world::World::create({std::move(grid).value(), config.world, ctx.master_seed()});
+    if (!world) {
+      ctx.log().error("cannot create the world from {}: {}", map_file, world.error().message);
+      return 2;
+    }
+    ctx.log().info("world from {}: command center at ({:.2f}, {:.2f}), congestion {}, {}", map_file,
+                   (*world)->command_center_m().x(), (*world)->command_center_m().y(),
+                   config.world.congestion ? "on" : "off",
+                   config.as_fast_as_possible ? std::string("as fast as possible")
+                                              : fmt::format("real-time factor {}", config.real_time_factor));
+    SimLoop loop(ctx, config, std::move(world).value());
     ServiceInfo info;
-    info.id = instance;
-    info.name = "sim_world-" + std::to_string(instance);
-    info.radio_location = RadioLocation::kNone;
-    info.radio_id = -1;
-    
+    info.id = 0;
+    info.name = "sim_world-0";
+    info.capabilities = {"clock", "radio-medium", "bodies"};
     ctx.announce(info);
-    ctx.watch_registry(log_registry_changes(ctx.logger()));
-    ctx.log().info("{} up", info.name);
-    ctx.wait_for_stop();
+    auto log_changes = log_registry_changes(ctx.logger());
+    ctx.watch_registry([&](const RegistryChange& c) {
+      log_changes(c);
+      if (c.kind == RegistryChange::Kind::kLeft && c.info.kind == "robot_agent") loop.on_robot_gone(c.info.id);
+    });
+    loop.run();
     return 0;
   };
   return run_process(argc, argv, std::move(def));

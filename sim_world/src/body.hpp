@@ -11,10 +11,14 @@ namespace centibots::world {
 
 struct World::Body {
   Body(RobotId id_in, const RobotTypeConfig& type_in, const Pose2d& pose_in, std::uint64_t seed)
-      : id(id_in), type(type_in),
+      : id(id_in),
+        type(type_in),
         limits{type_in.max_speed_mps, type_in.max_accel_mps2, type_in.max_turn_rate_radps,
                type_in.max_angular_accel_radps2},
-        pose(pose_in), battery(type_in.battery), odometry(pose_in), seed_(seed) {}
+        pose(pose_in),
+        battery(type_in.battery),
+        odometry(pose_in),
+        seed_(seed) {}
 
   /// Streams are created on first use (an mt19937_64 is 2.5 kB; most robots need none),
   /// seeded by (master seed, stream, robot id), so when they are created does not matter.
@@ -38,6 +42,10 @@ struct World::Body {
   bool bumped = false;
   bool bumped_wall = false;
   std::optional<RobotId> bumped_robot;
+  /// Last wall cell / body index this robot ran into: tried first, so a robot pressed
+  /// against an obstacle is rejected in one test (blocked() is true out of bounds).
+  CellIndex wall_hint{-1, -1};
+  std::size_t robot_hint = World::kNoBody;
   std::uint64_t radio_bytes_seen = 0;
   double next_laser_s = 0.0;
   double next_camera_s = 0.0;

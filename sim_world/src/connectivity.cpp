@@ -89,8 +89,8 @@ const std::vector<Connectivity::CellLink>& Connectivity::cell_links(int cell) {
         // Stop tracing once more walls could not leave enough range (+2: the centres' own).
         int cap = config_.max_walls ? *config_.max_walls : 1 << 20;
         if (config_.range_loss_per_wall_m > 0.0) {
-          cap = std::min(cap, static_cast<int>((config_.range_m - d_min) /
-                                               config_.range_loss_per_wall_m));
+          cap = std::min(
+              cap, static_cast<int>((config_.range_m - d_min) / config_.range_loss_per_wall_m));
         }
         cap += 2;
         walls = walls_->walls_crossed(a, b, cap);
@@ -264,7 +264,8 @@ std::vector<std::pair<int, int>> Connectivity::links() const {
     if (self_full_[a]) {
       for (int i = occupied_start_[a]; i < occupied_start_[a + 1]; ++i) {
         for (int j = i + 1; j < occupied_start_[a + 1]; ++j) {
-          add(sorted_nodes_[static_cast<std::size_t>(i)], sorted_nodes_[static_cast<std::size_t>(j)]);
+          add(sorted_nodes_[static_cast<std::size_t>(i)],
+              sorted_nodes_[static_cast<std::size_t>(j)]);
         }
       }
     }

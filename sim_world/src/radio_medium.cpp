@@ -8,14 +8,22 @@ namespace centibots::world {
 
 std::string_view to_string(DropReason r) {
   switch (r) {
-    case DropReason::kSenderDead: return "sender_dead";
-    case DropReason::kUnknownNode: return "unknown_node";
-    case DropReason::kTooLarge: return "too_large";
-    case DropReason::kNoRoute: return "no_route";
-    case DropReason::kChannelFull: return "channel_full";
-    case DropReason::kLoss: return "loss";
-    case DropReason::kReceiverDead: return "receiver_dead";
-    case DropReason::kCount: break;
+    case DropReason::kSenderDead:
+      return "sender_dead";
+    case DropReason::kUnknownNode:
+      return "unknown_node";
+    case DropReason::kTooLarge:
+      return "too_large";
+    case DropReason::kNoRoute:
+      return "no_route";
+    case DropReason::kChannelFull:
+      return "channel_full";
+    case DropReason::kLoss:
+      return "loss";
+    case DropReason::kReceiverDead:
+      return "receiver_dead";
+    case DropReason::kCount:
+      break;
   }
   return "unknown";
 }
@@ -134,10 +142,6 @@ SendOutcome RadioMedium::send(const RadioFrame& frame, double now_s) {
     if (*dst != s && unicast_hops < 0) return fail(DropReason::kNoRoute);
     unicast_hops = std::max(unicast_hops, 0);
     receivers.push_back(*dst);
-    for (int v = tree.parent[static_cast<std::size_t>(s)]; v >= 0 && v != *dst;
-         v = tree.parent[static_cast<std::size_t>(v)]) {
-      relays.push_back(v);
-    }
   } else {
     std::vector<std::uint8_t> is_relay(ids_.size(), 0);
     for (std::size_t v = 0; v < ids_.size(); ++v) {
@@ -153,15 +157,21 @@ SendOutcome RadioMedium::send(const RadioFrame& frame, double now_s) {
   }
 
   // The shared channel of the source's collision domain.
-  const std::uint64_t transmissions = (dst && *dst == s) ? 0 : 1 + relays.size();
+  const std::uint64_t transmissions =
+      dst ? static_cast<std::uint64_t>(unicast_hops) : 1 + relays.size();
   const int comp = graph_.component(s);
   double& busy = busy_until_s_[static_cast<std::size_t>(comp)];
   const double start_s = std::max(now_s, busy);
   if (start_s - now_s > config_.max_queue_delay_s) return fail(DropReason::kChannelFull);
-  const double air_s =
-      static_cast<double>(bytes * transmissions) / config_.capacity_bytes_per_s;
+  const double air_s = static_cast<double>(bytes * transmissions) / config_.capacity_bytes_per_s;
   busy = start_s + air_s;
   st.bytes_sent += transmissions > 0 ? bytes : 0;
+  if (dst) {  // the relays of an accepted unicast frame: the route toward the destination
+    for (int v = tree.parent[static_cast<std::size_t>(s)]; v >= 0 && v != *dst;
+         v = tree.parent[static_cast<std::size_t>(v)]) {
+      relays.push_back(v);
+    }
+  }
   for (const int r : relays) {
     auto& rs = stats_[static_cast<std::size_t>(r)];
     rs.frames_relayed += 1;

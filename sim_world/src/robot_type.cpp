@@ -9,16 +9,16 @@ RobotTypeConfig amigobot() { return RobotTypeConfig{}; }
 RobotTypeConfig pioneer2() {
   RobotTypeConfig t;
   t.name = "pioneer2";
-  t.radius_m = 0.25;            // Pioneer 2 body ~44 x 38 cm: circumscribed disc ~0.25 m
-  t.max_speed_mps = 0.75;       // hardware tops near 1.6 m/s; mapping runs stay <= 0.75
-  t.max_accel_mps2 = 0.3;       // ARIA p2dx parameter file: TransAccel 300 mm/s^2
+  t.radius_m = 0.25;       // Pioneer 2 body ~44 x 38 cm: circumscribed disc ~0.25 m
+  t.max_speed_mps = 0.75;  // hardware tops near 1.6 m/s; mapping runs stay <= 0.75
+  t.max_accel_mps2 = 0.3;  // ARIA p2dx parameter file: TransAccel 300 mm/s^2
   t.max_turn_rate_radps = 100.0 * M_PI / 180.0;  // ARIA p2dx: RotVelMax 100 deg/s
   t.max_angular_accel_radps2 = 100.0 * M_PI / 180.0;
   t.waypoint_tolerance_m = 0.15;
-  t.laser.enabled = true;       // the mappers carry the LMS200
-  t.camera.enabled = false;     // mappers do not search for the OOI
+  t.laser.enabled = true;                            // the mappers carry the LMS200
+  t.camera.enabled = false;                          // mappers do not search for the OOI
   t.battery.capacity_j = 3.0 * 12.0 * 7.2 * 3600.0;  // three 12 V 7.2 Ah packs
-  t.battery.idle_w = 30.0;      // computer + LMS200 (~20 W); ~3 h idle (assumption)
+  t.battery.idle_w = 30.0;         // computer + LMS200 (~20 W); ~3 h idle (assumption)
   t.battery.drive_j_per_m = 25.0;  // a heavier body (assumption)
   t.battery.turn_j_per_rad = 5.0;
   return t;

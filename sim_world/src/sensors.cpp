@@ -1,5 +1,6 @@
 #include "centibots/world/sensors.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -16,14 +17,22 @@ LaserScan simulate_laser(const WallMap& walls, const Pose2d& pose, const LaserCo
   const bool full_circle = c.fov_rad >= 2.0 * M_PI - 1e-9;
   scan.angle_min_rad = full_circle ? -M_PI : -0.5 * c.fov_rad;
   const int n = c.beam_count;
-  scan.angle_increment_rad =
-      n > 1 ? c.fov_rad / (full_circle ? n : n - 1) : 0.0;
+  scan.angle_increment_rad = n > 1 ? c.fov_rad / (full_circle ? n : n - 1) : 0.0;
   scan.ranges_m.resize(static_cast<std::size_t>(n));
   std::normal_distribution<double> noise(0.0, c.range_noise_sigma_m);
   const Eigen::Vector2d origin = pose.position();
+  // Beam directions by rotating the first one (one sin/cos pair per scan, not per beam);
+  // re-anchored every 32 beams so rounding cannot accumulate.
+  const Eigen::Rotation2Dd step(scan.angle_increment_rad);
+  Eigen::Vector2d dir;
   for (int i = 0; i < n; ++i) {
-    const double a = pose.yaw_rad + scan.angle_min_rad + i * scan.angle_increment_rad;
-    double r = walls.cast_ray(origin, a, c.max_range_m);
+    if (i % 32 == 0) {
+      const double a = pose.yaw_rad + scan.angle_min_rad + i * scan.angle_increment_rad;
+      dir = {std::cos(a), std::sin(a)};
+    } else {
+      dir = step * dir;
+    }
+    double r = walls.cast_ray(origin, dir, c.max_range_m);
     if (r < c.max_range_m && c.range_noise_sigma_m > 0.0) {
       r = std::clamp(r + noise(rng), 0.0, c.max_range_m);
     }
@@ -40,7 +49,8 @@ std::vector<Detection> simulate_camera(const WallMap& walls, const Pose2d& pose,
     const Eigen::Vector2d to = t.position_m - eye;
     const double range = to.norm();
     if (range > c.max_range_m) continue;
-    const double bearing = range > 0.0 ? wrap_angle(std::atan2(to.y(), to.x()) - pose.yaw_rad) : 0.0;
+    const double bearing =
+        range > 0.0 ? wrap_angle(std::atan2(to.y(), to.x()) - pose.yaw_rad) : 0.0;
     if (std::abs(bearing) > 0.5 * c.fov_rad) continue;
     if (!walls.line_of_sight(eye, t.position_m)) continue;
     out.push_back({t.id, t.is_ooi, range, bearing, t.position_m});
@@ -60,7 +70,8 @@ void Odometry::update(const Pose2d& before, const Pose2d& after, const OdometryC
   }
   double dyaw = wrap_angle(after.yaw_rad - before.yaw_rad);
   // Direction of travel relative to the heading (pi when reversing).
-  const double along = d > 1e-12 ? wrap_angle(std::atan2(delta.y(), delta.x()) - before.yaw_rad) : 0.0;
+  const double along =
+      d > 1e-12 ? wrap_angle(std::atan2(delta.y(), delta.x()) - before.yaw_rad) : 0.0;
   if (c.distance_sigma_per_m > 0.0 && d > 0.0) {
     d += std::normal_distribution<double>(0.0, c.distance_sigma_per_m * d)(*rng);
   }

@@ -1,10 +1,9 @@
 #include "centibots/world/wall_map.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 
 namespace centibots::world {
 
@@ -27,8 +26,19 @@ WallMap::WallMap(const OccupancyGrid& grid) : grid_(grid), blocked_(grid.cell_co
     const float* row = dist.ptr<float>(y + 1) + 1;
     for (int x = 0; x < w; ++x) {
       const double mm = std::floor(static_cast<double>(row[x]) * mm_per_cell);
-      center_clearance_mm_[grid_.index({x, y})] =
-          static_cast<std::uint16_t>(std::min(mm, 65535.0));
+      center_clearance_mm_[grid_.index({x, y})] = static_cast<std::uint16_t>(std::min(mm, 65535.0));
+    }
+  }
+  blocks_x_ = (w + kBlock - 1) / kBlock;
+  const int blocks_y = (h + kBlock - 1) / kBlock;
+  block_clearance_mm_.assign(
+      static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y), 65535);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      auto& b = block_clearance_mm_[static_cast<std::size_t>(y / kBlock) *
+                                        static_cast<std::size_t>(blocks_x_) +
+                                    static_cast<std::size_t>(x / kBlock)];
+      b = std::min(b, center_clearance_mm_[grid_.index({x, y})]);
     }
   }
 }
@@ -38,10 +48,27 @@ double WallMap::center_clearance_m(CellIndex c) const {
   return 1e-3 * static_cast<double>(center_clearance_mm_[grid_.index(c)]);
 }
 
-bool WallMap::disc_overlaps_wall(const Eigen::Vector2d& p, double r) const {
+namespace {
+/// Squared distance from p to the square of cell (x, y).
+double square_distance2(const Eigen::Vector2d& p, const Eigen::Vector2d& origin, double res, int x,
+                        int y) {
+  const double x0 = origin.x() + x * res;
+  const double y0 = origin.y() + y * res;
+  const double dx = std::max({x0 - p.x(), 0.0, p.x() - (x0 + res)});
+  const double dy = std::max({y0 - p.y(), 0.0, p.y() - (y0 + res)});
+  return dx * dx + dy * dy;
+}
+}  // namespace
+
+bool WallMap::disc_overlaps_wall(const Eigen::Vector2d& p, double r, CellIndex* hint) const {
   const double res = grid_.resolution_m();
   const CellIndex c = grid_.cell_at(p);
   if (!grid_.in_bounds(c)) return true;
+  if (block_bound_m(c) >= r) return false;  // open space: one cached lookup
+  if (hint && blocked(*hint) &&
+      square_distance2(p, grid_.origin_m(), res, hint->x, hint->y) < r * r) {
+    return true;
+  }
   // One lookup: 0 for a blocked cell; otherwise any blocked square is at least (centre
   // distance - half diagonal of both cells) away.
   const double clearance = 1e-3 * static_cast<double>(center_clearance_mm_[grid_.index(c)]);
@@ -58,14 +85,17 @@ bool WallMap::disc_overlaps_wall(const Eigen::Vector2d& p, double r) const {
     if (dy2 >= r2) continue;
     const bool row_inside = y >= 0 && y < grid_.height();
     for (int x = lo.x; x <= hi.x; ++x) {
-      const bool is_blocked = !row_inside || x < 0 || x >= grid_.width() ||
-                              blocked_[static_cast<std::size_t>(y) *
-                                           static_cast<std::size_t>(grid_.width()) +
-                                       static_cast<std::size_t>(x)] != 0;
+      const bool is_blocked =
+          !row_inside || x < 0 || x >= grid_.width() ||
+          blocked_[static_cast<std::size_t>(y) * static_cast<std::size_t>(grid_.width()) +
+                   static_cast<std::size_t>(x)] != 0;
       if (!is_blocked) continue;
       const double x0 = o.x() + x * res;
       const double dx = std::max({x0 - p.x(), 0.0, p.x() - (x0 + res)});
-      if (dx * dx + dy2 < r2) return true;
+      if (dx * dx + dy2 < r2) {
+        if (hint) *hint = {x, y};
+        return true;
+      }
     }
   }
   return false;
@@ -107,18 +137,23 @@ void WallMap::traverse(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit
 }
 
 double WallMap::cast_ray(const Eigen::Vector2d& origin, double angle, double max_range) const {
-  const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+  return cast_ray(origin, Eigen::Vector2d(std::cos(angle), std::sin(angle)), max_range);
+}
+
+double WallMap::cast_ray(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
+                         double max_range) const {
   const double res = grid_.resolution_m();
   // Jump through open space using the clearance map (any point of a cell is at least
   // clearance - res*sqrt(2) from every blocked square), then walk the last cells exactly
   // with the grid traversal, a few cells at a time.
-  constexpr int kWalkCells = 8;
+  constexpr int kWalkCells = 16;
   double t = 0.0;
   while (t < max_range) {
     const Eigen::Vector2d p = origin + t * dir;
     const CellIndex c = grid_.cell_at(p);
     if (!grid_.in_bounds(c)) return t;
-    const double safe = center_clearance_m(c) - res * M_SQRT2;
+    double safe = block_bound_m(c);
+    if (safe <= 2.0 * res) safe = center_clearance_m(c) - res * M_SQRT2;
     if (safe > 2.0 * res) {
       t += safe;
       continue;

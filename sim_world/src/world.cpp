@@ -12,7 +12,8 @@ Expected<std::unique_ptr<World>, WorldError> World::create(Params params) {
   if (params.grid.width() <= 0 || params.grid.height() <= 0 || params.grid.resolution_m() <= 0.0) {
     errors.add("grid", "the map is empty or has no resolution");
   }
-  if (!errors.empty()) return unexpected(WorldError{WorldError::Kind::kBadConfig, errors.to_string()});
+  if (!errors.empty())
+    return unexpected(WorldError{WorldError::Kind::kBadConfig, errors.to_string()});
   auto walls = std::make_unique<WallMap>(params.grid);
   std::unique_ptr<World> world(new World(std::move(params), std::move(walls)));
   auto ok = world->init();
@@ -21,7 +22,8 @@ Expected<std::unique_ptr<World>, WorldError> World::create(Params params) {
 }
 
 World::World(Params params, std::unique_ptr<WallMap> walls)
-    : config_(std::move(params.config)), master_seed_(params.master_seed),
+    : config_(std::move(params.config)),
+      master_seed_(params.master_seed),
       walls_(std::move(walls)),
       intruder_rng_(make_rng(master_seed_, "world.intruders")),
       dt_s_(1.0 / config_.physics_hz) {}
@@ -43,7 +45,8 @@ Expected<RobotId, WorldError> World::add_robot(RobotId id, const RobotTypeConfig
                                                const Pose2d& pose) {
   ConfigErrors errors;
   validate_robot_type(type, type.name, errors);
-  if (!errors.empty()) return unexpected(WorldError{WorldError::Kind::kBadConfig, errors.to_string()});
+  if (!errors.empty())
+    return unexpected(WorldError{WorldError::Kind::kBadConfig, errors.to_string()});
   if (index_.contains(id) || radio_->index_of(id)) {
     return unexpected(WorldError{WorldError::Kind::kDuplicateId,
                                  "robot id " + std::to_string(id) + " is already taken"});
@@ -54,8 +57,7 @@ Expected<RobotId, WorldError> World::add_robot(RobotId id, const RobotTypeConfig
   max_radius_m_ = std::max(max_radius_m_, type.radius_m);
   if (!disc_free(pose.position(), type.radius_m, kNoBody, &hit_robot, &hit_wall)) {
     max_radius_m_ = old_max;
-    const std::string what =
-        hit_wall ? "a wall" : "robot " + std::to_string(hit_robot.value_or(0));
+    const std::string what = hit_wall ? "a wall" : "robot " + std::to_string(hit_robot.value_or(0));
     return unexpected(WorldError{WorldError::Kind::kBadPose,
                                  "robot " + std::to_string(id) + " at (" +
                                      std::to_string(pose.x_m) + ", " + std::to_string(pose.y_m) +
@@ -181,7 +183,8 @@ bool World::step() {
   }
   if (now + 1e-9 >= next_connectivity_s_) {
     radio_->update_connectivity(now);
-    while (next_connectivity_s_ <= now + 1e-9) next_connectivity_s_ += config_.radio.connectivity_period_s;
+    while (next_connectivity_s_ <= now + 1e-9)
+      next_connectivity_s_ += config_.radio.connectivity_period_s;
   }
   return true;
 }

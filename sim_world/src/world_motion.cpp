@@ -7,11 +7,21 @@ namespace centibots::world {
 
 bool World::disc_free(const Eigen::Vector2d& p, double r, std::size_t index,
                       std::optional<RobotId>* hit_robot, bool* hit_wall) const {
-  if (walls_->disc_overlaps_wall(p, r)) {
+  // The moving body's hints are a cache only (they never change the answer).
+  Body* self = index == kNoBody ? nullptr : bodies_[index].get();
+  if (walls_->disc_overlaps_wall(p, r, self ? &self->wall_hint : nullptr)) {
     if (hit_wall) *hit_wall = true;
     return false;
   }
   if (!config_.congestion) return true;
+  if (self && self->robot_hint != kNoBody) {
+    const std::size_t k = self->robot_hint;
+    const double rr = r + body_radius_m_[k];
+    if ((body_position_m_[k] - p).squaredNorm() < rr * rr) {
+      if (hit_robot) *hit_robot = body_id_[k];
+      return false;
+    }
+  }
   bool free = true;
   hash_->for_each_near(p, r + max_radius_m_, [&](int j) {
     if (!free || static_cast<std::size_t>(j) == index) return;
@@ -20,6 +30,7 @@ bool World::disc_free(const Eigen::Vector2d& p, double r, std::size_t index,
     if ((body_position_m_[k] - p).squaredNorm() < rr * rr) {
       free = false;
       if (hit_robot) *hit_robot = body_id_[k];
+      if (self) self->robot_hint = k;
     }
   });
   return free;
@@ -35,10 +46,11 @@ void World::move_body(std::size_t index) {
   b.bumped_robot.reset();
   const Pose2d before = b.pose;
 
-  // Sub-steps keep each checked displacement below half a radius: a disc can then never
-  // jump over a wall or another robot between two checks.
+  // Sub-steps keep each checked displacement within one radius. Crossing a wall (one cell or
+  // thicker) or another disc between two checks would take more than two radii, so it cannot
+  // happen; at most a wall corner grazes the disc mid-step by a few millimetres, unseen.
   const double travel = std::abs(b.velocity.v_mps) * dt_s_;
-  const int substeps = std::max(1, static_cast<int>(std::ceil(travel / (0.5 * b.type.radius_m))));
+  const int substeps = std::max(1, static_cast<int>(std::ceil(travel / b.type.radius_m)));
   const double sub_dt = dt_s_ / substeps;
   for (int k = 0; k < substeps; ++k) {
     const Pose2d next = integrate_pose(b.pose, b.velocity, sub_dt);

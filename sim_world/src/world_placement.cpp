@@ -1,4 +1,5 @@
 // Where things are put: the command center, base stations, the OOI, intruders, free poses.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -32,8 +33,9 @@ Expected<bool, WorldError> World::init() {
   if (config_.command_center_x_m) {
     command_center_m_ = {*config_.command_center_x_m, *config_.command_center_y_m};
     if (walls_->blocked_at(command_center_m_)) {
-      return unexpected(WorldError{WorldError::Kind::kNoFreeSpace,
-                                   "world.command_center_x_m: the command center is not in free space"});
+      return unexpected(
+          WorldError{WorldError::Kind::kNoFreeSpace,
+                     "world.command_center_x_m: the command center is not in free space"});
     }
   } else {
     // The most open point of the map: deterministic and room for a crowd to start.
@@ -81,8 +83,8 @@ Expected<bool, WorldError> World::init() {
   if (config_.intruders.count > 0) {
     const auto& cells = reachable(config_.intruders.clearance_m);
     if (cells.empty()) {
-      return unexpected(WorldError{WorldError::Kind::kNoFreeSpace,
-                                   "world.intruders: no reachable free space"});
+      return unexpected(
+          WorldError{WorldError::Kind::kNoFreeSpace, "world.intruders: no reachable free space"});
     }
     std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
     for (int k = 0; k < config_.intruders.count; ++k) {
@@ -132,9 +134,9 @@ Expected<Pose2d, WorldError> World::sample_free_pose(double radius_m, Rng& rng,
   const OccupancyGrid& g = walls_->grid();
   const auto& cells = reachable(radius_m);
   if (cells.empty()) {
-    return unexpected(WorldError{WorldError::Kind::kNoFreeSpace,
-                                 "no reachable free space for a disc of radius " +
-                                     std::to_string(radius_m) + " m"});
+    return unexpected(WorldError{
+        WorldError::Kind::kNoFreeSpace,
+        "no reachable free space for a disc of radius " + std::to_string(radius_m) + " m"});
   }
   std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -159,9 +161,9 @@ Expected<Pose2d, WorldError> World::sample_free_pose(double radius_m, Rng& rng,
     }
   }
   if (!found) {
-    return unexpected(WorldError{WorldError::Kind::kNoFreeSpace,
-                                 "no free pose found for a disc of radius " +
-                                     std::to_string(radius_m) + " m"});
+    return unexpected(
+        WorldError{WorldError::Kind::kNoFreeSpace,
+                   "no free pose found for a disc of radius " + std::to_string(radius_m) + " m"});
   }
   return *found;
 }

@@ -144,10 +144,11 @@ int main(int argc, char** argv) {
   }
   std::vector<Eigen::Vector2d> views;
   for (const int v : placed->vertices) views.push_back(tg.vertex(v).position_m);
-  const double coverage = camera_coverage(*grid, views, config.costs.sensor_range_m, cc).fraction();
+  const double coverage = camera_coverage(*grid, views, config.costs.sensor_range_m, cc, config.graph.robot_radius_m).fraction();
   std::printf("map        %s: %d x %d cells at %.3f m\n", map_path.c_str(), grid->width(), grid->height(), grid->resolution_m());
-  std::printf("TG         %d vertices (%d identified, %d after filtering, %d added), %d edges, %d corridor vertices\n",
+  std::printf("TG         %d vertices (%d identified, %d after filtering, %d added, %d for coverage), %d edges, %d corridor vertices\n",
               tg.vertex_count(), planner->build().identified_vertices, planner->build().filtered_vertices, added,
+              planner->build().coverage_vertices,
               tg.edge_count(), corridors);
   std::printf("facts      max degree %d, %d articulation points, connected %s; built in %.1f ms (+%.1f ms visibility)\n",
               planner->facts().max_degree(), planner->facts().articulation_count(),

@@ -13,6 +13,7 @@ const char* to_string(VertexKind k) {
     case VertexKind::kJunction: return "junction";
     case VertexKind::kLoop: return "loop";
     case VertexKind::kAdded: return "added";
+    case VertexKind::kCoverage: return "coverage";
   }
   return "?";
 }

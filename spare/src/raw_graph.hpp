@@ -45,4 +45,9 @@ void classify(RawGraph& g, const Skeleton& s, const OccupancyGrid& grid, const T
 /// Section 3.2: vertices along each edge at the sensor-range spacing; returns the final TG.
 TopoGraph finalize(const RawGraph& g, const Skeleton& s, const OccupancyGrid& grid, const TgOptions& o);
 
+/// Completeness: vertices off the skeleton where no vertex sees the floor; returns how many
+/// were added and sets the unseen fraction of the robot-reachable free cells.
+int complete_coverage(TopoGraph& tg, const Skeleton& s, const OccupancyGrid& grid, const TgOptions& o,
+                      double& unseen_fraction);
+
 }  // namespace centibots::spare::detail

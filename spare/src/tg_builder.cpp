@@ -15,6 +15,8 @@ void read_config(ConfigReader& r, TgOptions& o) {
   r.get("spur_min_length_m", o.spur_min_length_m);
   r.get("spur_clearance_ratio", o.spur_clearance_ratio);
   r.get("working_resolution_m", o.working_resolution_m);
+  r.get("max_unseen_fraction", o.max_unseen_fraction);
+  r.get("max_coverage_vertices", o.max_coverage_vertices);
   r.get("corridor_half_width_min_m", o.corridor_half_width_min_m);
   r.get("corridor_half_width_max_m", o.corridor_half_width_max_m);
   r.get("corridor_min_length_m", o.corridor_min_length_m);
@@ -42,6 +44,9 @@ void validate(const TgOptions& o, const std::string& path, ConfigErrors& e) {
   }
   check("spur_clearance_ratio", o.spur_clearance_ratio, o.spur_clearance_ratio >= 0.0, "must be >= 0");
   check("working_resolution_m", o.working_resolution_m, o.working_resolution_m > 0.0, "must be > 0");
+  check("max_unseen_fraction", o.max_unseen_fraction, o.max_unseen_fraction >= 0.0 && o.max_unseen_fraction <= 1.0,
+        "must be in [0, 1]");
+  check("max_coverage_vertices", o.max_coverage_vertices, o.max_coverage_vertices >= 0, "must be >= 0");
   check("skeleton_min_separation_cells", o.skeleton_min_separation_cells,
         o.skeleton_min_separation_cells >= 1.0, "must be >= 1");
 }
@@ -230,6 +235,7 @@ Expected<TgBuild, SpareError> build_topo_graph(const OccupancyGrid& grid, const 
   detail::classify(raw, out.skeleton, work, o);
   out.filtered_vertices = raw.alive_vertices();
   out.graph = detail::finalize(raw, out.skeleton, work, o);
+  out.coverage_vertices = detail::complete_coverage(out.graph, out.skeleton, work, o, out.unseen_fraction);
   if (coarse) to_input_cells(out.graph, work, grid);
   else out.work_grid = grid;
   if (out.graph.vertex_count() == 0) return unexpected(SpareError{K::kNoGraph, "the skeleton gave no vertex"});

@@ -3,6 +3,7 @@
 // rotate at each job, and talk to one Dispatcher with no radio delay. Optional congestion:
 // a robot slows down in proportion to the robots around it (a crude traffic-jam model).
 // It exercises the sans-IO contract end to end; the real twin uses sim_world instead.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -55,9 +56,12 @@ inline SimResult run_mission(const std::vector<Job>& jobs, const SimParams& p) {
     for (const auto& m : out) {
       Bot& b = bots[destination(m)];
       if (const auto* a = std::get_if<JobAssignment>(&m)) {
-        b.job = a->job, b.waiting = false, b.rotate_until_s = -1.0;
+        b.job = a->job;
+        b.waiting = false;
+        b.rotate_until_s = -1.0;
       } else if (std::get_if<NoJob>(&m) || std::get_if<BidRejected>(&m)) {
-        b.waiting = false, b.wait_until_s = t + 1.0;
+        b.waiting = false;
+        b.wait_until_s = t + 1.0;
       } else if (const auto* o = std::get_if<OpenJobsOffer>(&m)) {
         PreferenceInput in{b.at, 1.0, b.jobs_done, o->home_jobs, o->stealable};
         Bid bid{destination(m), o->round, {}};
@@ -66,7 +70,10 @@ inline SimResult run_mission(const std::vector<Job>& jobs, const SimParams& p) {
         }
         b.pending_bid = bid;
       } else if (const auto* rv = std::get_if<JobRevoked>(&m)) {
-        if (b.job && b.job->id == rv->job) b.job.reset(), b.wait_until_s = t;
+        if (b.job && b.job->id == rv->job) {
+          b.job.reset();
+          b.wait_until_s = t;
+        }
       }
     }
   };
@@ -98,7 +105,8 @@ inline SimResult run_mission(const std::vector<Job>& jobs, const SimParams& p) {
         if (p.congestion) {
           int near = 0;
           for (const auto& [oid, o] : bots) {
-            near += (oid != id && !o.dead && euclidean_m(o.at, b.at) < p.congestion_radius_m) ? 1 : 0;
+            near +=
+                (oid != id && !o.dead && euclidean_m(o.at, b.at) < p.congestion_radius_m) ? 1 : 0;
           }
           v /= 1.0 + near;
         }

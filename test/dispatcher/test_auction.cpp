@@ -132,7 +132,8 @@ TEST(Auction, RobotsRankWithTheLibraryPreferenceFunction) {
   PreferenceParams p;
   p.strategy = StrategyKind::closest;
   Bid bid{1, offer.round, {}};
-  for (const auto& r : rank_jobs(me, offer.jobs, p, EuclideanTravelCost{})) bid.ranked.push_back(r.job);
+  for (const auto& r : rank_jobs(me, offer.jobs, p, EuclideanTravelCost{}))
+    bid.ranked.push_back(r.job);
   const auto jobs = of_type<JobAssignment>(d.handle(bid, 0.5));
   ASSERT_EQ(jobs.size(), 1U);
   EXPECT_EQ(jobs[0].job.id, 3U);  // the closest to (9, 0)

@@ -89,7 +89,7 @@ TEST(Requeue, JobsOfASilentRobotGoBackInTheQueue) {
   EXPECT_TRUE(d.robots().find(1)->lost);
   EXPECT_FALSE(d.robots().find(2)->lost);
   EXPECT_EQ(d.stats().requeued_jobs, 1U);
-  EXPECT_TRUE(d.tick(31.0).empty());  // re-queued once
+  EXPECT_TRUE(d.tick(31.0).empty());                          // re-queued once
   EXPECT_EQ(assigned(d.handle(request(3, 0, 0), 31.0)), 1U);  // someone else takes it
 }
 
@@ -108,9 +108,9 @@ TEST(Completion, RecordedOnceAndDuplicatesCounted) {
   Dispatcher d = with_line_jobs(managed());
   d.handle(request(1, 0, 0), 0.0);
   d.handle(JobDone{1, 1}, 12.0);
-  d.handle(JobDone{1, 1}, 13.0);  // relayed twice
-  d.handle(JobDone{2, 1}, 14.0);  // another robot also did it
-  d.handle(JobDone{2, 77}, 15.0); // not ours
+  d.handle(JobDone{1, 1}, 13.0);   // relayed twice
+  d.handle(JobDone{2, 1}, 14.0);   // another robot also did it
+  d.handle(JobDone{2, 77}, 15.0);  // not ours
   ASSERT_EQ(d.jobs().completions().size(), 1U);
   EXPECT_EQ(d.jobs().completions()[0].job, 1U);
   EXPECT_EQ(d.jobs().completions()[0].robot, 1U);
@@ -153,8 +153,8 @@ TEST(Nearby, AssignmentsCarryNearbyJobsAndClaimsNeedNoRoundTrip) {
   EXPECT_EQ(a[0].nearby_open[0].id, 4U);
   d.handle(JobDone{1, 1}, 5.0);
   // The robot claims a nearby job on its own (e.g. out of radio range), and tells later.
-  const auto pick = pick_nearby_job({1, 0}, a[0].nearby_open, c.nearby.radius_m,
-                                    EuclideanTravelCost{});
+  const auto pick =
+      pick_nearby_job({1, 0}, a[0].nearby_open, c.nearby.radius_m, EuclideanTravelCost{});
   ASSERT_TRUE(pick);
   EXPECT_EQ(of_type<ClaimAccepted>(d.handle(JobClaim{1, pick->job}, 9.0)).size(), 1U);
   EXPECT_EQ(d.jobs().holder(pick->job), 1U);
@@ -184,10 +184,10 @@ TEST(Partition, AHeldJobOfAStuckRobotGoesToAMuchCloserOne) {
   Dispatcher d(c, testing::euclid());
   d.add_jobs({job_at(0, -20, 0), job_at(1, -19, 0), job_at(5, 30, 0)});
   EXPECT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 5U);  // far region bound first
-  EXPECT_EQ(assigned(d.handle(request(2, 0, 0), 0.0)), 0U);
-  d.handle(JobDone{2, 0}, 20.0);
-  EXPECT_EQ(assigned(d.handle(request(2, -20, 0), 20.0)), 1U);
-  d.handle(JobDone{2, 1}, 22.0);
+  EXPECT_EQ(assigned(d.handle(request(2, 0, 0), 0.0)), 1U);  // its tour starts near the start
+  d.handle(JobDone{2, 1}, 20.0);
+  EXPECT_EQ(assigned(d.handle(request(2, -19, 0), 20.0)), 0U);
+  d.handle(JobDone{2, 0}, 22.0);
   d.handle(status(1, 0.5, 0, 1.0, TaskStatus::travelling), 60.0);  // robot 1 stuck at start
   const auto out = d.handle(request(2, 28, 0), 60.0);
   EXPECT_EQ(assigned(out), 5U);

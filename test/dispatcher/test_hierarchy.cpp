@@ -65,7 +65,7 @@ TEST(Chooser, FallsBackWhenThePreferredDispatcherDoesNotAnswer) {
 TEST(Chooser, FallsBackWhenThePreferredDispatcherIsOutOfJobs) {
   DispatcherChooser ch({1, 2}, 1, chooser_config());
   EXPECT_EQ(ch.begin_request(0.0), 1U);
-  EXPECT_EQ(ch.on_no_jobs(1, 0.2), 2U);  // load balancing: ask the other team
+  EXPECT_EQ(ch.on_no_jobs(1, 0.2), 2U);             // load balancing: ask the other team
   EXPECT_FALSE(ch.on_no_jobs(2, 0.4).has_value());  // nobody has work
   EXPECT_FALSE(ch.begin_request(5.0).has_value());
   EXPECT_EQ(ch.begin_request(10.2), 1U);  // empty marks expire: it may have had a hand-over
@@ -96,7 +96,8 @@ TEST(HandOver, DeadDispatchersJobsGoToTheOthersNoneLost) {
     live[tj.team]->add_jobs(tj.jobs);
   }
   std::map<RobotId, DispatcherChooser> robots;
-  for (RobotId r = 0; r < 6; ++r) robots.emplace(r, DispatcherChooser(teams, r % 3, chooser_config()));
+  for (RobotId r = 0; r < 6; ++r)
+    robots.emplace(r, DispatcherChooser(teams, r % 3, chooser_config()));
   std::set<JobId> done;
   std::map<RobotId, std::optional<std::pair<TeamId, JobId>>> holding;
   std::map<RobotId, std::optional<TeamId>> asking;
@@ -117,8 +118,10 @@ TEST(HandOver, DeadDispatchersJobsGoToTheOthersNoneLost) {
         continue;
       }
       auto& a = asking[r];
-      if (!a) a = ch.begin_request(t);
-      else if (auto next = ch.poll(t)) a = next;
+      if (!a)
+        a = ch.begin_request(t);
+      else if (auto next = ch.poll(t))
+        a = next;
       if (!a || !live.contains(*a)) continue;  // dead dispatchers never answer
       const auto out = live.at(*a)->handle(testing::request(r, 0, 0), t);
       if (const auto got = of_type<JobAssignment>(out); !got.empty()) {

@@ -4,7 +4,9 @@
 
 #include <cstdio>
 #include <set>
+#include <sstream>
 
+#include "centibots/dispatch/completion_csv.hpp"
 #include "centibots/dispatch/lower_bound.hpp"
 #include "fixtures.hpp"
 #include "mission_sim.hpp"
@@ -53,8 +55,8 @@ TEST(Mission, EveryStrategyAndModeCompletesEveryJobOnceAboveTheBound) {
   const auto jobs = rooms();
   for (auto s : {StrategyKind::closest, StrategyKind::farthest, StrategyKind::clustering,
                  StrategyKind::partition}) {
-    for (auto m : {DispatchMode::managed, DispatchMode::auction,
-                   DispatchMode::auction_as_managed}) {
+    for (auto m :
+         {DispatchMode::managed, DispatchMode::auction, DispatchMode::auction_as_managed}) {
       const auto p = params(s, m, 6);
       const auto r = testing::run_mission(jobs, p);
       SCOPED_TRACE(std::string(to_string(s)) + "/" + std::string(to_string(m)));
@@ -91,14 +93,35 @@ TEST(Mission, SameInputSameRecord) {
   }
 }
 
+TEST(Mission, CompletionRecordIsAPlottableCsv) {
+  const auto jobs = rooms();
+  const auto r =
+      testing::run_mission(jobs, params(StrategyKind::closest, DispatchMode::managed, 4));
+  std::ostringstream csv;
+  write_completions_csv(csv, r.completions);
+  std::istringstream in(csv.str());
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "time_s,job,robot,completed");
+  std::size_t rows = 0;
+  double last_t = -1.0;
+  while (std::getline(in, line)) {
+    ++rows;
+    const double t = std::stod(line.substr(0, line.find(',')));
+    EXPECT_GE(t, last_t);
+    last_t = t;
+    EXPECT_EQ(line.substr(line.rfind(',') + 1), std::to_string(rows));
+  }
+  EXPECT_EQ(rows, jobs.size());
+}
+
 // Informational, no threshold: completion / lower bound per strategy with a crude congestion
 // model; the mission benchmark measures this properly on the building.
-TEST(Mission, ReportsRatiosWithAndWithoutCongestion) {
-  const auto jobs = rooms();
+void report_ratios(const std::vector<Job>& jobs, std::size_t robots) {
   for (bool congestion : {false, true}) {
     for (auto s : {StrategyKind::closest, StrategyKind::farthest, StrategyKind::clustering,
                    StrategyKind::partition}) {
-      auto p = params(s, DispatchMode::managed, 12);
+      auto p = params(s, DispatchMode::managed, robots);
       p.congestion = congestion;
       const auto r = testing::run_mission(jobs, p);
       ASSERT_TRUE(r.all_done);
@@ -107,6 +130,19 @@ TEST(Mission, ReportsRatiosWithAndWithoutCongestion) {
                   r.completion_s / bound(jobs, p));
     }
   }
+}
+
+TEST(Mission, ReportsRatiosWithAndWithoutCongestion) { report_ratios(rooms(), 12); }
+
+// Slower (seconds): 100 robots on a 25 x 20 grid of 500 jobs. Run it with
+// --gtest_also_run_disabled_tests --gtest_filter='*Ratios*'.
+TEST(Mission, DISABLED_ReportsRatiosAt100Robots) {
+  std::vector<Job> jobs;
+  JobId id = 0;
+  for (int y = 0; y < 20; ++y) {
+    for (int x = 0; x < 25; ++x) jobs.push_back(job_at(id++, 2.0 + 3.0 * x, 2.0 + 3.0 * y));
+  }
+  report_ratios(jobs, 100);
 }
 
 }  // namespace

@@ -34,7 +34,9 @@ std::vector<Job> grid_jobs(int w, int h, double step_m) {
 
 TEST(Partition, EveryJobInExactlyOneBalancedRegion) {
   const auto jobs = grid_jobs(7, 5, 2.0);  // 35 jobs
-  const auto clusters = partition_jobs(jobs, 4, {0, 0}, kEuclid, {});
+  PartitionParams by_count;
+  by_count.balance_by_time = false;
+  const auto clusters = partition_jobs(jobs, 4, {0, 0}, kEuclid, by_count);
   ASSERT_EQ(clusters.size(), 4U);
   std::multiset<JobId> seen;
   for (const auto& c : clusters) {
@@ -109,22 +111,28 @@ TEST(PartitionPlan, LateJobsJoinTheNearestRegion) {
   EXPECT_TRUE(std::find(right.begin(), right.end(), 42U) == right.end());
 }
 
+// Jobs of the region nearer to the start minus jobs of the farther one (k = 2).
+long near_minus_far(const std::vector<JobCluster>& c) {
+  const bool first_near = c[0].medoid.position_m.x_m < c[1].medoid.position_m.x_m;
+  const auto near = static_cast<long>(c[first_near ? 0 : 1].jobs.size());
+  const auto far = static_cast<long>(c[first_near ? 1 : 0].jobs.size());
+  return near - far;
+}
+
 TEST(Partition, RegionsAreBalancedByTimeNotCount) {
   // 40 jobs on a line away from the start: the far region costs its robot the drive there,
-  // so it gets fewer jobs; by count both get 20.
+  // so balancing by time gives it fewer jobs than balancing by count does.
   std::vector<Job> jobs;
   for (JobId i = 0; i < 40; ++i) jobs.push_back(job_at(i, 1.0 + i, 0));
   const auto by_time = partition_jobs(jobs, 2, {0, 0}, kEuclid, {});
+  PartitionParams count;
+  count.balance_by_time = false;
+  const auto by_count = partition_jobs(jobs, 2, {0, 0}, kEuclid, count);
   ASSERT_EQ(by_time.size(), 2U);
-  const auto& near = by_time[0].medoid.position_m.x_m < by_time[1].medoid.position_m.x_m
-                         ? by_time[0] : by_time[1];
-  const auto& far = &near == &by_time[0] ? by_time[1] : by_time[0];
-  EXPECT_GT(near.jobs.size(), far.jobs.size());
-  PartitionParams by_count;
-  by_count.balance_by_time = false;
-  for (const auto& c : partition_jobs(jobs, 2, {0, 0}, kEuclid, by_count)) {
-    EXPECT_EQ(c.jobs.size(), 20U);
-  }
+  ASSERT_EQ(by_count.size(), 2U);
+  EXPECT_GT(near_minus_far(by_time), near_minus_far(by_count))
+      << near_minus_far(by_time) << " vs " << near_minus_far(by_count);
+  EXPECT_GT(near_minus_far(by_time), 0);
 }
 
 TEST(Partition, RegionJobsComeInTourOrderFromTheStart) {
@@ -136,7 +144,7 @@ TEST(Partition, RegionJobsComeInTourOrderFromTheStart) {
   EXPECT_EQ(clusters[0].jobs, (std::vector<JobId>{1, 0, 2, 3, 4, 5}));
 }
 
-TEST(PartitionPlan, OnlyJobsTheRobotIsCloserToThanTheOwnerMayBeStolen) {
+TEST(PartitionPlan, OnlyJobsTheRobotReachesBeforeTheOwnerMayBeStolen) {
   PartitionPlan plan;
   plan.build(two_groups(), 2, {0, 0}, kEuclid, {});
   auto open = [](JobId) { return true; };
@@ -151,8 +159,14 @@ TEST(PartitionPlan, OnlyJobsTheRobotIsCloserToThanTheOwnerMayBeStolen) {
   auto steal = plan.stealable(2, {29, 0}, right, where, kEuclid);
   EXPECT_EQ(steal.size(), 5U);
   for (JobId id : steal) EXPECT_GE(id, 5U);  // never its own jobs
-  owner_at = {30.5, 0.5};  // the owner is there already: nothing to steal
-  EXPECT_TRUE(plan.stealable(2, {29, 0}, right, where, kEuclid).empty());
+  // The owner is at its region already: its next job stays with it; only the tail of its
+  // tour, which the owner reaches later than the thief, may go.
+  owner_at = {30.0, 0.0};
+  steal = plan.stealable(2, {29, 0}, right, where, kEuclid);
+  EXPECT_LT(steal.size(), 5U);
+  EXPECT_TRUE(std::find(steal.begin(), steal.end(), 5U) == steal.end());
+  // Far away from the region, a robot steals nothing from an owner already there.
+  EXPECT_TRUE(plan.stealable(2, {-20, 0}, right, where, kEuclid).empty());
 }
 
 // --- lower bound ---------------------------------------------------------------------------

@@ -100,7 +100,8 @@ class Walled final : public TravelCost {
  public:
   double between_m(const Point2& a, const Point2& b) const override { return euclidean_m(a, b); }
   double to_job_m(const Point2& from, const Job& job) const override {
-    return job.id == 1 ? std::numeric_limits<double>::infinity() : euclidean_m(from, job.position_m);
+    return job.id == 1 ? std::numeric_limits<double>::infinity()
+                       : euclidean_m(from, job.position_m);
   }
 };
 

@@ -81,7 +81,7 @@ TEST(ProcessSkeleton, SigtermIsACleanShutdownThatRemovesItsSharedMemory) {
   const int participant_id = 77;
   const std::string log = testing_support::temp_path("robot") + ".log";
   const std::string cmd = kBin + "/robot_agent --id 5 --domain " + std::to_string(domain) +
-                          " --participant-id " + std::to_string(participant_id) + " --log-file " + log;
+                          " --participant-id " + std::to_string(participant_id) + " --log-file " + log + " --set robot_agent.body=false";
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {

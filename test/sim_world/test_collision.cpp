@@ -74,12 +74,14 @@ Crowd make_crowd(bool congestion) {
   Rng rng(11);
   for (RobotId id = 0; id < 40; ++id) {
     const RobotTypeConfig type = id % 5 == 0 ? pioneer2() : amigobot();
-    const Eigen::Vector2d side = id % 2 == 0 ? Eigen::Vector2d(1.5, 2.5) : Eigen::Vector2d(6.5, 2.5);
+    const Eigen::Vector2d side =
+        id % 2 == 0 ? Eigen::Vector2d(1.5, 2.5) : Eigen::Vector2d(6.5, 2.5);
     const auto pose = crowd.world->sample_free_pose(type.radius_m, rng, side, 1.4);
     EXPECT_TRUE(pose);
     EXPECT_TRUE(crowd.world->add_robot(id, type, *pose));
     crowd.radius.push_back(type.radius_m);
-    const Eigen::Vector2d goal = id % 2 == 0 ? Eigen::Vector2d(6.5, 2.5) : Eigen::Vector2d(1.5, 2.5);
+    const Eigen::Vector2d goal =
+        id % 2 == 0 ? Eigen::Vector2d(6.5, 2.5) : Eigen::Vector2d(1.5, 2.5);
     crowd.world->set_waypoints(id, {{4.0, 2.55}, goal});
   }
   return crowd;
@@ -93,8 +95,8 @@ TEST(WorldCollision, CrowdDrivingAtEachOtherNeverOverlaps) {
     w.step();
     ASSERT_TRUE(test::no_robot_overlap(w, crowd.radius)) << "tick " << k;
     for (const auto& s : w.snapshot().robots) {
-      ASSERT_FALSE(test::disc_hits_any_cell(w.walls().grid(), s.pose.position(),
-                                            crowd.radius[s.id] - 1e-9))
+      ASSERT_FALSE(
+          test::disc_hits_any_cell(w.walls().grid(), s.pose.position(), crowd.radius[s.id] - 1e-9))
           << "robot " << s.id << " tick " << k;
       bumps += s.bumped_robot ? 1 : 0;
     }
@@ -110,8 +112,8 @@ TEST(WorldCollision, TransparentRobotsPassThroughEachOtherButNotWalls) {
     w.step();
     overlapped = overlapped || !test::no_robot_overlap(w, crowd.radius);
     for (const auto& s : w.snapshot().robots) {
-      ASSERT_FALSE(test::disc_hits_any_cell(w.walls().grid(), s.pose.position(),
-                                            crowd.radius[s.id] - 1e-9));
+      ASSERT_FALSE(
+          test::disc_hits_any_cell(w.walls().grid(), s.pose.position(), crowd.radius[s.id] - 1e-9));
       ASSERT_FALSE(s.bumped_robot.has_value());
     }
   }

@@ -35,7 +35,7 @@ TEST(WorldRadio, ChainRelaysOverMultipleHops) {
   const WallMap walls(corridor(false));
   RadioMedium radio(walls, small_radio(), 1);
   for (NodeId id = 0; id < 4; ++id) radio.add_node(id, {1.0 + 4.0 * id, 2.0});  // 4 m apart
-  radio.add_node(9, {40.0, 2.0});                                                // far away
+  radio.add_node(9, {40.0, 2.0});                                               // far away
   radio.update_connectivity(0.0);
   EXPECT_TRUE(radio.linked(0, 1));
   EXPECT_FALSE(radio.linked(0, 2));

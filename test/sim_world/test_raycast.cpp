@@ -49,7 +49,8 @@ double brute_ray(const OccupancyGrid& g, const Eigen::Vector2d& o, double angle,
     for (int x = -1; x <= g.width(); ++x) {
       const bool inside = x >= 0 && y >= 0 && x < g.width() && y < g.height();
       if (inside && g.is_free({x, y})) continue;
-      best = std::min(best, ray_square(o, d, g.origin_m().x() + x * s, g.origin_m().y() + y * s, s));
+      best =
+          std::min(best, ray_square(o, d, g.origin_m().x() + x * s, g.origin_m().y() + y * s, s));
     }
   }
   return best;

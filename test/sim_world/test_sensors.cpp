@@ -44,10 +44,10 @@ TEST(WorldSensors, CameraNeedsRangeFieldOfViewAndLineOfSight) {
   c.ooi.x_m = 7.0;
   c.ooi.y_m = 3.0;
   auto w = test::make_world(g, c);
-  ASSERT_TRUE(w->add_robot(1, amigobot(), {8.0, 3.0, M_PI}));    // 1 m, facing it
-  ASSERT_TRUE(w->add_robot(2, amigobot(), {8.0, 3.5, 0.0}));     // facing away
-  ASSERT_TRUE(w->add_robot(3, amigobot(), {9.5, 8.0, 0.0}));     // too far (5.6 m)
-  ASSERT_TRUE(w->add_robot(4, amigobot(), {3.0, 3.0, 0.0}));     // 4 m, behind the wall
+  ASSERT_TRUE(w->add_robot(1, amigobot(), {8.0, 3.0, M_PI}));  // 1 m, facing it
+  ASSERT_TRUE(w->add_robot(2, amigobot(), {8.0, 3.5, 0.0}));   // facing away
+  ASSERT_TRUE(w->add_robot(3, amigobot(), {9.5, 8.0, 0.0}));   // too far (5.6 m)
+  ASSERT_TRUE(w->add_robot(4, amigobot(), {3.0, 3.0, 0.0}));   // 4 m, behind the wall
   w->step();
   ASSERT_TRUE(w->ooi().has_value());
   const auto seen = [&](RobotId id) {

@@ -10,6 +10,10 @@ inline constexpr int kSpareAddress = kCommandCenterBase + 2;
 /// Dispatcher of team T: kDispatcherBase + T.
 inline constexpr int kDispatcherBase = kCommandCenterBase + 100;
 
+/// Receiver of a broadcast that reached the command center's base station: every
+/// base-station service hears it.
+inline constexpr int kAllBaseServices = -2;
+
 inline constexpr bool is_base_station(int address) { return address >= kCommandCenterBase; }
 
 }  // namespace centibots::radio

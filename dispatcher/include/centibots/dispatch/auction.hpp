@@ -40,8 +40,7 @@ class AuctionRound {
   /// Allocation in preference order, rank level by rank level: every bidder's first choice
   /// is served before anyone's second choice; among bidders wanting the same job at the same
   /// level the earlier bid wins. Only bidders who bid appear in the result (bid order).
-  [[nodiscard]] std::vector<Allocation> allocate(
-      const std::function<bool(JobId)>& is_open) const;
+  [[nodiscard]] std::vector<Allocation> allocate(const std::function<bool(JobId)>& is_open) const;
 
  private:
   RoundId id_;

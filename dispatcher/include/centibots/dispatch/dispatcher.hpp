@@ -101,6 +101,7 @@ class Dispatcher {
   RobotRegistry robots_;
   GuardRoster roster_;
   PartitionPlan plan_;
+  double plan_built_at_s_ = 0.0;
   std::optional<AuctionRound> round_;
   RoundId last_round_ = 0;  ///< ids start at 1
   DispatchStats stats_;

@@ -19,8 +19,7 @@ using DispatcherId = TeamId;
 class DispatcherChooser {
  public:
   /// `known` lists the dispatchers in fallback order; `preferred` is tried first.
-  DispatcherChooser(std::vector<DispatcherId> known, DispatcherId preferred,
-                    ChooserConfig config);
+  DispatcherChooser(std::vector<DispatcherId> known, DispatcherId preferred, ChooserConfig config);
 
   /// The robot wants a job: whom to ask now (and the request counts as sent at now_s).
   /// nullopt when every dispatcher is marked unreachable or empty; ask again later.

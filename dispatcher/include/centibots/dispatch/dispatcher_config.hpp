@@ -2,9 +2,10 @@
 // Typed configuration of a team dispatcher and of the robot-side dispatcher chooser
 // (STYLE.md: defaults as member initializers, one validation function reporting every error
 // with its key path, e.g. "dispatcher.auction.timeout_s: must be > 0, got -1").
+#include <yaml-cpp/yaml.h>
+
 #include <optional>
 #include <string>
-#include <yaml-cpp/yaml.h>
 
 #include "centibots/common/config.hpp"
 #include "centibots/common/expected.hpp"
@@ -37,8 +38,10 @@ struct NearbyConfig {
 
 struct PartitionConfig {
   int max_iterations = 20;
-  /// Number of regions; unset: the number of robots heard from when the plan is built.
+  /// Number of regions; unset: one per robot asking this dispatcher for work, rebuilt as
+  /// their number grows (at most once per rebuild_interval_s unless it grew by a quarter).
   std::optional<int> regions;
+  double rebuild_interval_s = 1.0;
 };
 
 struct ProtectConfig {

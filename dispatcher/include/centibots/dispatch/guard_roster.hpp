@@ -45,8 +45,8 @@ class GuardRoster {
   };
   TeamId team_;
   ProtectConfig config_;
-  std::map<JobId, Post> posts_;               ///< by guard job id
-  std::map<JobId, JobId> replace_to_post_;    ///< replace job id -> guard job id
+  std::map<JobId, Post> posts_;             ///< by guard job id
+  std::map<JobId, JobId> replace_to_post_;  ///< replace job id -> guard job id
   JobId next_counter_ = 0;
 };
 

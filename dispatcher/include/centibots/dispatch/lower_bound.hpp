@@ -28,7 +28,7 @@ struct LowerBound {
   double farthest_job_s = 0.0;  ///< (a)
   double mst_share_s = 0.0;     ///< (b)
   double mst_m = 0.0;
-  double bound_s = 0.0;         ///< max of (a) and (b)
+  double bound_s = 0.0;  ///< max of (a) and (b)
 };
 
 enum class LowerBoundErrorCode : std::uint8_t { no_robots, bad_speed, bad_rotation, unreachable };

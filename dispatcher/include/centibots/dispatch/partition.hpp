@@ -28,7 +28,7 @@
 namespace centibots::dispatch {
 
 struct JobCluster {
-  Job medoid;                ///< the member job that minimises the travel to the others
+  Job medoid;  ///< the member job that minimises the travel to the others
   /// Members in the order of a planned open tour from the start (nearest neighbour, then
   /// 2-opt): the order the owner works them, so it leaves no straggler behind.
   std::vector<JobId> jobs;
@@ -50,7 +50,8 @@ struct PartitionParams {
 /// By count, every capacity is ceil(n/k). By time, region c with approach a_c (travel from the
 /// start to its medoid) gets about (T - a_c) / (job_cost_m + spacing) jobs, T chosen so the
 /// capacities cover all n jobs and spacing the mean nearest-neighbour distance: every region
-/// then takes about the same time T, which is what the makespan needs.
+/// then takes about the same time T, which is what the makespan needs. Capacities yield to
+/// geography: no job goes more than 2 (job_cost_m + spacing) farther than its nearest medoid.
 /// k is clamped to [1, jobs.size()].
 std::vector<JobCluster> partition_jobs(const std::vector<Job>& jobs, std::size_t k,
                                        const Point2& start_m, const TravelCost& cost,

@@ -32,9 +32,10 @@ class PartitionPlan {
   /// The open jobs of the robot's region in tour order (binding it if needed).
   std::vector<JobId> home_jobs(RobotId robot, const std::function<bool(JobId)>& is_open,
                                const TravelCost& cost);
-  /// The open jobs of other regions the robot may steal: those it is closer to than every
-  /// owner of their region (`where` locates the owners; unlocated owners do not object).
-  /// Without this rule every idle robot converges on the last open jobs and they jam there.
+  /// The open jobs of other regions the robot may steal: those it can reach before their
+  /// owners would, working along their region's tour (`where` locates the owners; regions
+  /// without a located owner are free for all). So idle robots take the tail of the longest
+  /// tours (dynamic balancing), and do not all converge on the last jobs and jam there.
   [[nodiscard]] std::vector<JobId> stealable(
       RobotId robot, const Point2& from_m, const std::vector<Job>& open,
       const std::function<std::optional<Point2>(RobotId)>& where, const TravelCost& cost) const;
@@ -45,12 +46,13 @@ class PartitionPlan {
 
  private:
   std::vector<JobCluster> clusters_;
-  std::vector<std::size_t> owners_;         ///< owner count per cluster
-  std::map<RobotId, std::size_t> home_;     ///< robot -> cluster
+  std::vector<std::size_t> owners_;      ///< owner count per cluster
+  std::map<RobotId, std::size_t> home_;  ///< robot -> cluster
   std::map<JobId, Job> jobs_;
   std::map<JobId, std::size_t> region_of_;
   Point2 start_m_;
   std::size_t requested_ = 0;
+  double job_cost_m_ = 0.0;
 };
 
 }  // namespace centibots::dispatch

@@ -24,14 +24,14 @@ std::string_view to_string(StrategyKind kind);
 
 /// Why a job sits where it does in a ranking; tests assert it, logs print it.
 enum class ChoiceReason : std::uint8_t {
-  closest,            ///< closest strategy
-  farthest,           ///< farthest strategy
-  first_job_farthest, ///< clustering, the robot's first job
-  follow_on_closest,  ///< clustering, a later job
-  home_region,        ///< partition: a job of the robot's own region, nearest first
-  stolen,             ///< partition: the own region is empty; nearest job of another region
-  nearby,             ///< an idle robot's nearby claim
-  replacement,        ///< a replace job, which goes before everything (protect stage)
+  closest,             ///< closest strategy
+  farthest,            ///< farthest strategy
+  first_job_farthest,  ///< clustering, the robot's first job
+  follow_on_closest,   ///< clustering, a later job
+  home_region,         ///< partition: a job of the robot's own region, nearest first
+  stolen,              ///< partition: the own region is empty; nearest job of another region
+  nearby,              ///< an idle robot's nearby claim
+  replacement,         ///< a replace job, which goes before everything (protect stage)
 };
 std::string_view to_string(ChoiceReason reason);
 
@@ -44,8 +44,8 @@ struct RankedJob {
 /// What a robot (or the dispatcher on its behalf) knows when it ranks jobs.
 struct PreferenceInput {
   Point2 position_m;
-  double battery = 1.0;        ///< charge in [0, 1]
-  std::uint32_t jobs_done = 0; ///< 0 means the next job is the robot's first
+  double battery = 1.0;         ///< charge in [0, 1]
+  std::uint32_t jobs_done = 0;  ///< 0 means the next job is the robot's first
   /// Partition strategy: the open jobs of the robot's own region in planned tour order (from
   /// the dispatcher's offer).
   std::vector<JobId> home_jobs;

@@ -13,7 +13,17 @@ inline constexpr const char* kSimClock = "centibots/sim/clock";
 inline constexpr const char* kRadioDirect = "centibots/radio/direct";
 /// Radio frames from robots to sim_world's radio medium.
 inline constexpr const char* kRadioUplink = "centibots/radio/uplink";
-/// Radio frames from sim_world's radio medium to each robot (filtered by destination).
+/// Radio frames from sim_world's radio medium to each receiver (filtered by receiver).
 inline constexpr const char* kRadioDownlink = "centibots/radio/downlink";
+/// Body I/O: commands from each robot's brain to its body in sim_world.
+inline constexpr const char* kBodyCommand = "centibots/body/command";
+/// Body I/O: each body's odometry, battery, bumper (filtered by robot id).
+inline constexpr const char* kBodyState = "centibots/body/state";
+/// Body I/O: laser scans of mapper bodies (filtered by robot id).
+inline constexpr const char* kBodyLaser = "centibots/body/laser";
+/// Body I/O: camera detections (filtered by robot id).
+inline constexpr const char* kBodyCamera = "centibots/body/camera";
+/// Ground truth (poses, batteries, links) at a low rate, for monitoring and recording.
+inline constexpr const char* kGroundTruth = "centibots/sim/ground_truth";
 
 }  // namespace centibots::topics

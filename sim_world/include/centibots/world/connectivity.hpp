@@ -76,13 +76,13 @@ class Connectivity {
   std::vector<Eigen::Vector2d> positions_;
   std::vector<std::uint8_t> alive_;
   std::vector<int> node_cell_;
-  std::vector<int> sorted_nodes_;         ///< alive nodes grouped by cell
-  std::vector<int> occupied_;             ///< occupied cells
-  std::vector<int> occupied_start_;       ///< offsets into sorted_nodes_, size occupied + 1
-  std::vector<int> cell_slot_;            ///< per cell: index into occupied_, or -1
+  std::vector<int> sorted_nodes_;           ///< alive nodes grouped by cell
+  std::vector<int> occupied_;               ///< occupied cells
+  std::vector<int> occupied_start_;         ///< offsets into sorted_nodes_, size occupied + 1
+  std::vector<int> cell_slot_;              ///< per cell: index into occupied_, or -1
   std::vector<std::vector<int>> full_adj_;  ///< per occupied slot: other fully linked slots
-  std::vector<std::uint8_t> self_full_;   ///< per occupied slot: all its nodes linked
-  std::vector<int> partial_start_;        ///< CSR of node-level partial links
+  std::vector<std::uint8_t> self_full_;     ///< per occupied slot: all its nodes linked
+  std::vector<int> partial_start_;          ///< CSR of node-level partial links
   std::vector<int> partial_adj_;
   std::vector<int> uf_;
   std::vector<int> component_;

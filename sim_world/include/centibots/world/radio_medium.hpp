@@ -35,21 +35,21 @@ struct RadioFrame {
 };
 
 enum class DropReason : std::uint8_t {
-  kSenderDead,     ///< the source's radio is dead
-  kUnknownNode,    ///< source or destination is not a radio node
-  kTooLarge,       ///< payload above max_payload_bytes
-  kNoRoute,        ///< no multi-hop route (partition, range, walls)
-  kChannelFull,    ///< the collision domain's queue would wait too long
-  kLoss,           ///< lost on a hop (loss_probability_per_hop)
-  kReceiverDead,   ///< the receiver died before the frame arrived
+  kSenderDead,    ///< the source's radio is dead
+  kUnknownNode,   ///< source or destination is not a radio node
+  kTooLarge,      ///< payload above max_payload_bytes
+  kNoRoute,       ///< no multi-hop route (partition, range, walls)
+  kChannelFull,   ///< the collision domain's queue would wait too long
+  kLoss,          ///< lost on a hop (loss_probability_per_hop)
+  kReceiverDead,  ///< the receiver died before the frame arrived
   kCount
 };
 std::string_view to_string(DropReason reason);
 
 struct RadioStats {
-  std::uint64_t frames_sent = 0;      ///< frames this node originated
-  std::uint64_t bytes_sent = 0;       ///< payload + overhead it transmitted as source
-  std::uint64_t frames_relayed = 0;   ///< transmissions it made on behalf of others
+  std::uint64_t frames_sent = 0;     ///< frames this node originated
+  std::uint64_t bytes_sent = 0;      ///< payload + overhead it transmitted as source
+  std::uint64_t frames_relayed = 0;  ///< transmissions it made on behalf of others
   std::uint64_t bytes_relayed = 0;
   std::uint64_t frames_received = 0;  ///< copies delivered to it
   std::uint64_t bytes_received = 0;

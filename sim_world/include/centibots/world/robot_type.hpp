@@ -91,7 +91,8 @@ RobotTypeConfig pioneer2();
 /// values; every other key overrides one field.
 void read_robot_type(ConfigReader& reader, RobotTypeConfig& out);
 /// Appends every invalid field of `type` to `errors`, with `path` as key prefix.
-void validate_robot_type(const RobotTypeConfig& type, const std::string& path, ConfigErrors& errors);
+void validate_robot_type(const RobotTypeConfig& type, const std::string& path,
+                         ConfigErrors& errors);
 /// Loads and validates a robot type file; the error text names the file and each bad field.
 Expected<RobotTypeConfig, std::string> load_robot_type_file(const std::string& path);
 

@@ -44,8 +44,7 @@ struct Detection {
 
 /// Targets within range, inside the field of view and in line of sight on the grid.
 std::vector<Detection> simulate_camera(const WallMap& walls, const Pose2d& pose,
-                                       const CameraConfig& config,
-                                       std::span<const Target> targets);
+                                       const CameraConfig& config, std::span<const Target> targets);
 
 /// Dead reckoning from the true motion of each tick, with errors proportional to the motion.
 class Odometry {

@@ -13,7 +13,8 @@ namespace centibots::world {
 class SpatialHash {
  public:
   SpatialHash(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& extent_m, double cell_m)
-      : origin_m_(origin_m), cell_m_(cell_m),
+      : origin_m_(origin_m),
+        cell_m_(cell_m),
         nx_(std::max(1, static_cast<int>(std::ceil(extent_m.x() / cell_m)))),
         ny_(std::max(1, static_cast<int>(std::ceil(extent_m.y() / cell_m)))),
         buckets_(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_)) {}

@@ -21,8 +21,8 @@ struct Pose2d {
 
 /// Body-frame velocity of a differential-drive robot.
 struct Twist {
-  double v_mps = 0.0;     ///< forward speed
-  double w_radps = 0.0;   ///< turn rate, counter-clockwise positive
+  double v_mps = 0.0;    ///< forward speed
+  double w_radps = 0.0;  ///< turn rate, counter-clockwise positive
 };
 
 /// Wraps an angle to (-pi, pi].

@@ -7,6 +7,9 @@
 // the other in the order they were added, each against the current state of the others, so
 // no robot ever overlaps a wall or (with congestion) another robot after any tick.
 // Determinism: every random draw comes from make_rng(master_seed, stream, robot id).
+// Threads: not thread-safe; one thread steps, commands and reads it (the process locks).
+// Radio links are those of the last connectivity update (every radio.connectivity_period_s),
+// except that a dead robot leaves the mesh at once.
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
@@ -43,9 +46,9 @@ struct WorldError {
 struct RobotState {
   RobotId id = 0;
   std::string type_name;
-  Pose2d pose;           ///< true pose
-  Twist velocity;        ///< true velocity
-  Pose2d odometry_pose;  ///< dead-reckoned pose (what the robot believes)
+  Pose2d pose;                 ///< true pose
+  Twist velocity;              ///< true velocity
+  Pose2d odometry_pose;        ///< dead-reckoned pose (what the robot believes)
   double battery_level = 1.0;  ///< charge in [0, 1]
   bool alive = true;
   /// The last tick's motion was cut short by a wall or a robot (the bumper ring fired).

@@ -19,12 +19,22 @@ namespace centibots::spare {
 
 struct AnnealOptions {
   int cooling_steps = 60;  ///< temperature levels from T0 down to 0
+  /// picks per level are max(n, min_moves / cooling_steps): small TGs get more picks
+  int min_moves = 20000;
   /// T0; when absent it is estimated so that an average uphill move is first accepted with
   /// probability initial_acceptance
   std::optional<double> initial_temperature;
-  double initial_acceptance = 0.3;
+  double initial_acceptance = 0.03;
   /// fraction of picks that relocate a robot to a vertex within c5's horizon
   double relocate_probability = 0.6;
+  /// of those, the fraction that stays within c5's horizon (the rest jump anywhere)
+  double relocate_local_fraction = 1.0;
+  /// start from the greedy baseline instead of the paper's random start
+  bool greedy_start = false;
+  /// without a greedy start: the greedy allocation, polished, replaces the result when it is
+  /// cheaper (so the result is never worse than greedy_baseline; skipped when the deadline
+  /// cut the annealing short, which then returns its best so far)
+  bool greedy_guard = true;
   bool polish = true;
 };
 

@@ -118,6 +118,9 @@ class Allocation {
   [[nodiscard]] double delta_toggle(int v) const;
   /// toggles v; returns the delta
   double toggle(int v);
+  /// C' - C for moving the robot on u (allocated) to v (not allocated), without changing
+  /// anything: one walk over both neighbourhoods instead of toggling u out and back
+  [[nodiscard]] double delta_relocate(int u, int v) const;
 
  private:
   [[nodiscard]] double c10_delta(int change) const;
@@ -132,6 +135,13 @@ class Allocation {
   std::vector<std::int32_t> seen_by_;  // how many allocated vertices see each vertex
   int count_ = 0;
   double cost_ = 0.0;
+  // delta_relocate's scratch, stamped per call (no clearing)
+  mutable std::vector<std::uint32_t> mark_;
+  mutable std::vector<std::uint32_t> seen_mark_;
+  mutable std::vector<float> via_v_d_;
+  mutable std::vector<float> via_v_c5_;
+  mutable std::vector<std::int32_t> seen_change_;
+  mutable std::uint32_t stamp_ = 0;
 };
 
 }  // namespace centibots::spare

@@ -21,7 +21,7 @@ struct TgOptions {
   /// max(spur_min_length_m, spur_clearance_ratio x the junction's clearance): they do not
   /// leave the junction's free disc (room-corner diagonals, wall bumps)
   double spur_min_length_m = 0.6;
-  double spur_clearance_ratio = 1.5;
+  double spur_clearance_ratio = 1.0;
   /// maps finer than this are coarsened for the skeleton (conservatively: a coarse cell is
   /// free only when all its cells are); the TG keeps world coordinates and input-grid cells
   double working_resolution_m = 0.1;
@@ -30,6 +30,11 @@ struct TgOptions {
   double corridor_half_width_max_m = 1.6;
   double corridor_min_length_m = 8.0;
   std::optional<double> skeleton_separation_ratio;  ///< see SkeletonOptions
+  /// completeness (paper, 3.1, constraint 3): where no vertex sees the floor within
+  /// sensor_range_m, vertices are added off the skeleton, linked by a straight edge to a
+  /// vertex in line of sight, until at most this fraction of the free cells is unseen
+  double max_unseen_fraction = 0.005;
+  int max_coverage_vertices = 200;
   double skeleton_min_separation_cells = 2.5;
 };
 
@@ -42,6 +47,8 @@ struct TgBuild {
   TopoGraph graph;            ///< final TG, with the added vertices
   int identified_vertices = 0;  ///< before filtering (step 1)
   int filtered_vertices = 0;    ///< after merging and filtering, before adding vertices
+  int coverage_vertices = 0;    ///< added for completeness
+  double unseen_fraction = 0.0; ///< free cells (robot-reachable) no vertex sees
 };
 
 /// `start_m` (the robots' start or command centre) selects the free space the robots can

@@ -19,6 +19,7 @@ enum class VertexKind : std::uint8_t {
   kJunction,  ///< skeleton cells with more than two neighbours (merged into one vertex)
   kLoop,      ///< a cell picked on a skeleton cycle that has no junction
   kAdded,     ///< added along a long edge at the sensor-range spacing (paper, figure 7)
+  kCoverage,  ///< added off the skeleton where no vertex sees the floor (completeness)
 };
 
 struct TgVertex {

@@ -1,0 +1,61 @@
+// Mapping benchmark (issue 6): explores each map with 1, 2, 4 and 6 mappers and prints, as
+// its last line, {"runs": [{"map", "mappers", "mapped_fraction", "wrong_fraction",
+// "time_s"}...]}. time_s is sim seconds until no mapper had a reachable frontier (or the
+// limit, then "complete": false).
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "centibots/common/map_io.hpp"
+#include "centibots/mapping/exploration.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Mapping benchmark: mapped fraction, wrong fraction and time vs mappers"};
+  std::vector<std::string> maps;
+  std::vector<int> counts = {1, 2, 4, 6};
+  double time_limit_s = 6000.0;
+  std::uint64_t seed = 1;
+  app.add_option("--maps", maps, "map_server YAML files")->required();
+  app.add_option("--mappers", counts, "mapper counts");
+  app.add_option("--time-limit-s", time_limit_s, "sim seconds per run");
+  app.add_option("--seed", seed, "master seed");
+  CLI11_PARSE(app, argc, argv);
+
+  nlohmann::json runs = nlohmann::json::array();
+  for (const std::string& path : maps) {
+    auto truth = centibots::load_map_server(path);
+    if (!truth) {
+      std::cerr << "error: " << truth.error().to_string() << "\n";
+      return 2;
+    }
+    const std::string name = std::filesystem::path(path).stem().string();
+    for (int m : counts) {
+      centibots::mapping::ExplorationParams p;
+      p.mapper_count = m;
+      p.master_seed = seed;
+      p.time_limit_s = time_limit_s;
+      const auto wall0 = std::chrono::steady_clock::now();
+      auto r = centibots::mapping::run_exploration(*truth, p);
+      if (!r) {
+        std::cerr << "error: " << name << " with " << m << " mappers: " << r.error() << "\n";
+        return 1;
+      }
+      const double wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      nlohmann::json run = {{"map", name},
+                            {"mappers", m},
+                            {"mapped_fraction", r->quality.mapped_fraction},
+                            {"wrong_fraction", r->quality.wrong_fraction},
+                            {"time_s", r->time_s},
+                            {"complete", r->complete},
+                            {"wall_s", wall_s}};
+      std::cout << run.dump() << std::endl;
+      runs.push_back(run);
+    }
+  }
+  std::cout << nlohmann::json{{"runs", runs}}.dump() << std::endl;
+  return 0;
+}

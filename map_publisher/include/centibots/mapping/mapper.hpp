@@ -1,0 +1,117 @@
+#pragma once
+// The mapper's brain, sans-IO (no radio, no world): it is handed its own copy of the growing
+// map, its pose and the frontier claims it has heard, and answers with the next goal and the
+// waypoints to it, or that it is done (no reachable frontier left, or its budget is spent).
+// The robot_agent process feeds it from DDS/radio; the in-process explorer from the World.
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "centibots/common/occupancy_grid.hpp"
+#include "centibots/mapping/assignment.hpp"
+#include "centibots/mapping/frontier.hpp"
+#include "centibots/mapping/scan_message.hpp"
+
+namespace centibots::mapping {
+
+struct MapperParams {
+  /// Pioneer 2 body disc (sim_world's pioneer2())
+  double robot_radius_m = 0.25;
+  /// extra clearance kept from walls when planning (inflation is measured between cell
+  /// centres, so half a cell of it is eaten by the wall cell itself)
+  double clearance_margin_m = 0.15;
+  /// planning grid edge; the map is downsampled to about this (never finer than the map)
+  double planning_resolution_m = 0.1;
+  /// frontiers shorter than this are ignored (sensor speckle, unreachable slivers)
+  double min_frontier_length_m = 0.5;
+  /// goal re-chosen at least this often, as the map grows under the robot
+  double replan_period_s = 6.0;
+  /// a goal that stopped being a frontier is replaced no sooner than this after choosing it
+  /// (the planning view lags the map by up to its rebuild period)
+  double min_replan_interval_s = 2.0;
+  /// claims older than this are forgotten (the claimer died or moved on)
+  double claim_ttl_s = 60.0;
+  double waypoint_stride_m = 0.4;
+  /// a goal the robot reached (or could not reach) is not chosen again within this radius
+  double blacklist_radius_m = 0.6;
+  /// no progress of this much in stuck_period_s while moving: the goal is dropped
+  double stuck_distance_m = 0.2;
+  double stuck_period_s = 12.0;
+  /// end of mapping for this robot after this much time since start; unset: no budget
+  std::optional<double> time_budget_s;
+  /// keyframes: a scan is sent after this much motion (or turn, or time)
+  double scan_min_travel_m = 0.3;
+  double scan_min_turn_rad = 0.3;
+  double scan_max_interval_s = 5.0;
+  AssignmentParams assignment;
+};
+
+/// What every mapper plans on, built once per map update and shared by robots that plan at
+/// the same moment: the downsampled map, its inflated copy and the frontiers.
+struct PlanningView {
+  OccupancyGrid coarse;
+  OccupancyGrid inflated;
+  std::vector<Frontier> frontiers;
+};
+PlanningView build_planning_view(const OccupancyGrid& map, const MapperParams& params);
+
+struct MapperPose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+enum class MapperStatus {
+  kExploring,   ///< a goal and waypoints are set
+  kNoFrontier,  ///< nothing reachable left to explore: mapping is over for this robot
+  kBudgetSpent, ///< the time budget ran out
+};
+
+struct MapperDecision {
+  MapperStatus status = MapperStatus::kNoFrontier;
+  Eigen::Vector2d goal_m = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> waypoints_m;
+  /// to broadcast so the other mappers discount this goal
+  std::optional<FrontierClaim> claim;
+};
+
+class MapperBehaviour {
+ public:
+  MapperBehaviour(std::uint32_t robot_id, MapperParams params, double start_time_s = 0.0);
+
+  /// True when a new goal should be chosen now: none yet, waypoints finished, periodic
+  /// replan, the robot is stuck, or the goal is no longer a frontier on `coarse`.
+  [[nodiscard]] bool needs_goal(double now_s, const MapperPose& pose, bool waypoints_done,
+                                const OccupancyGrid* coarse = nullptr);
+  /// Chooses the next goal (Burgard et al. 2005 utility with claims heard from others).
+  MapperDecision decide(const PlanningView& view, const MapperPose& pose, double now_s,
+                        const std::vector<FrontierClaim>& heard_claims);
+
+  /// Keyframe rule: whether a scan taken at this pose should be sent.
+  [[nodiscard]] bool wants_scan(const MapperPose& pose, double stamp_s) const;
+  /// Builds the radio message of a scan (next sequence number) and records it as sent.
+  ScanMessage make_scan(const MapperPose& pose, double stamp_s, double angle_min_rad,
+                        double angle_increment_rad, double max_range_m,
+                        const std::vector<float>& ranges_m);
+
+  [[nodiscard]] std::uint32_t id() const { return id_; }
+  [[nodiscard]] MapperStatus status() const { return status_; }
+  [[nodiscard]] const std::optional<Eigen::Vector2d>& goal() const { return goal_; }
+
+ private:
+  bool blacklisted(const Eigen::Vector2d& p) const;
+  std::uint32_t id_;
+  MapperParams params_;
+  double start_time_s_;
+  MapperStatus status_ = MapperStatus::kExploring;
+  std::optional<Eigen::Vector2d> goal_;
+  double goal_time_s_ = -1e18;
+  Eigen::Vector2d progress_pos_ = Eigen::Vector2d::Zero();
+  double progress_time_s_ = 0.0;
+  std::vector<Eigen::Vector2d> blacklist_;
+  std::uint32_t next_sequence_ = 0;
+  std::optional<MapperPose> last_scan_pose_;
+  double last_scan_s_ = -1e18;
+};
+
+}  // namespace centibots::mapping

@@ -1,0 +1,117 @@
+#include "centibots/mapping/exploration.hpp"
+
+#include <cmath>
+
+#include "centibots/common/rng.hpp"
+#include "centibots/world/world.hpp"
+
+namespace centibots::mapping {
+
+namespace {
+MapperPose to_pose(const world::Pose2d& p) { return {p.x_m, p.y_m, p.yaw_rad}; }
+}  // namespace
+
+Expected<ExplorationResult, std::string> run_exploration(const OccupancyGrid& truth,
+                                                         const ExplorationParams& params) {
+  world::World::Params wp;
+  wp.grid = truth;
+  wp.master_seed = params.master_seed;
+  wp.config.ooi.enabled = false;
+  auto created = world::World::create(std::move(wp));
+  if (!created) return unexpected("world: " + created.error().message);
+  world::World& w = **created;
+
+  world::RobotTypeConfig type = world::pioneer2();
+  if (params.odometry_sigma_per_m) {
+    type.odometry.distance_sigma_per_m = *params.odometry_sigma_per_m;
+    type.odometry.yaw_sigma_per_rad = *params.odometry_sigma_per_m;
+  }
+  Rng rng = make_rng(params.master_seed, "map_explore_start");
+  std::vector<MapperBehaviour> mappers;
+  for (int i = 0; i < params.mapper_count; ++i) {
+    const auto id = static_cast<world::RobotId>(i);
+    auto pose = w.sample_free_pose(type.radius_m + 0.05, rng, w.command_center_m(), 3.0);
+    if (!pose) return unexpected("placing mapper " + std::to_string(i) + ": " + pose.error().message);
+    auto added = w.add_robot(id, type, *pose);
+    if (!added) return unexpected("adding mapper " + std::to_string(i) + ": " + added.error().message);
+    mappers.emplace_back(id, params.mapper, 0.0);
+  }
+
+  LogOddsMap fusion(truth.width(), truth.height(), truth.resolution_m(), truth.origin_m(),
+                    params.fusion);
+  std::vector<double> last_stamp(mappers.size(), -1.0);
+  std::vector<bool> has_scan(mappers.size(), false);
+  std::vector<FrontierClaim> claims;
+  std::optional<PlanningView> view;
+  double view_time_s = -1e18;
+  bool map_changed = true;
+  double next_snapshot_s = params.snapshot_period_s.value_or(0.0);
+  ExplorationResult result;
+
+  while (w.time_s() < params.time_limit_s) {
+    if (params.cancel && params.cancel()) break;
+    w.step();
+    const double t = w.time_s();
+    for (std::size_t i = 0; i < mappers.size(); ++i) {
+      const auto id = static_cast<world::RobotId>(i);
+      const world::LaserScan* scan = w.latest_laser(id);
+      if (scan == nullptr || scan->stamp_s <= last_stamp[i]) continue;
+      last_stamp[i] = scan->stamp_s;
+      const auto state = w.robot(id);
+      const MapperPose pose =
+          to_pose(params.odometry_sigma_per_m ? state->odometry_pose : scan->pose);
+      if (!mappers[i].wants_scan(pose, scan->stamp_s)) continue;
+      const ScanMessage msg = mappers[i].make_scan(pose, scan->stamp_s, scan->angle_min_rad,
+                                                   scan->angle_increment_rad, scan->max_range_m,
+                                                   scan->ranges_m);
+      auto fused = fusion.fuse(msg);
+      if (!fused) return unexpected(fused.error().to_string());
+      has_scan[i] = true;
+      map_changed = true;
+    }
+    bool all_done = true;
+    for (std::size_t i = 0; i < mappers.size(); ++i) {
+      const auto id = static_cast<world::RobotId>(i);
+      if (!has_scan[i]) {
+        all_done = false;
+        continue;
+      }
+      const auto state = w.robot(id);
+      const MapperPose pose = to_pose(params.odometry_sigma_per_m ? state->odometry_pose : state->pose);
+      if (mappers[i].needs_goal(t, pose, state->waypoints_done, view ? &view->coarse : nullptr)) {
+        if (!view || (map_changed && t - view_time_s >= params.view_period_s)) {
+          view = build_planning_view(fusion.to_grid(), params.mapper);
+          view_time_s = t;
+          map_changed = false;
+        }
+        const MapperDecision d = mappers[i].decide(*view, pose, t, claims);
+        std::erase_if(claims, [&](const FrontierClaim& c) { return c.robot == mappers[i].id(); });
+        if (d.status == MapperStatus::kExploring) {
+          w.set_waypoints(id, d.waypoints_m);
+          if (d.claim) claims.push_back(*d.claim);
+        } else {
+          w.stop(id);
+        }
+      }
+      if (mappers[i].status() == MapperStatus::kExploring) all_done = false;
+    }
+    if (params.snapshot_period_s && params.on_snapshot && t >= next_snapshot_s) {
+      params.on_snapshot(t, fusion.to_grid());
+      next_snapshot_s += *params.snapshot_period_s;
+    }
+    if (all_done) {
+      result.complete = true;
+      break;
+    }
+  }
+  result.time_s = w.time_s();
+  result.map = fusion.to_grid();
+  result.scans_fused = fusion.fused_count();
+  if (params.on_snapshot) params.on_snapshot(result.time_s, result.map);
+  auto q = evaluate_map(result.map, truth, w.command_center_m());
+  if (!q) return unexpected(q.error());
+  result.quality = *q;
+  return result;
+}
+
+}  // namespace centibots::mapping

@@ -1,0 +1,92 @@
+#include "centibots/mapping/log_odds_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "centibots/mapping/ray_trace.hpp"
+
+namespace centibots::mapping {
+
+std::string MappingError::to_string() const {
+  return file.empty() ? message : file + ": " + message;
+}
+
+std::vector<std::uint16_t> ranges_to_mm(const std::vector<float>& ranges_m) {
+  std::vector<std::uint16_t> out;
+  out.reserve(ranges_m.size());
+  for (float r : ranges_m) {
+    const double mm = std::clamp(std::round(static_cast<double>(r) * 1000.0), 0.0, 65535.0);
+    out.push_back(static_cast<std::uint16_t>(mm));
+  }
+  return out;
+}
+
+LogOddsMap::LogOddsMap(int width, int height, double resolution_m, Eigen::Vector2d origin_m,
+                       LogOddsParams params)
+    : geometry_(width, height, resolution_m, origin_m),
+      params_(params),
+      cells_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0f) {
+  // geometry_ carries the frame only; the log-odds are the state, so drop its cell buffer.
+  geometry_.data().clear();
+  geometry_.data().shrink_to_fit();
+}
+
+void LogOddsMap::update(std::size_t index, float delta) {
+  cells_[index] = std::clamp(cells_[index] + delta, params_.clamp_min, params_.clamp_max);
+}
+
+Expected<FuseResult, MappingError> LogOddsMap::fuse(const ScanMessage& scan) {
+  return fuse_at(scan, scan.x_m, scan.y_m, scan.yaw_rad);
+}
+
+Expected<FuseResult, MappingError> LogOddsMap::fuse_at(const ScanMessage& scan, double x_m,
+                                                       double y_m, double yaw_rad) {
+  if (scan.ranges_mm.empty() || !(scan.max_range_m > 0.0) ||
+      !std::isfinite(scan.angle_increment_rad) || !std::isfinite(x_m) || !std::isfinite(y_m)) {
+    return unexpected(MappingError{MappingError::Kind::kBadScan, "",
+                                   "scan of robot " + std::to_string(scan.robot) + " seq " +
+                                       std::to_string(scan.sequence) +
+                                       ": needs beams, max_range_m > 0 and a finite pose"});
+  }
+  if (has_fused(scan.id())) return FuseResult::kDuplicate;
+  const Eigen::Vector2d origin(x_m, y_m);
+  const double usable_m = std::min(params_.usable_range_m, scan.max_range_m);
+  for (std::size_t i = 0; i < scan.ranges_mm.size(); ++i) {
+    const double range_m = scan.ranges_mm[i] / 1000.0;
+    const double angle = yaw_rad + scan.angle_min_rad + static_cast<double>(i) *
+                                                             scan.angle_increment_rad;
+    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+    // A beam at max range saw nothing: only its misses count.
+    const bool hit = range_m < scan.max_range_m - 1e-3 && range_m <= usable_m;
+    const double miss_to_m =
+        hit ? std::max(0.0, range_m - params_.range_margin_m) : std::min(range_m, usable_m);
+    trace_ray(geometry_, origin, dir, miss_to_m,
+              [&](CellIndex c) { update(geometry_.index(c), params_.miss); });
+    if (hit) {
+      const CellIndex end = geometry_.cell_at(origin + dir * (range_m + params_.range_margin_m));
+      if (geometry_.in_bounds(end)) {
+        // Undo a miss the same beam may have put on its own end cell.
+        const CellIndex before = geometry_.cell_at(origin + dir * miss_to_m);
+        if (before == end) update(geometry_.index(end), -params_.miss);
+        update(geometry_.index(end), params_.hit);
+      }
+    }
+  }
+  fused_.insert(scan.id());
+  return FuseResult::kFused;
+}
+
+OccupancyGrid LogOddsMap::to_grid() const {
+  OccupancyGrid out(geometry_.width(), geometry_.height(), geometry_.resolution_m(),
+                    geometry_.origin_m());
+  auto& data = out.data();
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    const float l = cells_[i];
+    data[i] = l > params_.occupied_threshold  ? OccupancyGrid::kOccupied
+              : l < params_.free_threshold    ? OccupancyGrid::kFree
+                                              : OccupancyGrid::kUnknown;
+  }
+  return out;
+}
+
+}  // namespace centibots::mapping

@@ -1,0 +1,177 @@
+#include "centibots/mapping/mapper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "centibots/common/inflation.hpp"
+#include "centibots/mapping/planner.hpp"
+
+namespace centibots::mapping {
+
+PlanningView build_planning_view(const OccupancyGrid& map, const MapperParams& params) {
+  PlanningView view;
+  const int factor =
+      std::max(1, static_cast<int>(std::lround(params.planning_resolution_m / map.resolution_m())));
+  view.coarse = downsample(map, factor);
+  // Unknown is not inflated: frontier cells border unknown by definition, and a wall hiding
+  // in the unknown is seen by the laser metres before the robot gets there.
+  InflationOptions opt;
+  opt.unknown_is_obstacle = false;
+  view.inflated =
+      inflate_obstacles(view.coarse, params.robot_radius_m + params.clearance_margin_m, opt);
+  const int min_cells = std::max(
+      1, static_cast<int>(std::ceil(params.min_frontier_length_m / view.coarse.resolution_m())));
+  view.frontiers = find_frontiers(view.coarse, min_cells);
+  return view;
+}
+
+MapperBehaviour::MapperBehaviour(std::uint32_t robot_id, MapperParams params, double start_time_s)
+    : id_(robot_id), params_(std::move(params)), start_time_s_(start_time_s) {}
+
+bool MapperBehaviour::blacklisted(const Eigen::Vector2d& p) const {
+  return std::any_of(blacklist_.begin(), blacklist_.end(), [&](const Eigen::Vector2d& b) {
+    return (b - p).norm() < params_.blacklist_radius_m;
+  });
+}
+
+bool MapperBehaviour::needs_goal(double now_s, const MapperPose& pose, bool waypoints_done,
+                                 const OccupancyGrid* coarse) {
+  if (status_ == MapperStatus::kBudgetSpent) return false;
+  const bool periodic = now_s - goal_time_s_ >= params_.replan_period_s;
+  if (!goal_) return periodic || status_ == MapperStatus::kExploring;
+  const Eigen::Vector2d p(pose.x_m, pose.y_m);
+  if (waypoints_done) {
+    // Reached: whatever is still unknown here cannot be seen from here.
+    blacklist_.push_back(*goal_);
+    return true;
+  }
+  if ((p - progress_pos_).norm() >= params_.stuck_distance_m) {
+    progress_pos_ = p;
+    progress_time_s_ = now_s;
+  } else if (now_s - progress_time_s_ > params_.stuck_period_s) {
+    blacklist_.push_back(*goal_);
+    return true;
+  }
+  if (coarse != nullptr) {
+    const CellIndex g = coarse->cell_at(*goal_);
+    bool still_frontier = false;
+    // The goal may sit up to two cells off its frontier (see decide), hence radius 3.
+    for (int dy = -3; dy <= 3 && !still_frontier; ++dy) {
+      for (int dx = -3; dx <= 3; ++dx) {
+        if (coarse->is_unknown({g.x + dx, g.y + dy})) still_frontier = true;
+      }
+    }
+    if (!still_frontier && now_s - goal_time_s_ >= params_.min_replan_interval_s) return true;
+  }
+  return periodic;
+}
+
+MapperDecision MapperBehaviour::decide(const PlanningView& view, const MapperPose& pose,
+                                       double now_s, const std::vector<FrontierClaim>& heard) {
+  MapperDecision out;
+  goal_time_s_ = now_s;
+  if (params_.time_budget_s && now_s - start_time_s_ >= *params_.time_budget_s) {
+    status_ = MapperStatus::kBudgetSpent;
+    goal_.reset();
+    out.status = status_;
+    return out;
+  }
+  const OccupancyGrid& grid = view.inflated;
+  const Eigen::Vector2d p(pose.x_m, pose.y_m);
+  std::vector<double> utility(view.frontiers.size());
+  for (std::size_t i = 0; i < utility.size(); ++i) {
+    utility[i] = frontier_utility(view.frontiers[i], grid.resolution_m(), params_.assignment);
+  }
+  for (const FrontierClaim& c : heard) {
+    if (c.robot == id_ || now_s - c.stamp_s > params_.claim_ttl_s) continue;
+    discount_near(view.frontiers, {c.goal_x_m, c.goal_y_m}, utility, params_.assignment);
+  }
+  // A frontier costlier than the best utility scores below zero, so a search bounded there
+  // finds the optimum whenever that optimum scores >= 0 (the usual case, and much cheaper on
+  // a big building); otherwise search the whole reachable map.
+  const double max_utility =
+      utility.empty() ? 0.0 : *std::max_element(utility.begin(), utility.end());
+  double best = -std::numeric_limits<double>::infinity();
+  std::optional<CellIndex> best_cell;
+  auto select = [&](const CostField& field) {
+    best = -std::numeric_limits<double>::infinity();
+    best_cell.reset();
+    for (std::size_t i = 0; i < view.frontiers.size(); ++i) {
+      // The frontier's cheapest reachable cell (or one within two cells of it: frontier cells
+      // hugging a wall are inflated away, the robot stops short and still sees them).
+      float cost = std::numeric_limits<float>::infinity();
+      CellIndex cell;
+      for (const CellIndex& fc : view.frontiers[i].cells) {
+        for (int dy = -2; dy <= 2; ++dy) {
+          for (int dx = -2; dx <= 2; ++dx) {
+            const CellIndex c{fc.x + dx, fc.y + dy};
+            if (field.reachable(grid, c) && field.at(grid, c) < cost) {
+              cost = field.at(grid, c);
+              cell = c;
+            }
+          }
+        }
+      }
+      if (!std::isfinite(cost) || blacklisted(grid.cell_center(cell))) continue;
+      const double score = utility[i] - params_.assignment.cost_weight * cost;
+      if (score > best) {
+        best = score;
+        best_cell = cell;
+      }
+    }
+  };
+  select(cost_field(grid, grid.cell_at(p), 5,
+                    static_cast<float>(max_utility / params_.assignment.cost_weight)));
+  if (!best_cell || best < 0.0) select(cost_field(grid, grid.cell_at(p), 5));
+  std::optional<std::vector<Eigen::Vector2d>> path;
+  if (best_cell) path = astar(grid, grid.cell_at(p), *best_cell, 5);
+  if (!path) {
+    if (best_cell) blacklist_.push_back(grid.cell_center(*best_cell));
+    status_ = MapperStatus::kNoFrontier;
+    goal_.reset();
+    out.status = status_;
+    return out;
+  }
+  status_ = MapperStatus::kExploring;
+  goal_ = grid.cell_center(*best_cell);
+  progress_pos_ = p;
+  progress_time_s_ = now_s;
+  out.status = status_;
+  out.goal_m = *goal_;
+  out.waypoints_m = thin_path(*path, params_.waypoint_stride_m);
+  // The path starts at the start cell snapped into inflated free space: go there first, so a
+  // robot pressed against a wall backs off before heading out (no corner cutting).
+  if ((path->front() - p).norm() > 0.1) out.waypoints_m.insert(out.waypoints_m.begin(), path->front());
+  out.claim = FrontierClaim{id_, goal_->x(), goal_->y(), now_s};
+  return out;
+}
+
+bool MapperBehaviour::wants_scan(const MapperPose& pose, double stamp_s) const {
+  if (!last_scan_pose_) return true;
+  const double travel = std::hypot(pose.x_m - last_scan_pose_->x_m, pose.y_m - last_scan_pose_->y_m);
+  const double turn = std::abs(std::remainder(pose.yaw_rad - last_scan_pose_->yaw_rad, 2.0 * M_PI));
+  return travel >= params_.scan_min_travel_m || turn >= params_.scan_min_turn_rad ||
+         stamp_s - last_scan_s_ >= params_.scan_max_interval_s;
+}
+
+ScanMessage MapperBehaviour::make_scan(const MapperPose& pose, double stamp_s,
+                                       double angle_min_rad, double angle_increment_rad,
+                                       double max_range_m, const std::vector<float>& ranges_m) {
+  ScanMessage m;
+  m.robot = id_;
+  m.sequence = next_sequence_++;
+  m.stamp_s = stamp_s;
+  m.x_m = pose.x_m;
+  m.y_m = pose.y_m;
+  m.yaw_rad = pose.yaw_rad;
+  m.angle_min_rad = angle_min_rad;
+  m.angle_increment_rad = angle_increment_rad;
+  m.max_range_m = max_range_m;
+  m.ranges_mm = ranges_to_mm(ranges_m);
+  last_scan_pose_ = pose;
+  last_scan_s_ = stamp_s;
+  return m;
+}
+
+}  // namespace centibots::mapping

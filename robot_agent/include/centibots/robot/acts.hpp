@@ -1,0 +1,221 @@
+#pragma once
+// The paper's act types (section 3, Figure 2) as small state machines the brain steps:
+// map, search-for(robot, OOI, node), guard(agent, object), replace(agent1, agent2),
+// video(direction), track(object), search(room) and rotate(angle). Each act commands the
+// Drive and watches the body and camera; none blocks, reads a clock or touches the radio
+// (the brain reports for them).
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "centibots/robot/devices.hpp"
+#include "centibots/robot/path_planner.hpp"
+
+namespace centibots::robot {
+
+enum class ActStatus : std::uint8_t { kRunning, kSucceeded, kFailed };
+
+struct ActInput {
+  double now_s = 0.0;
+  BodyState body;
+  std::vector<Sighting> sightings;
+};
+
+struct ActParams {
+  double rotate_rate_radps = 1.0;  ///< camera sweep turn rate (2 pi / rate = one sweep)
+  double goal_tolerance_m = 0.3;
+  double stuck_after_s = 8.0;       ///< no 0.3 m of progress this long: replan
+  int max_replans = 6;
+  double evade_after_bumped_s = 1.0;  ///< pressed against a robot this long: back off
+  double evade_s = 1.5;
+  /// A drive may take this many times its planned length at nominal speed (plus 30 s);
+  /// then it ends as if stuck (the body's follower may orbit a waypoint it cannot settle on).
+  double time_budget_factor = 3.0;
+  double nominal_speed_mps = 0.5;
+  double near_enough_m = 3.5;       ///< give up driving this close to the goal: count it reached
+  double track_distance_m = 1.5;    ///< track keeps this far behind the target
+  double track_lost_after_s = 10.0;
+  double face_tolerance_rad = 0.1;
+};
+
+class Act {
+ public:
+  virtual ~Act() = default;
+  virtual ActStatus step(const ActInput& in, Drive& drive) = 0;
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  /// The current state of the machine (tests and status messages).
+  [[nodiscard]] virtual std::string_view phase() const = 0;
+};
+
+/// Plan, drive, replan when stuck (congestion), give up near the goal or after max_replans.
+class GoTo final : public Act {
+ public:
+  enum class Phase : std::uint8_t { kPlanning, kDriving, kEvading, kArrived, kFailed };
+  GoTo(const PathPlanner& planner, Eigen::Vector2d goal_m, ActParams params);
+  ActStatus step(const ActInput& in, Drive& drive) override;
+  [[nodiscard]] std::string_view name() const override { return "goto"; }
+  [[nodiscard]] std::string_view phase() const override;
+  [[nodiscard]] Phase state() const { return phase_; }
+  [[nodiscard]] int replans() const { return replans_; }
+  [[nodiscard]] const Eigen::Vector2d& goal() const { return goal_m_; }
+
+ private:
+  const PathPlanner& planner_;
+  Eigen::Vector2d goal_m_;
+  ActParams params_;
+  Phase phase_ = Phase::kPlanning;
+  int replans_ = 0;
+  Eigen::Vector2d progress_at_m_ = Eigen::Vector2d::Zero();
+  double progress_s_ = 0.0;
+  std::optional<double> bumped_since_s_;
+  std::optional<double> deadline_s_;
+  double evade_until_s_ = 0.0;
+  int evasions_ = 0;
+};
+
+/// rotate(angle): turn in place by angle (sign = direction), measured on odometry.
+class RotateAct final : public Act {
+ public:
+  enum class Phase : std::uint8_t { kStarting, kTurning, kDone };
+  RotateAct(double angle_rad, ActParams params) : angle_rad_(angle_rad), params_(params) {}
+  ActStatus step(const ActInput& in, Drive& drive) override;
+  [[nodiscard]] std::string_view name() const override { return "rotate"; }
+  [[nodiscard]] std::string_view phase() const override;
+  [[nodiscard]] Phase state() const { return phase_; }
+
+ private:
+  double angle_rad_;
+  ActParams params_;
+  Phase phase_ = Phase::kStarting;
+  double last_yaw_ = 0.0;
+  double turned_rad_ = 0.0;
+  double started_s_ = 0.0;
+};
+
+/// search-for(robot, OOI, node): go to the node, stop, sweep 360 degrees with the camera.
+class SearchForAct final : public Act {
+ public:
+  enum class Phase : std::uint8_t { kTravelling, kSweeping, kDone, kFailed };
+  SearchForAct(const PathPlanner& planner, Eigen::Vector2d node_m, ActParams params);
+  ActStatus step(const ActInput& in, Drive& drive) override;
+  [[nodiscard]] std::string_view name() const override { return "search-for"; }
+  [[nodiscard]] std::string_view phase() const override;
+  [[nodiscard]] Phase state() const { return phase_; }
+  /// Where the OOI was seen during this act, if it was.
+  [[nodiscard]] const std::optional<Eigen::Vector2d>& ooi_seen_m() const { return ooi_m_; }
+
+ private:
+  GoTo go_;
+  RotateAct sweep_;
+  Phase phase_ = Phase::kTravelling;
+  std::optional<Eigen::Vector2d> ooi_m_;
+};
+
+/// guard(agent, object) and replace(agent1, agent2): go to the post and stay. Both succeed
+/// on arrival once (reached() turns true; the brain reports) and then keep running, holding
+/// the post. A replace act also names the relieved guard.
+class GuardAct final : public Act {
+ public:
+  enum class Phase : std::uint8_t { kTravelling, kOnPost, kFailed };
+  GuardAct(const PathPlanner& planner, Eigen::Vector2d post_m, ActParams params,
+           std::optional<std::uint32_t> relieves = std::nullopt);
+  ActStatus step(const ActInput& in, Drive& drive) override;
+  [[nodiscard]] std::string_view name() const override {
+    return relieves_ ? "replace" : "guard";
+  }
+  [[nodiscard]] std::string_view phase() const override;
+  [[nodiscard]] Phase state() const { return phase_; }
+  [[nodiscard]] bool reached() const { return phase_ == Phase::kOnPost; }
+  [[nodiscard]] std::optional<std::uint32_t> relieves() const { return relieves_; }
+
+ private:
+  GoTo go_;
+  Phase phase_ = Phase::kTravelling;
+  std::optional<std::uint32_t> relieves_;
+};
+
+/// video(direction): face a direction and film (runs until the brain ends it).
+class VideoAct final : public Act {
+ public:
+  enum class Phase : std::uint8_t { kFacing, kFilming };
+  VideoAct(double direction_rad, ActParams params) : direction_rad_(direction_rad), params_(params) {}
+  ActStatus step(const ActInput& in, Drive& drive) override;
+  [[nodiscard]] std::string_view name() const override { return "video"; }
+  [[nodiscard]] std::string_view phase() const override;
+  [[nodiscard]] Phase state() const { return phase_; }
+
+ private:
+  double direction_rad_;
+  ActParams params_;
+  Phase phase_ = Phase::kFacing;
+};
+
+/// track(object): follow a moving target the camera sees; turn in place to find it again;
+/// fail when it stays out of sight for track_lost_after_s.
+class TrackAct final : public Act {
+ public:
+  enum class Phase : std::uint8_t { kLooking, kFollowing, kLost };
+  TrackAct(std::uint32_t target, ActParams params) : target_(target), params_(params) {}
+  ActStatus step(const ActInput& in, Drive& drive) override;
+  [[nodiscard]] std::string_view name() const override { return "track"; }
+  [[nodiscard]] std::string_view phase() const override;
+  [[nodiscard]] Phase state() const { return phase_; }
+
+ private:
+  std::uint32_t target_;
+  ActParams params_;
+  Phase phase_ = Phase::kLooking;
+  std::optional<double> last_seen_s_;
+  std::optional<double> looking_since_s_;
+};
+
+/// search(room): search-for at each of the room's points in turn.
+class SearchRoomAct final : public Act {
+ public:
+  enum class Phase : std::uint8_t { kVisiting, kDone, kFailed };
+  SearchRoomAct(const PathPlanner& planner, std::vector<Eigen::Vector2d> points_m, ActParams params);
+  ActStatus step(const ActInput& in, Drive& drive) override;
+  [[nodiscard]] std::string_view name() const override { return "search-room"; }
+  [[nodiscard]] std::string_view phase() const override;
+  [[nodiscard]] Phase state() const { return phase_; }
+  [[nodiscard]] std::size_t visited() const { return next_; }
+
+ private:
+  const PathPlanner& planner_;
+  std::vector<Eigen::Vector2d> points_m_;
+  ActParams params_;
+  std::unique_ptr<SearchForAct> current_;
+  std::size_t next_ = 0;
+  Phase phase_ = Phase::kVisiting;
+};
+
+/// Mapping is its own issue; the act hands over to a mapper behaviour that names frontier
+/// goals, and drives to each.
+class MapperBehaviour {
+ public:
+  virtual ~MapperBehaviour() = default;
+  /// The next frontier to visit; nullopt when the map is done.
+  virtual std::optional<Eigen::Vector2d> next_goal(const Pose2& pose) = 0;
+};
+
+class MapAct final : public Act {
+ public:
+  enum class Phase : std::uint8_t { kAsking, kTravelling, kDone };
+  MapAct(const PathPlanner& planner, MapperBehaviour& mapper, ActParams params)
+      : planner_(planner), mapper_(mapper), params_(params) {}
+  ActStatus step(const ActInput& in, Drive& drive) override;
+  [[nodiscard]] std::string_view name() const override { return "map"; }
+  [[nodiscard]] std::string_view phase() const override;
+  [[nodiscard]] Phase state() const { return phase_; }
+
+ private:
+  const PathPlanner& planner_;
+  MapperBehaviour& mapper_;
+  ActParams params_;
+  std::unique_ptr<GoTo> go_;
+  Phase phase_ = Phase::kAsking;
+};
+
+}  // namespace centibots::robot

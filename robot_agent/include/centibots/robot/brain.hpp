@@ -1,0 +1,105 @@
+#pragma once
+// The robot behaviour loop (paper section 4): register with dispatchers, ask for jobs
+// (managed: status + request; auction: fetch the open jobs, rank them with the preference
+// function, bid), execute them as acts, report JobDone, send status every second, report
+// the OOI. Connectivity loss (4.2): after connectivity_wait_s with no answer, drive back
+// toward the start while asking, and take nearby jobs meanwhile. Low battery: give the job
+// back (guards wait for their replacement) and head home.
+// Driven by step(now_s) from one thread; the radio's handlers must run on the same thread.
+#include <memory>
+#include <optional>
+#include <set>
+#include <string_view>
+#include <vector>
+
+#include "centibots/common/radio.hpp"
+#include "centibots/dispatch/dispatcher_chooser.hpp"
+#include "centibots/dispatch/dispatcher_config.hpp"
+#include "centibots/dispatch/travel_cost.hpp"
+#include "centibots/robot/acts.hpp"
+#include "centibots/robot/messages.hpp"
+
+namespace centibots::robot {
+
+struct BrainConfig {
+  std::uint32_t robot = 0;
+  Eigen::Vector2d start_m = Eigen::Vector2d::Zero();  ///< where it started (the command center)
+  std::vector<dispatch::TeamId> teams{0};             ///< dispatchers in fallback order
+  dispatch::TeamId preferred_team = 0;
+  dispatch::DispatchMode mode = dispatch::DispatchMode::managed;
+  dispatch::StrategyKind strategy = dispatch::StrategyKind::clustering;  ///< auction ranking
+  dispatch::ChooserConfig chooser;
+  ActParams acts;
+  double status_period_s = 1.0;
+  double connectivity_wait_s = 120.0;  ///< paper 4.2: "2 minutes" by default
+  double request_retry_s = 2.0;        ///< nobody had jobs: ask again after this long
+  double battery_home_below = 0.15;    ///< charge in [0, 1]
+  double ooi_retry_s = 2.0;
+  double ooi_carry_after_s = 10.0;     ///< unacknowledged this long: carry the news home
+  double nearby_radius_m = 6.0;
+};
+
+class RobotBrain {
+ public:
+  enum class Mode : std::uint8_t {
+    kIdle, kWaiting, kWorking, kGuarding, kReturning, kHeadingHome, kCarryingOoi, kHome
+  };
+  RobotBrain(BrainConfig config, const PathPlanner& planner,
+             std::shared_ptr<const dispatch::TravelCost> cost, Drive& drive, const Body& body,
+             radio::Radio& radio);
+  void step(double now_s);
+
+  [[nodiscard]] Mode mode() const { return mode_; }
+  [[nodiscard]] std::string_view mode_name() const;
+  [[nodiscard]] const std::optional<dispatch::Job>& job() const { return job_; }
+  [[nodiscard]] const Act* act() const { return act_.get(); }
+  [[nodiscard]] std::uint32_t jobs_done() const { return jobs_done_; }
+  [[nodiscard]] bool ooi_reported() const { return ooi_acked_; }
+  [[nodiscard]] const std::optional<Eigen::Vector2d>& ooi_seen_m() const { return ooi_m_; }
+
+ private:
+  void register_handlers();
+  void heard_from(const radio::Envelope& e);
+  void send_request(dispatch::TeamId team);
+  void ask_for_work();
+  void start_job(const dispatch::Job& job);
+  void finish_job(bool succeeded);
+  bool try_nearby();
+  void go(Mode mode, const Eigen::Vector2d& goal_m);
+  void drop_job();
+  void send_status();
+  void report_ooi();
+  [[nodiscard]] bool heard_recently() const;
+  [[nodiscard]] static dispatch::TeamId team_of(const radio::Envelope& e);
+  [[nodiscard]] dispatch::Point2 position() const;
+
+  BrainConfig config_;
+  const PathPlanner& planner_;
+  std::shared_ptr<const dispatch::TravelCost> cost_;
+  Drive& drive_;
+  const Body& body_;
+  radio::Radio& radio_;
+  dispatch::DispatcherChooser chooser_;
+  Mode mode_ = Mode::kIdle;
+  std::unique_ptr<Act> act_;
+  std::optional<dispatch::Job> job_;
+  std::vector<dispatch::Job> nearby_known_;
+  std::set<dispatch::JobId> done_;
+  /// Completions not yet known to have arrived (no answer from that dispatcher since):
+  /// re-sent before every request, so a JobDone lost out of range is not lost for good.
+  std::vector<dispatch::Job> unconfirmed_done_;
+  std::uint32_t jobs_done_ = 0;
+  BodyState state_;
+  std::vector<Sighting> sightings_;
+  double now_s_ = 0.0;
+  double last_heard_s_ = 0.0;
+  double next_status_s_ = 0.0;
+  double next_request_s_ = 0.0;
+  double next_done_resend_s_ = 0.0;
+  std::optional<Eigen::Vector2d> ooi_m_;
+  double ooi_seen_s_ = 0.0;
+  double next_ooi_s_ = 0.0;
+  bool ooi_acked_ = false;
+};
+
+}  // namespace centibots::robot

@@ -1,0 +1,72 @@
+#pragma once
+// The robot's own path planner: A* on the inflated occupancy grid (8-connected, octile
+// heuristic, no corner cutting), then string pulling into a few waypoints with line-of-sight
+// checks on the same grid. The paper's robots planned on the map they had built (section 3);
+// the twin gives them the true map, inflated by the body radius.
+#include <Eigen/Core>
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "centibots/common/expected.hpp"
+#include "centibots/common/occupancy_grid.hpp"
+
+namespace centibots::robot {
+
+enum class PlanErrorCode : std::uint8_t {
+  kStartBlocked,  ///< no free cell near the start (the robot is inside an inflated wall)
+  kGoalBlocked,   ///< no free cell near the goal
+  kNoPath,        ///< start and goal are in different free components
+  kCancelled,     ///< the cancel callback said stop
+  kDeadline,      ///< the deadline passed before a path was found
+};
+struct PlanError {
+  PlanErrorCode code = PlanErrorCode::kNoPath;
+  std::string message;
+};
+
+struct PlanStop {
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  std::function<bool()> cancel;
+};
+
+struct PlannedPath {
+  std::vector<Eigen::Vector2d> cells_m;    ///< every cell centre, start to goal
+  std::vector<Eigen::Vector2d> waypoints_m;  ///< simplified; the last one is the goal
+  double length_m = 0.0;                     ///< of the cell path
+};
+
+class PathPlanner {
+ public:
+  /// `inflated` must already be inflated by the body radius (common/inflation.hpp).
+  explicit PathPlanner(OccupancyGrid inflated, double snap_radius_m = 0.5);
+  /// A start or goal on an inflated cell is moved to the nearest free cell within
+  /// snap_radius_m (robots graze walls; SPARE vertices may sit close to one).
+  [[nodiscard]] Expected<PlannedPath, PlanError> plan(const Eigen::Vector2d& start_m,
+                                                      const Eigen::Vector2d& goal_m,
+                                                      const PlanStop& stop = {}) const;
+  /// True when the straight segment crosses only free cells.
+  [[nodiscard]] bool line_of_sight(CellIndex a, CellIndex b) const;
+  [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
+  /// Plans asked for and plans that failed (diagnostics; not thread-safe).
+  [[nodiscard]] std::size_t plans() const { return plans_; }
+  [[nodiscard]] std::size_t failures() const { return failures_; }
+
+ private:
+  [[nodiscard]] std::optional<CellIndex> snap(CellIndex c) const;
+  [[nodiscard]] Expected<PlannedPath, PlanError> search(const Eigen::Vector2d& start_m,
+                                                        const Eigen::Vector2d& goal_m,
+                                                        const PlanStop& stop) const;
+  OccupancyGrid grid_;
+  int snap_cells_;
+  mutable std::size_t plans_ = 0;
+  mutable std::vector<float> cost_;
+  mutable std::vector<std::int32_t> parent_;
+  mutable std::vector<std::uint32_t> stamp_;
+  mutable std::uint32_t generation_ = 0;
+  mutable std::size_t failures_ = 0;
+};
+
+}  // namespace centibots::robot

@@ -1,0 +1,310 @@
+#include "centibots/robot/acts.hpp"
+
+#include <cmath>
+
+namespace centibots::robot {
+namespace {
+double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
+}  // namespace
+
+// ---- GoTo
+GoTo::GoTo(const PathPlanner& planner, Eigen::Vector2d goal_m, ActParams params)
+    : planner_(planner), goal_m_(std::move(goal_m)), params_(params) {}
+
+std::string_view GoTo::phase() const {
+  switch (phase_) {
+    case Phase::kPlanning: return "planning";
+    case Phase::kDriving: return "driving";
+    case Phase::kEvading: return "evading";
+    case Phase::kArrived: return "arrived";
+    case Phase::kFailed: return "failed";
+  }
+  return "?";
+}
+
+ActStatus GoTo::step(const ActInput& in, Drive& drive) {
+  const Eigen::Vector2d p = in.body.odometry_pose.position();
+  const double d = (p - goal_m_).norm();
+  if (phase_ == Phase::kArrived) return ActStatus::kSucceeded;
+  if (phase_ == Phase::kFailed) return ActStatus::kFailed;
+  if (d <= params_.goal_tolerance_m) {
+    drive.stop();
+    phase_ = Phase::kArrived;
+    return ActStatus::kSucceeded;
+  }
+  if (phase_ == Phase::kPlanning) {
+    auto path = planner_.plan(p, goal_m_);
+    if (!path) {
+      drive.stop();
+      phase_ = d <= params_.near_enough_m ? Phase::kArrived : Phase::kFailed;
+      return phase_ == Phase::kArrived ? ActStatus::kSucceeded : ActStatus::kFailed;
+    }
+    drive.follow(path->waypoints_m);
+    if (!deadline_s_)
+      deadline_s_ = in.now_s + 30.0 + params_.time_budget_factor * path->length_m / params_.nominal_speed_mps;
+    phase_ = Phase::kDriving;
+    progress_at_m_ = p;
+    progress_s_ = in.now_s;
+    return ActStatus::kRunning;
+  }
+  if (phase_ == Phase::kEvading) {
+    if (in.now_s >= evade_until_s_) phase_ = Phase::kPlanning;
+    return ActStatus::kRunning;
+  }
+  // Congestion: pressed against another body for a while, back off turning (alternate sides
+  // so two robots nose to nose do not mirror each other forever), then replan.
+  if (in.body.bumped) {
+    if (!bumped_since_s_) bumped_since_s_ = in.now_s;
+    if (in.now_s - *bumped_since_s_ > params_.evade_after_bumped_s) {
+      bumped_since_s_.reset();
+      if (evasions_ >= 2 * params_.max_replans) {  // a jam that does not clear: as if stuck
+        drive.stop();
+        phase_ = d <= params_.near_enough_m ? Phase::kArrived : Phase::kFailed;
+        return phase_ == Phase::kArrived ? ActStatus::kSucceeded : ActStatus::kFailed;
+      }
+      ++evasions_;
+      drive.velocity(-0.15, (evasions_ % 2 == 0 ? 1.0 : -1.0) * 0.8);
+      evade_until_s_ = in.now_s + params_.evade_s;
+      phase_ = Phase::kEvading;
+      return ActStatus::kRunning;
+    }
+  } else {
+    bumped_since_s_.reset();
+  }
+  // Driving. The body reached the last (snapped) waypoint: that is the goal as planned.
+  if (in.body.waypoints_done) {
+    drive.stop();
+    phase_ = Phase::kArrived;
+    return ActStatus::kSucceeded;
+  }
+  if (deadline_s_ && in.now_s > *deadline_s_) {
+    drive.stop();
+    phase_ = d <= params_.near_enough_m ? Phase::kArrived : Phase::kFailed;
+    return phase_ == Phase::kArrived ? ActStatus::kSucceeded : ActStatus::kFailed;
+  }
+  if ((p - progress_at_m_).norm() > 0.3) {
+    progress_at_m_ = p;
+    progress_s_ = in.now_s;
+  } else if (in.now_s - progress_s_ > params_.stuck_after_s) {
+    // Stuck in a crowd or on a corner: replan from here; give up near the goal.
+    if (d <= params_.near_enough_m || replans_ >= params_.max_replans) {
+      drive.stop();
+      phase_ = d <= params_.near_enough_m ? Phase::kArrived : Phase::kFailed;
+      return phase_ == Phase::kArrived ? ActStatus::kSucceeded : ActStatus::kFailed;
+    }
+    ++replans_;
+    phase_ = Phase::kPlanning;
+  }
+  return ActStatus::kRunning;
+}
+
+// ---- RotateAct
+std::string_view RotateAct::phase() const {
+  switch (phase_) {
+    case Phase::kStarting: return "starting";
+    case Phase::kTurning: return "turning";
+    case Phase::kDone: return "done";
+  }
+  return "?";
+}
+
+ActStatus RotateAct::step(const ActInput& in, Drive& drive) {
+  const double yaw = in.body.odometry_pose.yaw_rad;
+  if (phase_ == Phase::kDone) return ActStatus::kSucceeded;
+  if (phase_ == Phase::kStarting) {
+    last_yaw_ = yaw;
+    started_s_ = in.now_s;
+    phase_ = Phase::kTurning;
+    drive.velocity(0.0, std::copysign(params_.rotate_rate_radps, angle_rad_));
+    return ActStatus::kRunning;
+  }
+  turned_rad_ += wrap(yaw - last_yaw_);
+  last_yaw_ = yaw;
+  // A turn blocked by a neighbour's body ends after three times its duration: the camera
+  // has seen what it could.
+  const double limit_s = 3.0 * std::abs(angle_rad_) / params_.rotate_rate_radps;
+  if (std::abs(turned_rad_) >= std::abs(angle_rad_) || in.now_s - started_s_ > limit_s) {
+    drive.stop();
+    phase_ = Phase::kDone;
+    return ActStatus::kSucceeded;
+  }
+  drive.velocity(0.0, std::copysign(params_.rotate_rate_radps, angle_rad_));
+  return ActStatus::kRunning;
+}
+
+// ---- SearchForAct
+SearchForAct::SearchForAct(const PathPlanner& planner, Eigen::Vector2d node_m, ActParams params)
+    : go_(planner, std::move(node_m), params), sweep_(2.0 * M_PI, params) {}
+
+std::string_view SearchForAct::phase() const {
+  switch (phase_) {
+    case Phase::kTravelling: return "travelling";
+    case Phase::kSweeping: return "sweeping";
+    case Phase::kDone: return "done";
+    case Phase::kFailed: return "failed";
+  }
+  return "?";
+}
+
+ActStatus SearchForAct::step(const ActInput& in, Drive& drive) {
+  for (const auto& s : in.sightings)
+    if (s.is_ooi && !ooi_m_) ooi_m_ = s.position_m;
+  switch (phase_) {
+    case Phase::kTravelling: {
+      const auto st = go_.step(in, drive);
+      if (st == ActStatus::kFailed) phase_ = Phase::kFailed;
+      if (st == ActStatus::kSucceeded) {
+        phase_ = Phase::kSweeping;
+        sweep_.step(in, drive);  // starts the turn this tick
+      }
+      break;
+    }
+    case Phase::kSweeping:
+      if (sweep_.step(in, drive) == ActStatus::kSucceeded) phase_ = Phase::kDone;
+      break;
+    case Phase::kDone:
+    case Phase::kFailed: break;
+  }
+  if (phase_ == Phase::kDone) return ActStatus::kSucceeded;
+  if (phase_ == Phase::kFailed) return ActStatus::kFailed;
+  return ActStatus::kRunning;
+}
+
+// ---- GuardAct
+GuardAct::GuardAct(const PathPlanner& planner, Eigen::Vector2d post_m, ActParams params,
+                   std::optional<std::uint32_t> relieves)
+    : go_(planner, std::move(post_m), params), relieves_(relieves) {}
+
+std::string_view GuardAct::phase() const {
+  switch (phase_) {
+    case Phase::kTravelling: return "travelling";
+    case Phase::kOnPost: return "on-post";
+    case Phase::kFailed: return "failed";
+  }
+  return "?";
+}
+
+ActStatus GuardAct::step(const ActInput& in, Drive& drive) {
+  if (phase_ == Phase::kTravelling) {
+    const auto st = go_.step(in, drive);
+    if (st == ActStatus::kSucceeded) phase_ = Phase::kOnPost;
+    if (st == ActStatus::kFailed) phase_ = Phase::kFailed;
+  }
+  // On post the guard stays: arrival is reported as success, and the act keeps holding.
+  if (phase_ == Phase::kOnPost) return ActStatus::kSucceeded;
+  return phase_ == Phase::kFailed ? ActStatus::kFailed : ActStatus::kRunning;
+}
+
+// ---- VideoAct
+std::string_view VideoAct::phase() const {
+  return phase_ == Phase::kFacing ? "facing" : "filming";
+}
+
+ActStatus VideoAct::step(const ActInput& in, Drive& drive) {
+  const double err = wrap(direction_rad_ - in.body.odometry_pose.yaw_rad);
+  if (std::abs(err) <= params_.face_tolerance_rad) {
+    if (phase_ == Phase::kFacing) drive.stop();
+    phase_ = Phase::kFilming;
+  } else {
+    phase_ = Phase::kFacing;
+    drive.velocity(0.0, std::copysign(params_.rotate_rate_radps, err));
+  }
+  return ActStatus::kRunning;
+}
+
+// ---- TrackAct
+std::string_view TrackAct::phase() const {
+  switch (phase_) {
+    case Phase::kLooking: return "looking";
+    case Phase::kFollowing: return "following";
+    case Phase::kLost: return "lost";
+  }
+  return "?";
+}
+
+ActStatus TrackAct::step(const ActInput& in, Drive& drive) {
+  if (phase_ == Phase::kLost) return ActStatus::kFailed;
+  const Sighting* seen = nullptr;
+  for (const auto& s : in.sightings)
+    if (s.target == target_) seen = &s;
+  if (seen != nullptr) {
+    phase_ = Phase::kFollowing;
+    last_seen_s_ = in.now_s;
+    looking_since_s_.reset();
+    const double range = (seen->position_m - in.body.odometry_pose.position()).norm();
+    const double v = range > params_.track_distance_m ? 0.5 : 0.0;
+    drive.velocity(v, 1.5 * seen->bearing_rad);
+    return ActStatus::kRunning;
+  }
+  if (!looking_since_s_) looking_since_s_ = in.now_s;
+  phase_ = Phase::kLooking;
+  if (in.now_s - *looking_since_s_ > params_.track_lost_after_s) {
+    drive.stop();
+    phase_ = Phase::kLost;
+    return ActStatus::kFailed;
+  }
+  drive.velocity(0.0, params_.rotate_rate_radps);
+  return ActStatus::kRunning;
+}
+
+// ---- SearchRoomAct
+SearchRoomAct::SearchRoomAct(const PathPlanner& planner, std::vector<Eigen::Vector2d> points_m,
+                             ActParams params)
+    : planner_(planner), points_m_(std::move(points_m)), params_(params) {}
+
+std::string_view SearchRoomAct::phase() const {
+  switch (phase_) {
+    case Phase::kVisiting: return "visiting";
+    case Phase::kDone: return "done";
+    case Phase::kFailed: return "failed";
+  }
+  return "?";
+}
+
+ActStatus SearchRoomAct::step(const ActInput& in, Drive& drive) {
+  if (phase_ == Phase::kVisiting) {
+    if (next_ >= points_m_.size()) {
+      phase_ = Phase::kDone;
+    } else {
+      if (!current_) current_ = std::make_unique<SearchForAct>(planner_, points_m_[next_], params_);
+      const auto st = current_->step(in, drive);
+      if (st == ActStatus::kFailed) phase_ = Phase::kFailed;
+      if (st == ActStatus::kSucceeded) {
+        current_.reset();
+        if (++next_ >= points_m_.size()) phase_ = Phase::kDone;
+      }
+    }
+  }
+  if (phase_ == Phase::kDone) return ActStatus::kSucceeded;
+  return phase_ == Phase::kFailed ? ActStatus::kFailed : ActStatus::kRunning;
+}
+
+// ---- MapAct
+std::string_view MapAct::phase() const {
+  switch (phase_) {
+    case Phase::kAsking: return "asking";
+    case Phase::kTravelling: return "travelling";
+    case Phase::kDone: return "done";
+  }
+  return "?";
+}
+
+ActStatus MapAct::step(const ActInput& in, Drive& drive) {
+  if (phase_ == Phase::kAsking) {
+    const auto goal = mapper_.next_goal(in.body.odometry_pose);
+    if (!goal) {
+      drive.stop();
+      phase_ = Phase::kDone;
+      return ActStatus::kSucceeded;
+    }
+    go_ = std::make_unique<GoTo>(planner_, *goal, params_);
+    phase_ = Phase::kTravelling;
+  }
+  if (phase_ == Phase::kTravelling) {
+    // A frontier that cannot be reached is skipped: the mapper picks another.
+    if (go_->step(in, drive) != ActStatus::kRunning) phase_ = Phase::kAsking;
+  }
+  return phase_ == Phase::kDone ? ActStatus::kSucceeded : ActStatus::kRunning;
+}
+
+}  // namespace centibots::robot

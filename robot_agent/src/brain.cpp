@@ -1,0 +1,308 @@
+#include "centibots/robot/brain.hpp"
+
+#include "centibots/common/radio_addresses.hpp"
+#include "centibots/dispatch/strategy.hpp"
+
+namespace centibots::robot {
+using dispatch::Job;
+using dispatch::JobKind;
+
+RobotBrain::RobotBrain(BrainConfig config, const PathPlanner& planner,
+                       std::shared_ptr<const dispatch::TravelCost> cost, Drive& drive,
+                       const Body& body, radio::Radio& radio)
+    : config_(std::move(config)), planner_(planner), cost_(std::move(cost)), drive_(drive),
+      body_(body), radio_(radio),
+      chooser_(config_.teams, config_.preferred_team, config_.chooser) {
+  register_handlers();
+}
+
+std::string_view RobotBrain::mode_name() const {
+  switch (mode_) {
+    case Mode::kIdle: return "idle";
+    case Mode::kWaiting: return "waiting";
+    case Mode::kWorking: return "working";
+    case Mode::kGuarding: return "guarding";
+    case Mode::kReturning: return "returning";
+    case Mode::kHeadingHome: return "heading-home";
+    case Mode::kCarryingOoi: return "carrying-ooi";
+    case Mode::kHome: return "home";
+  }
+  return "?";
+}
+
+dispatch::TeamId RobotBrain::team_of(const radio::Envelope& e) {
+  return static_cast<dispatch::TeamId>(e.source - radio::kDispatcherBase);
+}
+dispatch::Point2 RobotBrain::position() const {
+  return {state_.odometry_pose.x_m, state_.odometry_pose.y_m};
+}
+bool RobotBrain::heard_recently() const {
+  return now_s_ - last_heard_s_ < config_.connectivity_wait_s;
+}
+
+void RobotBrain::heard_from(const radio::Envelope& e) {
+  last_heard_s_ = now_s_;
+  const auto team = team_of(e);
+  std::erase_if(unconfirmed_done_, [&](const Job& j) { return j.team == team; });
+}
+
+void RobotBrain::register_handlers() {
+  radio_.on<JobAssignmentMsg>([this](const radio::Envelope& e, const JobAssignmentMsg& m) {
+    heard_from(e);
+    if (done_.count(m.job.id) != 0) {
+      // Our JobDone was lost: the dispatcher re-sent the job. Report again, ask again.
+      radio_.send(e.source, JobDoneMsg({m.robot, m.job.id}));
+      send_request(team_of(e));
+      return;
+    }
+    if (mode_ != Mode::kWaiting && mode_ != Mode::kIdle && mode_ != Mode::kReturning) return;
+    chooser_.on_job(team_of(e), now_s_);
+    nearby_known_ = m.nearby_open;
+    start_job(m.job);
+  });
+  radio_.on<NoJobMsg>([this](const radio::Envelope& e, const NoJobMsg& m) {
+    heard_from(e);
+    if (mode_ != Mode::kWaiting) return;
+    if (m.reason == dispatch::NoJobReason::bids_exhausted) return send_request(team_of(e));
+    if (const auto next = chooser_.on_no_jobs(team_of(e), now_s_)) return send_request(*next);
+    mode_ = Mode::kIdle;
+    next_request_s_ = now_s_ + config_.request_retry_s;
+  });
+  radio_.on<OpenJobsOfferMsg>([this](const radio::Envelope& e, const OpenJobsOfferMsg& m) {
+    heard_from(e);
+    if (mode_ != Mode::kWaiting) return;
+    dispatch::PreferenceInput in{position(), state_.battery_level, jobs_done_, m.home_jobs,
+                                 m.stealable};
+    dispatch::PreferenceParams params;
+    params.strategy = config_.strategy;
+    BidMsg bid;
+    bid.robot = config_.robot;
+    bid.round = m.round;
+    for (const auto& r : dispatch::rank_jobs(in, m.jobs, params, *cost_)) bid.ranked.push_back(r.job);
+    radio_.send(e.source, bid);
+  });
+  radio_.on<BidRejectedMsg>([this](const radio::Envelope& e, const BidRejectedMsg&) {
+    heard_from(e);
+    if (mode_ == Mode::kWaiting) mode_ = Mode::kIdle;
+  });
+  radio_.on<ClaimAcceptedMsg>(
+      [this](const radio::Envelope& e, const ClaimAcceptedMsg&) { heard_from(e); });
+  radio_.on<ClaimRejectedMsg>([this](const radio::Envelope& e, const ClaimRejectedMsg& m) {
+    heard_from(e);
+    if (job_ && job_->id == m.job && mode_ == Mode::kWorking) drop_job();
+  });
+  radio_.on<JobRevokedMsg>([this](const radio::Envelope& e, const JobRevokedMsg& m) {
+    heard_from(e);
+    if (job_ && job_->id == m.job && (mode_ == Mode::kWorking || mode_ == Mode::kGuarding))
+      drop_job();
+  });
+  radio_.on<RelieveMsg>([this](const radio::Envelope& e, const RelieveMsg&) {
+    heard_from(e);
+    // replace(agent1, agent2) is complete: the relieved guard heads home (paper section 3).
+    if (mode_ == Mode::kGuarding) go(Mode::kHeadingHome, config_.start_m);
+  });
+  radio_.on<OoiAck>([this](const radio::Envelope&, const OoiAck&) {
+    last_heard_s_ = now_s_;
+    ooi_acked_ = true;
+    if (mode_ == Mode::kCarryingOoi) {
+      act_.reset();
+      mode_ = Mode::kIdle;
+    }
+  });
+}
+
+void RobotBrain::send_request(dispatch::TeamId team) {
+  const int to = radio::kDispatcherBase + static_cast<int>(team);
+  for (const auto& j : unconfirmed_done_)
+    radio_.send(radio::kDispatcherBase + static_cast<int>(j.team), JobDoneMsg({config_.robot, j.id}));
+  mode_ = Mode::kWaiting;
+  if (config_.mode == dispatch::DispatchMode::auction) {
+    radio_.send(to, OpenJobsQueryMsg({config_.robot}));
+    return;
+  }
+  dispatch::JobRequest r{config_.robot, position(), state_.battery_level, jobs_done_};
+  radio_.send(to, JobRequestMsg(r));
+}
+
+void RobotBrain::ask_for_work() {
+  if (now_s_ < next_request_s_) return;
+  next_request_s_ = now_s_ + config_.request_retry_s;
+  if (const auto team = chooser_.begin_request(now_s_)) send_request(*team);
+}
+
+void RobotBrain::start_job(const Job& job) {
+  job_ = job;
+  const Eigen::Vector2d p(job.position_m.x_m, job.position_m.y_m);
+  switch (job.kind) {
+    case JobKind::search_for: act_ = std::make_unique<SearchForAct>(planner_, p, config_.acts); break;
+    case JobKind::guard: act_ = std::make_unique<GuardAct>(planner_, p, config_.acts); break;
+    case JobKind::replace:
+      act_ = std::make_unique<GuardAct>(planner_, p, config_.acts, job.replaces);
+      break;
+    case JobKind::video: act_ = std::make_unique<VideoAct>(0.0, config_.acts); break;
+    case JobKind::track: act_ = std::make_unique<TrackAct>(job.node, config_.acts); break;
+    case JobKind::search_room:
+      act_ = std::make_unique<SearchRoomAct>(planner_, std::vector<Eigen::Vector2d>{p}, config_.acts);
+      break;
+  }
+  mode_ = Mode::kWorking;
+}
+
+void RobotBrain::drop_job() {
+  act_.reset();
+  job_.reset();
+  drive_.stop();
+  mode_ = Mode::kIdle;
+  next_request_s_ = now_s_;
+}
+
+void RobotBrain::finish_job(bool succeeded) {
+  const Job job = *job_;
+  const int to = radio::kDispatcherBase + static_cast<int>(job.team);
+  if (!succeeded) {
+    radio_.send(to, JobAbandonedMsg({config_.robot, job.id}));
+    drop_job();
+    return;
+  }
+  radio_.send(to, JobDoneMsg({config_.robot, job.id}));
+  done_.insert(job.id);
+  unconfirmed_done_.push_back(job);
+  ++jobs_done_;
+  if (job.kind == JobKind::guard || job.kind == JobKind::replace) {
+    mode_ = Mode::kGuarding;  // the act keeps holding the post
+    return;
+  }
+  drop_job();
+  try_nearby();
+}
+
+bool RobotBrain::try_nearby() {
+  // Nearby jobs (paper 4.2): take the closest known open job at once and claim it.
+  std::vector<Job> open;
+  for (const auto& j : nearby_known_)
+    if (done_.count(j.id) == 0) open.push_back(j);
+  nearby_known_ = open;
+  const auto pick = dispatch::pick_nearby_job(position(), open, config_.nearby_radius_m, *cost_);
+  if (!pick) return false;
+  for (const auto& j : open) {
+    if (j.id != pick->job) continue;
+    radio_.send(radio::kDispatcherBase + static_cast<int>(j.team), JobClaimMsg({config_.robot, j.id}));
+    std::erase_if(nearby_known_, [&](const Job& k) { return k.id == j.id; });
+    start_job(j);
+    return true;
+  }
+  return false;
+}
+
+void RobotBrain::go(Mode mode, const Eigen::Vector2d& goal_m) {
+  act_ = std::make_unique<GoTo>(planner_, goal_m, config_.acts);
+  job_.reset();
+  mode_ = mode;
+}
+
+void RobotBrain::send_status() {
+  using dispatch::TaskStatus;
+  dispatch::RobotStatus s{config_.robot, position(), state_.battery_level, TaskStatus::idle, {}};
+  if (job_) s.current_job = job_->id;
+  switch (mode_) {
+    case Mode::kWorking:
+      s.task_status = act_ && act_->phase() == "travelling" ? TaskStatus::travelling : TaskStatus::working;
+      break;
+    case Mode::kGuarding: s.task_status = TaskStatus::working; break;
+    case Mode::kReturning:
+    case Mode::kHeadingHome:
+    case Mode::kCarryingOoi: s.task_status = TaskStatus::returning; break;
+    default: break;
+  }
+  radio_.send(radio::kAllBaseServices, RobotStatusMsg(s));
+}
+
+void RobotBrain::report_ooi() {
+  if (now_s_ < next_ooi_s_) return;
+  next_ooi_s_ = now_s_ + config_.ooi_retry_s;
+  OoiReport r{config_.robot, {ooi_m_->x(), ooi_m_->y()}, ooi_seen_s_};
+  radio_.send(radio::kCommanderAddress, r);
+  // No answer for a while: no route to the command center. Carry the news toward it.
+  if (now_s_ - ooi_seen_s_ > config_.ooi_carry_after_s && mode_ != Mode::kCarryingOoi &&
+      mode_ != Mode::kGuarding) {
+    if (job_ && mode_ == Mode::kWorking)
+      radio_.send(radio::kDispatcherBase + static_cast<int>(job_->team),
+                  JobAbandonedMsg({config_.robot, job_->id}));
+    go(Mode::kCarryingOoi, config_.start_m);
+  }
+}
+
+void RobotBrain::step(double now_s) {
+  if (now_s_ == 0.0 && last_heard_s_ == 0.0) last_heard_s_ = now_s;
+  now_s_ = now_s;
+  state_ = body_.state();
+  sightings_ = body_.camera();
+  for (const auto& s : sightings_) {
+    if (s.is_ooi && !ooi_m_) {
+      ooi_m_ = s.position_m;
+      ooi_seen_s_ = now_s;
+    }
+  }
+  if (now_s >= next_status_s_) {
+    next_status_s_ = now_s + config_.status_period_s;
+    send_status();
+  }
+  if (ooi_m_ && !ooi_acked_) report_ooi();
+  // A guard never asks again, so its lost JobDone (no route yet: the backbone is still
+  // forming) would never be repeated: re-send unconfirmed completions periodically.
+  if (!unconfirmed_done_.empty() && now_s >= next_done_resend_s_) {
+    next_done_resend_s_ = now_s + config_.request_retry_s;
+    for (const auto& j : unconfirmed_done_)
+      radio_.send(radio::kDispatcherBase + static_cast<int>(j.team), JobDoneMsg({config_.robot, j.id}));
+  }
+  // Low battery: give the job back and head home; a guard waits for its replacement.
+  if (state_.battery_level < config_.battery_home_below &&
+      (mode_ == Mode::kIdle || mode_ == Mode::kWaiting || mode_ == Mode::kWorking)) {
+    if (job_) finish_job(false);
+    go(Mode::kHeadingHome, config_.start_m);
+  }
+  const ActInput in{now_s, state_, sightings_};
+  switch (mode_) {
+    case Mode::kIdle:
+      ask_for_work();
+      if (!heard_recently()) go(Mode::kReturning, config_.start_m);
+      break;
+    case Mode::kWaiting:
+      if (const auto next = chooser_.poll(now_s)) send_request(*next);
+      else if (!chooser_.pending()) mode_ = Mode::kIdle;
+      if (!heard_recently()) go(Mode::kReturning, config_.start_m);
+      break;
+    case Mode::kWorking: {
+      const auto st = act_->step(in, drive_);
+      if (st != ActStatus::kRunning) finish_job(st == ActStatus::kSucceeded);
+      break;
+    }
+    case Mode::kGuarding: act_->step(in, drive_); break;
+    case Mode::kReturning:
+      // Back toward the start while checking connectivity; nearby jobs meanwhile.
+      if (heard_recently()) {
+        drop_job();
+        break;
+      }
+      if (try_nearby()) break;
+      if (act_ && act_->step(in, drive_) != ActStatus::kRunning) act_.reset();
+      if (now_s >= next_request_s_) {
+        next_request_s_ = now_s + config_.request_retry_s;
+        if (const auto team = chooser_.begin_request(now_s)) {
+          send_request(*team);
+          mode_ = Mode::kReturning;
+        }
+      }
+      break;
+    case Mode::kHeadingHome:
+    case Mode::kCarryingOoi:
+      if (act_ && act_->step(in, drive_) != ActStatus::kRunning) {
+        act_.reset();
+        mode_ = mode_ == Mode::kCarryingOoi ? Mode::kIdle : Mode::kHome;
+      }
+      break;
+    case Mode::kHome: break;
+  }
+}
+
+}  // namespace centibots::robot

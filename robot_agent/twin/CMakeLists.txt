@@ -1,0 +1,12 @@
+# The in-process twin: world + brains + dispatchers + commander on one thread.
+centibots_add_library(twin
+  SOURCES
+    src/commander.cpp
+    src/mission_record.cpp
+    src/tg_travel_cost.cpp
+    src/twin.cpp
+    src/world_radio.cpp
+  DEPS centibots::robot centibots::world centibots::spare centibots::dispatch)
+# Target name differs from the library (centibots_twin); the binary is bin/centibots_twin.
+centibots_add_executable(centibots_twin_app SOURCES app/main.cpp DEPS centibots::twin CLI11::CLI11)
+set_target_properties(centibots_twin_app PROPERTIES OUTPUT_NAME centibots_twin)

@@ -1,0 +1,65 @@
+#pragma once
+// The in-process twin (DESIGN.md, "One brain, two bodies"): one World, N robot brains,
+// K team dispatchers and the commander, wired on one thread over the world's radio medium
+// (WorldRadioHub), seeded, stepping as fast as the CPU allows.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "centibots/common/expected.hpp"
+#include "centibots/common/occupancy_grid.hpp"
+#include "centibots/dispatch/dispatcher_config.hpp"
+#include "centibots/twin/mission_record.hpp"
+
+namespace centibots::twin {
+
+struct TwinConfig {
+  std::string map_yaml = "config/buildings/office.yaml";
+  int robots = 20;
+  int dispatchers = 1;
+  dispatch::DispatchMode mode = dispatch::DispatchMode::managed;
+  dispatch::StrategyKind strategy = dispatch::StrategyKind::clustering;
+  bool congestion = true;
+  std::uint64_t seed = 1;
+  /// Failure injection: this fraction of the robots is killed at kill_at_s.
+  std::optional<double> kill_fraction;
+  double kill_at_s = 60.0;
+  /// Run the protect stage after the search (else stop when the search is complete).
+  bool protect = true;
+  /// The protect stage ends this long after every post is occupied.
+  double protect_hold_s = 10.0;
+  double max_sim_s = 3600.0;
+  /// Stop the search when the OOI is found (the paper's mission) instead of finishing it.
+  bool protect_after_search = true;
+  double requeue_after_s = 30.0;
+  /// The robots' connectivity wait (paper 4.2 uses 2 min; the twin's building is small and
+  /// its radio short, so robots head back sooner by default).
+  double connectivity_wait_s = 30.0;
+};
+
+struct TwinResult {
+  MissionRecord record;
+  std::optional<double> search_completion_s;
+  std::optional<double> ooi_found_s;
+  std::optional<double> protect_complete_s;  ///< every guard post occupied
+  std::size_t search_jobs = 0;
+  std::size_t search_jobs_done = 0;
+  std::size_t guard_posts = 0;
+  std::size_t guard_posts_occupied = 0;
+  std::size_t robots_killed = 0;
+  double sim_time_s = 0.0;
+  double wall_s = 0.0;
+  double lower_bound_s = 0.0;  ///< dispatch::mission_lower_bound on the TG metric
+  double robot_speed_mps = 0.0;
+  std::size_t plans = 0;          ///< A* runs of all robots
+  std::size_t plan_failures = 0;
+  /// How many robots end in each brain mode ("idle 3, guarding 12, ...").
+  std::string final_modes;
+};
+
+/// Loads the map (relative paths from the working directory) and runs the mission.
+Expected<TwinResult, std::string> run_twin(const TwinConfig& config);
+/// The same on a grid already in memory.
+Expected<TwinResult, std::string> run_twin(const TwinConfig& config, const OccupancyGrid& grid);
+
+}  // namespace centibots::twin

@@ -1,0 +1,302 @@
+#include "centibots/twin/twin.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "centibots/common/inflation.hpp"
+#include "centibots/common/map_io.hpp"
+#include "centibots/common/radio_addresses.hpp"
+#include "centibots/common/rng.hpp"
+#include "centibots/dispatch/dispatcher.hpp"
+#include "centibots/dispatch/lower_bound.hpp"
+#include "centibots/robot/brain.hpp"
+#include "centibots/twin/commander.hpp"
+#include "centibots/twin/tg_travel_cost.hpp"
+#include "centibots/twin/world_body.hpp"
+#include "centibots/twin/world_radio.hpp"
+#include "spare_placements.hpp"
+
+namespace centibots::twin {
+namespace {
+
+constexpr radio::RadioLimits kLimits{65000, 1000.0, 200.0};
+
+struct RobotSlot {
+  world::RobotId id = 0;
+  std::unique_ptr<WorldBody> body;
+  std::unique_ptr<radio::Transport> transport;
+  std::unique_ptr<radio::Radio> radio;
+  std::unique_ptr<robot::RobotBrain> brain;
+  bool alive = true;
+};
+
+struct TeamSlot {
+  dispatch::TeamId team = 0;
+  std::unique_ptr<dispatch::Dispatcher> dispatcher;
+  std::unique_ptr<radio::Transport> transport;
+  std::unique_ptr<radio::Radio> radio;
+};
+
+class Mission {
+ public:
+  Mission(const TwinConfig& c, std::unique_ptr<world::World> w, spare::Planner planner,
+          const OccupancyGrid& grid)
+      : c_(c), world_(std::move(w)), planner_(std::move(planner)),
+        cost_(std::make_shared<TgTravelCost>(planner_)),
+        path_planner_(inflate_obstacles(grid, robot_type_.radius_m + 0.06)),
+        hub_(*world_, world_->config().base_stations.front().id),
+        placements_(planner_, world_->command_center_m(), c.seed) {}
+
+  Expected<TwinResult, std::string> run();
+
+ private:
+  double now() const { return world_->time_s(); }
+  Expected<bool, std::string> setup();
+  void emit(TeamSlot& t, const std::vector<dispatch::Outgoing>& outs);
+  void on_incoming(TeamSlot& t, const dispatch::Incoming& in);
+  void add_jobs(const std::vector<dispatch::TeamJobs>& split);
+  std::size_t occupied_posts() const;
+  void check_deaths();
+
+  TwinConfig c_;
+  world::RobotTypeConfig robot_type_;
+  std::unique_ptr<world::World> world_;
+  spare::Planner planner_;
+  std::shared_ptr<TgTravelCost> cost_;
+  robot::PathPlanner path_planner_;
+  WorldRadioHub hub_;
+  SparePlacements placements_;
+  MissionRecord record_;
+  std::unique_ptr<Commander> commander_;
+  std::unique_ptr<radio::Transport> commander_transport_;
+  std::unique_ptr<radio::Radio> commander_radio_;
+  std::vector<RobotSlot> robots_;
+  std::vector<TeamSlot> teams_;
+  std::set<dispatch::JobId> completed_;
+  std::map<dispatch::RobotId, dispatch::JobId> last_assigned_;
+  std::size_t killed_ = 0;
+};
+
+Expected<bool, std::string> Mission::setup() {
+  const Eigen::Vector2d cc = world_->command_center_m();
+  const dispatch::Point2 start{cc.x(), cc.y()};
+  std::vector<dispatch::TeamId> team_ids;
+  for (int k = 0; k < c_.dispatchers; ++k) team_ids.push_back(static_cast<dispatch::TeamId>(k));
+  const auto clock = [this] { return now(); };
+  for (auto team : team_ids) {
+    dispatch::DispatcherConfig dc;
+    dc.team = team;
+    dc.mode = c_.mode;
+    dc.strategy = c_.strategy;
+    dc.start_m = start;
+    dc.requeue_after_s = c_.requeue_after_s;
+    dc.protect.enabled = c_.protect;
+    TeamSlot t;
+    t.team = team;
+    t.dispatcher = std::make_unique<dispatch::Dispatcher>(dc, cost_);
+    t.transport = hub_.attach(radio::kDispatcherBase + static_cast<int>(team));
+    t.radio = std::make_unique<radio::Radio>(*t.transport, kLimits, clock);
+    teams_.push_back(std::move(t));
+  }
+  for (auto& t : teams_) {
+    robot::on_incoming(*t.radio, [this, &t](const radio::Envelope&, const dispatch::Incoming& in) {
+      on_incoming(t, in);
+    });
+  }
+  CommanderConfig cc_config;
+  cc_config.teams = team_ids;
+  cc_config.start_m = start;
+  cc_config.protect = c_.protect;
+  cc_config.protect_after_search = c_.protect_after_search;
+  commander_ = std::make_unique<Commander>(cc_config, cost_, placements_, record_);
+  commander_transport_ = hub_.attach(radio::kCommanderAddress);
+  commander_radio_ = std::make_unique<radio::Radio>(*commander_transport_, kLimits, clock);
+  commander_radio_->on<robot::OoiReport>([this](const radio::Envelope& e, const robot::OoiReport& r) {
+    commander_->on_ooi_report(r.robot, r.position_m, now());
+    commander_radio_->send(e.source, robot::OoiAck{r.robot});
+  });
+  // Robots start packed around the command center (paper: all in one room).
+  auto rng = make_rng(c_.seed, "twin.start");
+  const double within = 1.5 + 0.35 * std::sqrt(static_cast<double>(c_.robots));
+  for (int i = 0; i < c_.robots; ++i) {
+    const auto id = static_cast<world::RobotId>(i);
+    auto pose = world_->sample_free_pose(robot_type_.radius_m + 0.05, rng, cc, within);
+    if (!pose) return unexpected("no start pose for robot " + std::to_string(i) + ": " + pose.error().message);
+    if (auto a = world_->add_robot(id, robot_type_, *pose); !a) return unexpected(a.error().message);
+    RobotSlot r;
+    r.id = id;
+    r.body = std::make_unique<WorldBody>(*world_, id);
+    r.transport = hub_.attach(static_cast<int>(id));
+    r.radio = std::make_unique<radio::Radio>(*r.transport, kLimits, clock);
+    robot::BrainConfig bc;
+    bc.robot = id;
+    bc.start_m = cc;
+    bc.teams = team_ids;
+    bc.preferred_team = team_ids[static_cast<std::size_t>(i) % team_ids.size()];
+    bc.mode = c_.mode;
+    bc.strategy = c_.strategy;
+    bc.connectivity_wait_s = c_.connectivity_wait_s;
+    r.brain = std::make_unique<robot::RobotBrain>(bc, path_planner_, cost_, *r.body, *r.body, *r.radio);
+    robots_.push_back(std::move(r));
+  }
+  auto split = commander_->start_search(c_.robots, now());
+  if (!split) return unexpected(split.error());
+  add_jobs(*split);
+  return true;
+}
+
+void Mission::add_jobs(const std::vector<dispatch::TeamJobs>& split) {
+  for (const auto& tj : split)
+    for (auto& t : teams_)
+      if (t.team == tj.team) t.dispatcher->add_jobs(tj.jobs);
+}
+
+void Mission::on_incoming(TeamSlot& t, const dispatch::Incoming& in) {
+  if (const auto* d = std::get_if<dispatch::JobDone>(&in)) {
+    if (completed_.insert(d->job).second) {
+      record_.add({now(), EventKind::kJobCompleted, d->robot, d->job, t.team, ""});
+      commander_->on_completion(d->job);
+    }
+  }
+  emit(t, t.dispatcher->handle(in, now()));
+}
+
+void Mission::emit(TeamSlot& t, const std::vector<dispatch::Outgoing>& outs) {
+  for (const auto& o : outs) {
+    if (const auto* a = std::get_if<dispatch::JobAssignment>(&o)) {
+      auto [it, fresh] = last_assigned_.try_emplace(a->robot, a->job.id);
+      if (fresh || it->second != a->job.id) {
+        it->second = a->job.id;
+        record_.add({now(), EventKind::kJobAssigned, a->robot, a->job.id, t.team,
+                     std::string(dispatch::to_string(a->job.kind))});
+      }
+    } else if (const auto* ca = std::get_if<dispatch::ClaimAccepted>(&o)) {
+      last_assigned_[ca->robot] = ca->job;
+      record_.add({now(), EventKind::kJobAssigned, ca->robot, ca->job, t.team, "claim"});
+    } else if (const auto* rv = std::get_if<dispatch::JobRevoked>(&o)) {
+      record_.add({now(), EventKind::kJobRequeued, rv->robot, rv->job, t.team, ""});
+    } else if (const auto* rl = std::get_if<dispatch::Relieve>(&o)) {
+      record_.add({now(), EventKind::kReplacement, rl->robot, rl->post, t.team,
+                   "by " + std::to_string(rl->replaced_by)});
+    }
+    robot::send_outgoing(*t.radio, o);
+  }
+}
+
+std::size_t Mission::occupied_posts() const {
+  std::size_t n = 0;
+  for (const auto& t : teams_) n += t.dispatcher->guards().occupied_posts();
+  return n;
+}
+
+void Mission::check_deaths() {
+  for (auto& r : robots_) {
+    if (!r.alive) continue;
+    const auto s = world_->robot(r.id);
+    if (s && s->alive) continue;
+    r.alive = false;
+    record_.add({now(), EventKind::kRobotDeath, r.id, {}, {}, ""});
+  }
+}
+
+Expected<TwinResult, std::string> Mission::run() {
+  if (auto s = setup(); !s) return unexpected(s.error());
+  TwinResult result;
+  const auto wall0 = std::chrono::steady_clock::now();
+  bool killed = !c_.kill_fraction.has_value();
+  std::optional<double> posts_full_s;
+  double next_second_s = 0.0;
+  while (now() < c_.max_sim_s) {
+    world_->step();
+    const double t = now();
+    hub_.pump();
+    if (!killed && t >= c_.kill_at_s) {
+      killed = true;
+      std::vector<world::RobotId> ids;
+      for (const auto& r : robots_) ids.push_back(r.id);
+      auto rng = make_rng(c_.seed, "twin.kill");
+      std::shuffle(ids.begin(), ids.end(), rng);
+      const auto n = static_cast<std::size_t>(std::lround(*c_.kill_fraction * static_cast<double>(ids.size())));
+      for (std::size_t i = 0; i < n && i < ids.size(); ++i) world_->kill(ids[i]);
+      killed_ = n;
+    }
+    for (auto& r : robots_)
+      if (r.alive) r.brain->step(t);
+    for (auto& team : teams_) emit(team, team.dispatcher->tick(t));
+    if (t < next_second_s) continue;
+    next_second_s = t + 1.0;
+    check_deaths();
+    int live = 0;
+    for (const auto& r : robots_) live += r.alive ? 1 : 0;
+    auto guards = commander_->tick(t, live);
+    if (!guards) return unexpected(guards.error());
+    add_jobs(*guards);
+    if (!result.search_completion_s && commander_->search_complete()) result.search_completion_s = t;
+    const bool search_done = result.search_completion_s.has_value();
+    if (!c_.protect && search_done) break;
+    if (c_.protect && search_done && !commander_->ooi()) break;  // nothing to protect
+    const auto posts = commander_->guard_jobs().size();
+    if (posts > 0 && occupied_posts() >= posts && !posts_full_s) posts_full_s = t;
+    if (posts_full_s && t - *posts_full_s >= c_.protect_hold_s) break;
+  }
+  commander_->finish(now());
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  result.sim_time_s = now();
+  result.protect_complete_s = posts_full_s;
+  result.search_jobs = commander_->search_jobs().size();
+  for (const auto& j : commander_->search_jobs()) result.search_jobs_done += completed_.count(j.id);
+  result.guard_posts = commander_->guard_jobs().size();
+  result.guard_posts_occupied = occupied_posts();
+  result.robots_killed = killed_;
+  for (const auto& e : record_.events())
+    if (e.kind == EventKind::kOoiFound && !result.ooi_found_s) result.ooi_found_s = e.time_s;
+  result.robot_speed_mps = robot_type_.max_speed_mps;
+  result.plans = path_planner_.plans();
+  result.plan_failures = path_planner_.failures();
+  std::map<std::string, int> modes;
+  for (const auto& r : robots_) ++modes[r.alive ? std::string(r.brain->mode_name()) : "dead"];
+  for (const auto& [m, n] : modes) result.final_modes += m + " " + std::to_string(n) + " ";
+  for (const auto& r : robots_) {
+    if (!r.alive || !r.brain->job() || !r.brain->act()) continue;
+    const auto p = r.body->state().odometry_pose;
+    result.final_modes += "| robot " + std::to_string(r.id) + " job " + std::to_string(r.brain->job()->id) +
+                          " " + std::string(r.brain->act()->phase()) + " at " + std::to_string(p.x_m) +
+                          "," + std::to_string(p.y_m) + " goal " + std::to_string(r.brain->job()->position_m.x_m) +
+                          "," + std::to_string(r.brain->job()->position_m.y_m) + " ";
+  }
+  dispatch::LowerBoundInput lb{{world_->command_center_m().x(), world_->command_center_m().y()},
+                               commander_->search_jobs(), static_cast<std::size_t>(c_.robots),
+                               robot_type_.max_speed_mps, 2.0 * M_PI / robot::ActParams{}.rotate_rate_radps};
+  if (const auto b = dispatch::mission_lower_bound(lb, *cost_)) result.lower_bound_s = b->bound_s;
+  result.record = std::move(record_);
+  return result;
+}
+
+}  // namespace
+
+Expected<TwinResult, std::string> run_twin(const TwinConfig& config, const OccupancyGrid& grid) {
+  if (config.robots < 1) return unexpected(std::string("twin.robots: must be >= 1"));
+  if (config.dispatchers < 1) return unexpected(std::string("twin.dispatchers: must be >= 1"));
+  world::World::Params params;
+  params.grid = grid;
+  params.config.congestion = config.congestion;
+  params.master_seed = config.seed;
+  auto w = world::World::create(params);
+  if (!w) return unexpected("world: " + w.error().message);
+  const Eigen::Vector2d cc = (*w)->command_center_m();
+  auto planner = spare::Planner::create(grid, spare::SpareConfig{}, cc);
+  if (!planner) return unexpected(std::string("spare: cannot build the TG"));
+  Mission m(config, std::move(*w), std::move(*planner), grid);
+  return m.run();
+}
+
+Expected<TwinResult, std::string> run_twin(const TwinConfig& config) {
+  auto grid = load_map_server(config.map_yaml);
+  if (!grid) return unexpected(config.map_yaml + ": " + grid.error().message);
+  return run_twin(config, *grid);
+}
+
+}  // namespace centibots::twin

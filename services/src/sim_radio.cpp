@@ -1,0 +1,87 @@
+#include "centibots/services/sim_radio.hpp"
+
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <centibots_idl/Body.h>
+#include <centibots_idl/BodyPubSubTypes.h>
+#include <centibots_idl/Radio.h>
+#include <centibots_idl/RadioPubSubTypes.h>
+
+#include "centibots/common/radio_addresses.hpp"
+#include "centibots/services/radio_frame_convert.hpp"
+#include "centibots/services/topic_names.hpp"
+
+namespace centibots {
+
+class SimRadioTransport::Listener final : public dds::DataReaderListener {
+ public:
+  explicit Listener(SimRadioTransport& t) : t_(t) {}
+  void on_data_available(dds::DataReader*) override { t_.on_data(); }
+
+ private:
+  SimRadioTransport& t_;
+};
+
+SimRadioTransport::SimRadioTransport(Participant& participant, int address)
+    : participant_(participant), address_(address) {
+  auto* up = participant_.topic<msg::RadioFramePubSubType>(topics::kRadioUplink);
+  writer_ = participant_.make_writer(up, "radio_writer");
+  auto* down = participant_.topic<msg::RadioDeliveryPubSubType>(topics::kRadioDownlink);
+  // Base-station services also hear broadcasts that reached the command center.
+  const int also = radio::is_base_station(address) ? radio::kAllBaseServices : address;
+  filtered_ = participant_.filtered_topic(down, std::string(topics::kRadioDownlink) + "/to_" + std::to_string(address),
+                                          "receiver = %0 OR receiver = %1", {std::to_string(address), std::to_string(also)});
+  listener_ = std::make_unique<Listener>(*this);
+  reader_ = participant_.make_reader(filtered_ != nullptr ? static_cast<dds::TopicDescription*>(filtered_) : down,
+                                     "radio_reader", listener_.get(), 1);
+}
+
+SimRadioTransport::~SimRadioTransport() {
+  if (reader_ != nullptr) {
+    reader_->set_listener(nullptr);
+    participant_.delete_reader(reader_);
+  }
+  participant_.delete_writer(writer_);
+  if (filtered_ != nullptr) participant_.get().delete_contentfilteredtopic(filtered_);
+}
+
+bool SimRadioTransport::transmit(const radio::Frame& frame) {
+  if (frame.body.size() > static_cast<std::size_t>(msg::RADIO_MAX_BODY_BYTES)) return false;
+  auto m = to_dds_frame(frame);
+  return writer_->write(&m);
+}
+
+void SimRadioTransport::set_receiver(std::function<void(const radio::Frame&)> receiver) {
+  std::lock_guard lock(mutex_);
+  receiver_ = std::move(receiver);
+}
+
+void SimRadioTransport::on_data() {
+  msg::RadioDelivery m;
+  dds::SampleInfo info;
+  while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    const bool for_us = m.receiver() == address_ ||
+                        (m.receiver() == radio::kAllBaseServices && radio::is_base_station(address_));
+    if (!for_us || m.source() < 0 || m.destination() < radio::kBroadcast) {
+      ++malformed_;
+      continue;
+    }
+    radio::Frame f;
+    f.source = m.source();
+    f.destination = m.destination();
+    f.kind = m.kind();
+    f.sequence_number = m.sequence_number();
+    f.sent_time_s = m.sent_time_s();
+    f.body = m.body();
+    std::function<void(const radio::Frame&)> r;
+    {
+      std::lock_guard lock(mutex_);
+      r = receiver_;
+    }
+    if (r) r(f);
+  }
+}
+
+}  // namespace centibots

@@ -1,0 +1,160 @@
+#include "radio_relay.hpp"
+
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <centibots_idl/Body.h>
+#include <centibots_idl/BodyPubSubTypes.h>
+#include <centibots_idl/Radio.h>
+#include <centibots_idl/RadioPubSubTypes.h>
+
+#include <cstring>
+
+#include "centibots/common/radio_addresses.hpp"
+#include "centibots/services/radio_frame_convert.hpp"
+#include "centibots/services/topic_names.hpp"
+
+namespace centibots {
+
+namespace {
+constexpr std::size_t kHeaderBytes = 4 + 4 + 2 + 4 + 8;
+
+template <class T>
+void put(std::vector<std::uint8_t>& out, T v) {
+  const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
+  out.insert(out.end(), p, p + sizeof(T));
+}
+template <class T>
+T get(const std::uint8_t* p) {
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  return v;
+}
+}  // namespace
+
+std::vector<std::uint8_t> pack_envelope(const radio::Frame& f) {
+  std::vector<std::uint8_t> out;
+  out.reserve(kHeaderBytes + f.body.size());
+  put<std::int32_t>(out, f.source);
+  put<std::int32_t>(out, f.destination);
+  put<std::uint16_t>(out, f.kind);
+  put<std::uint32_t>(out, f.sequence_number);
+  put<double>(out, f.sent_time_s);
+  out.insert(out.end(), f.body.begin(), f.body.end());
+  return out;
+}
+
+bool unpack_envelope(const std::vector<std::uint8_t>& payload, radio::Frame& out) {
+  if (payload.size() < kHeaderBytes) return false;
+  const auto* p = payload.data();
+  out.source = get<std::int32_t>(p);
+  out.destination = get<std::int32_t>(p + 4);
+  out.kind = get<std::uint16_t>(p + 8);
+  out.sequence_number = get<std::uint32_t>(p + 10);
+  out.sent_time_s = get<double>(p + 14);
+  out.body.assign(payload.begin() + kHeaderBytes, payload.end());
+  return true;
+}
+
+class RadioRelay::Listener final : public dds::DataReaderListener {
+ public:
+  explicit Listener(RadioRelay& r) : r_(r) {}
+  void on_data_available(dds::DataReader*) override { r_.on_data(); }
+
+ private:
+  RadioRelay& r_;
+};
+
+RadioRelay::RadioRelay(Participant& participant, world::NodeId base_station_node)
+    : participant_(participant), base_node_(base_station_node) {
+  listener_ = std::make_unique<Listener>(*this);
+  uplink_ = participant_.make_reader(participant_.topic<msg::RadioFramePubSubType>(topics::kRadioUplink),
+                                     "radio_uplink_reader", listener_.get(), 1);
+  downlink_ = participant_.make_writer(participant_.topic<msg::RadioDeliveryPubSubType>(topics::kRadioDownlink),
+                                       "radio_writer");
+}
+
+RadioRelay::~RadioRelay() {
+  if (uplink_ != nullptr) {
+    uplink_->set_listener(nullptr);
+    participant_.delete_reader(uplink_);
+  }
+  participant_.delete_writer(downlink_);
+}
+
+void RadioRelay::on_data() {
+  msg::RadioFrame m;
+  dds::SampleInfo info;
+  while (uplink_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    auto f = from_dds_frame(m);
+    std::lock_guard lock(mutex_);
+    if (!f) {
+      ++stats_.malformed;
+      continue;
+    }
+    queue_.push_back(std::move(*f));
+  }
+}
+
+void RadioRelay::push_uplink(world::World& world) {
+  std::vector<radio::Frame> frames;
+  {
+    std::lock_guard lock(mutex_);
+    frames.swap(queue_);
+    stats_.frames_in += frames.size();
+  }
+  auto node_of = [&](int address) -> world::NodeId {
+    return radio::is_base_station(address) ? base_node_ : static_cast<world::NodeId>(address);
+  };
+  std::uint64_t refused = 0;
+  for (const auto& f : frames) {
+    world::RadioFrame wf;
+    wf.source = node_of(f.source);
+    if (f.destination != radio::kBroadcast) wf.destination = node_of(f.destination);
+    wf.kind = f.kind;
+    wf.payload = pack_envelope(f);
+    if (wf.destination && *wf.destination == wf.source) {
+      continue;  // between two services behind the same base station: not a radio matter
+    }
+    const auto outcome = world.send(wf);
+    refused += outcome.dropped.has_value();
+  }
+  std::lock_guard lock(mutex_);
+  stats_.refused_by_medium += refused;
+}
+
+void RadioRelay::deliver(world::World& world) {
+  const auto delivered = world.take_delivered();
+  std::uint64_t out = 0;
+  for (const auto& d : delivered) {
+    radio::Frame f;
+    if (!unpack_envelope(d.frame->payload, f)) continue;
+    int receiver = static_cast<int>(d.receiver);
+    if (d.receiver == base_node_) {
+      receiver = f.destination == radio::kBroadcast ? radio::kAllBaseServices : f.destination;
+    }
+    if (receiver == f.source) continue;
+    msg::RadioDelivery m;
+    m.receiver(receiver);
+    m.delivery_time_s(d.delivery_time_s);
+    m.hops(d.hops);
+    m.source(f.source);
+    m.destination(f.destination);
+    m.kind(f.kind);
+    m.sequence_number(f.sequence_number);
+    m.sent_time_s(f.sent_time_s);
+    m.body(std::move(f.body));
+    downlink_->write(&m);
+    ++out;
+  }
+  std::lock_guard lock(mutex_);
+  stats_.frames_out += out;
+}
+
+RelayStats RadioRelay::stats() const {
+  std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+}  // namespace centibots

@@ -1,0 +1,55 @@
+#pragma once
+// sim_world's end of the radio plane: frames from every radio come up on one reader, go
+// through the world's radio medium (range, walls, multi-hop, channel capacity, loss) and
+// the survivors go down to their receivers. Base-station services (addresses from
+// radio::kCommandCenterBase) all sit behind the command center's base-station node.
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "centibots/common/radio.hpp"
+#include "centibots/services/participant.hpp"
+#include "centibots/world/world.hpp"
+
+namespace centibots {
+
+struct RelayStats {
+  std::uint64_t frames_in = 0;
+  std::uint64_t frames_out = 0;
+  std::uint64_t malformed = 0;
+  std::uint64_t refused_by_medium = 0;
+};
+
+class RadioRelay {
+ public:
+  RadioRelay(Participant& participant, world::NodeId base_station_node);
+  ~RadioRelay();
+  RadioRelay(const RadioRelay&) = delete;
+  RadioRelay& operator=(const RadioRelay&) = delete;
+
+  /// Hands every frame received since the last call to the world's medium.
+  void push_uplink(world::World& world);
+  /// Delivers what the medium delivered up to the world's current time.
+  void deliver(world::World& world);
+  [[nodiscard]] RelayStats stats() const;
+
+ private:
+  class Listener;
+  void on_data();
+
+  Participant& participant_;
+  world::NodeId base_node_;
+  std::unique_ptr<Listener> listener_;
+  dds::DataReader* uplink_ = nullptr;
+  dds::DataWriter* downlink_ = nullptr;
+  mutable std::mutex mutex_;
+  std::vector<radio::Frame> queue_;
+  RelayStats stats_;
+};
+
+/// The frame envelope travels inside the medium's opaque payload (its bytes take air time,
+/// as a real header would): source and destination addresses, kind, sequence, send time.
+std::vector<std::uint8_t> pack_envelope(const radio::Frame& f);
+bool unpack_envelope(const std::vector<std::uint8_t>& payload, radio::Frame& out);
+
+}  // namespace centibots

@@ -1,0 +1,47 @@
+#pragma once
+// The `sim_world` config section: which building, which world settings, which robot types,
+// how fast to run and how often to publish.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "centibots/common/config.hpp"
+#include "centibots/world/robot_type.hpp"
+#include "centibots/world/world_config.hpp"
+
+namespace centibots {
+
+struct StartPose {
+  int robot_id = 0;
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
+};
+
+struct SimWorldConfig {
+  /// map_server YAML of the true building; unset means the shipped office.
+  std::optional<std::string> map;
+  world::WorldConfig world;
+  /// Robot types by name; amigobot and pioneer2 are always there (their defaults).
+  std::map<std::string, world::RobotTypeConfig> robot_types;
+  /// Sim seconds per wall second. The paper's runs were real time (1).
+  double real_time_factor = 1.0;
+  /// Ignore real_time_factor and step as fast as the CPU allows.
+  bool as_fast_as_possible = false;
+  /// Each body's state is published this often (sim seconds), and at once on events
+  /// (waypoints reached, bumped, died, a new command).
+  double state_period_s = 0.5;
+  /// The clock topic is published this often, in wall seconds.
+  double clock_period_wall_s = 0.05;
+  /// Ground truth (poses, batteries, links), sim seconds.
+  double ground_truth_period_s = 1.0;
+  /// Radio statistics to the log, sim seconds.
+  double stats_log_period_s = 10.0;
+  /// Robots without an explicit start pose start at a seeded free pose within this distance
+  /// of the command center (the paper's robots all started from one place).
+  double start_within_m = 6.0;
+  std::vector<StartPose> start_poses;
+};
+
+SimWorldConfig read_sim_world_config(const YAML::Node& root, ConfigErrors& errors);
+
+}  // namespace centibots

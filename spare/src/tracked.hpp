@@ -1,0 +1,69 @@
+#pragma once
+// Internal to the annealer and its baselines: a fast generator for the inner loop and an
+// Allocation that also lists its allocated vertices (O(1) random picks).
+#include <cstdint>
+#include <vector>
+
+#include "centibots/common/rng.hpp"
+#include "centibots/spare/annealer.hpp"
+#include "centibots/spare/costs.hpp"
+
+namespace centibots::spare::detail {
+
+struct Fast {
+  std::uint64_t s;
+  std::uint64_t next() { return s = splitmix64(s); }
+  // Lemire's multiply-shift: a uniform index without a division.
+  int below(int n) { return static_cast<int>(((next() >> 32) * static_cast<std::uint64_t>(n)) >> 32); }
+  double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+};
+
+class Tracked {
+ public:
+  Tracked(const CostModel& m, std::vector<std::uint8_t> alloc) : a(m, std::move(alloc)), pos_(a.flags().size(), -1) {
+    for (int v = 0; v < m.size(); ++v) {
+      if (a.allocated(v)) add(v);
+    }
+  }
+  double toggle(int v) {
+    const double d = a.toggle(v);
+    if (a.allocated(v)) {
+      add(v);
+    } else {
+      remove(v);
+    }
+    return d;
+  }
+  int random_allocated(Fast& f) const { return list_[static_cast<std::size_t>(f.below(static_cast<int>(list_.size())))]; }
+  [[nodiscard]] bool any() const { return !list_.empty(); }
+  [[nodiscard]] const std::vector<int>& allocated_list() const { return list_; }
+  Allocation a;
+
+ private:
+  void add(int v) {
+    pos_[static_cast<std::size_t>(v)] = static_cast<int>(list_.size());
+    list_.push_back(v);
+  }
+  void remove(int v) {
+    const int p = pos_[static_cast<std::size_t>(v)];
+    const int last = list_.back();
+    list_[static_cast<std::size_t>(p)] = last;
+    pos_[static_cast<std::size_t>(last)] = p;
+    list_.pop_back();
+    pos_[static_cast<std::size_t>(v)] = -1;
+  }
+  std::vector<int> pos_;
+  std::vector<int> list_;
+};
+
+/// N_R* distinct random vertices when respect_count, else each vertex with probability 1/2.
+std::vector<std::uint8_t> random_allocation(const CostModel& m, Fast& f, bool respect_count);
+/// Greedy from t's state: adds the vertex with the best delta while that lowers the cost.
+long greedy_fill(const CostModel& m, Tracked& t);
+/// Deterministic descent to a local minimum of single toggles and of relocations of a robot
+/// to a vertex within c5's horizon (each pass takes every improving move it finds).
+long polish(const CostModel& m, Tracked& t, int max_passes);
+/// The result of an allocation, its cost fully recomputed.
+AnnealResult finish(const CostModel& m, std::vector<std::uint8_t> alloc, long moves);
+
+}  // namespace centibots::spare::detail

@@ -1,0 +1,13 @@
+# Tests of centibots::mapping (issue 6): fusion, persistence, frontiers, assignment, mapper,
+# store-and-forward, quality.
+centibots_add_test(mapping_tests
+  SOURCES
+    fusion_test.cpp
+    persistence_test.cpp
+    frontier_test.cpp
+    assignment_test.cpp
+    forwarder_test.cpp
+    exploration_test.cpp
+  DEPS centibots::mapping centibots::mapping_sim
+  LABELS mapping
+  TIMEOUT 120)

@@ -1,0 +1,6 @@
+centibots_add_test(robot_agent_unit_tests
+  SOURCES test_path_planner.cpp test_acts.cpp test_brain.cpp
+  DEPS centibots::robot LABELS robot_agent TIMEOUT 60)
+centibots_add_test(robot_agent_twin_tests
+  SOURCES test_twin.cpp
+  DEPS centibots::twin LABELS robot_agent TIMEOUT 180)

@@ -1,0 +1,215 @@
+// Every transition of the act state machines (paper Fig. 2), on a fake body.
+#include <gtest/gtest.h>
+
+#include "centibots/common/inflation.hpp"
+#include "centibots/robot/acts.hpp"
+#include "fakes.hpp"
+
+namespace centibots::robot {
+namespace {
+
+struct Rig {
+  PathPlanner planner{inflate_obstacles(test::room(true), 0.2)};
+  test::FakeRobot bot;
+  ActParams params;
+  double t = 0.0;
+  ActStatus step(Act& act) {
+    const ActInput in{t, bot.state(), bot.camera()};
+    const auto s = act.step(in, bot);
+    bot.tick(0.1);
+    t += 0.1;
+    return s;
+  }
+  Rig() {
+    bot.s.odometry_pose = {2.0, 2.0, 0.0};
+  }
+};
+
+TEST(GoTo, PlanningDrivingArrived) {
+  Rig r;
+  GoTo go(r.planner, {8.0, 4.0}, r.params);
+  EXPECT_EQ(go.state(), GoTo::Phase::kPlanning);
+  EXPECT_EQ(r.step(go), ActStatus::kRunning);
+  EXPECT_EQ(go.state(), GoTo::Phase::kDriving);
+  ActStatus s = ActStatus::kRunning;
+  for (int i = 0; i < 50 && s == ActStatus::kRunning; ++i) s = r.step(go);
+  EXPECT_EQ(s, ActStatus::kSucceeded);
+  EXPECT_EQ(go.state(), GoTo::Phase::kArrived);
+}
+
+TEST(GoTo, UnreachableFails) {
+  Rig r;
+  const PathPlanner closed(inflate_obstacles(test::room(false), 0.2));
+  GoTo go(closed, {8.0, 4.0}, r.params);
+  EXPECT_EQ(r.step(go), ActStatus::kFailed);
+  EXPECT_EQ(go.state(), GoTo::Phase::kFailed);
+}
+
+TEST(GoTo, StuckReplansThenFails) {
+  Rig r;
+  r.params.stuck_after_s = 1.0;
+  r.params.max_replans = 2;
+  GoTo go(r.planner, {8.0, 4.0}, r.params);
+  ActStatus s = ActStatus::kRunning;
+  // The body never moves: follow() is swallowed.
+  for (int i = 0; i < 200 && s == ActStatus::kRunning; ++i) {
+    const ActInput in{r.t, r.bot.state(), {}};
+    r.bot.s.waypoints_done = false;
+    s = go.step(in, r.bot);
+    r.bot.waypoints.clear();
+    r.t += 0.1;
+  }
+  EXPECT_EQ(s, ActStatus::kFailed);
+  EXPECT_EQ(go.replans(), 2);
+}
+
+TEST(GoTo, BumpedEvadesThenReplans) {
+  Rig r;
+  GoTo go(r.planner, {8.0, 4.0}, r.params);
+  r.step(go);
+  r.bot.waypoints.clear();
+  r.bot.s.waypoints_done = false;
+  r.bot.s.bumped = true;
+  for (int i = 0; i < 15 && go.state() != GoTo::Phase::kEvading; ++i) {
+    go.step({r.t, r.bot.state(), {}}, r.bot);
+    r.t += 0.1;
+  }
+  EXPECT_EQ(go.state(), GoTo::Phase::kEvading);
+  EXPECT_LT(r.bot.v, 0.0);
+  r.bot.s.bumped = false;
+  for (int i = 0; i < 20 && go.state() == GoTo::Phase::kEvading; ++i) {
+    go.step({r.t, r.bot.state(), {}}, r.bot);
+    r.t += 0.1;
+  }
+  EXPECT_EQ(go.state(), GoTo::Phase::kPlanning);
+}
+
+TEST(RotateAct, StartingTurningDone) {
+  Rig r;
+  RotateAct rot(M_PI, r.params);
+  EXPECT_EQ(rot.state(), RotateAct::Phase::kStarting);
+  r.step(rot);
+  EXPECT_EQ(rot.state(), RotateAct::Phase::kTurning);
+  EXPECT_GT(r.bot.w_radps, 0.0);
+  ActStatus s = ActStatus::kRunning;
+  int ticks = 0;
+  for (; ticks < 100 && s == ActStatus::kRunning; ++ticks) s = r.step(rot);
+  EXPECT_EQ(s, ActStatus::kSucceeded);
+  EXPECT_EQ(rot.state(), RotateAct::Phase::kDone);
+  EXPECT_GE(ticks * 0.1 * r.params.rotate_rate_radps, M_PI - 0.11);
+}
+
+TEST(SearchForAct, TravelsSweepsAndSeesTheOoi) {
+  Rig r;
+  SearchForAct act(r.planner, {8.0, 4.0}, r.params);
+  EXPECT_EQ(act.state(), SearchForAct::Phase::kTravelling);
+  ActStatus s = ActStatus::kRunning;
+  for (int i = 0; i < 50 && act.state() == SearchForAct::Phase::kTravelling; ++i) s = r.step(act);
+  EXPECT_EQ(act.state(), SearchForAct::Phase::kSweeping);
+  r.bot.seen = {{7, true, 0.0, {9.0, 4.0}}};
+  r.step(act);
+  r.bot.seen.clear();
+  for (int i = 0; i < 200 && s == ActStatus::kRunning; ++i) s = r.step(act);
+  EXPECT_EQ(s, ActStatus::kSucceeded);
+  EXPECT_EQ(act.state(), SearchForAct::Phase::kDone);
+  ASSERT_TRUE(act.ooi_seen_m().has_value());
+  EXPECT_DOUBLE_EQ(act.ooi_seen_m()->x(), 9.0);
+}
+
+TEST(SearchForAct, UnreachableNodeFails) {
+  Rig r;
+  const PathPlanner closed(inflate_obstacles(test::room(false), 0.2));
+  SearchForAct act(closed, {8.0, 4.0}, r.params);
+  EXPECT_EQ(r.step(act), ActStatus::kFailed);
+  EXPECT_EQ(act.state(), SearchForAct::Phase::kFailed);
+}
+
+TEST(GuardAct, TravelsThenHoldsPost) {
+  Rig r;
+  GuardAct guard(r.planner, {3.0, 4.0}, r.params);
+  EXPECT_EQ(guard.name(), "guard");
+  ActStatus s = ActStatus::kRunning;
+  for (int i = 0; i < 50 && s == ActStatus::kRunning; ++i) s = r.step(guard);
+  EXPECT_EQ(s, ActStatus::kSucceeded);
+  EXPECT_TRUE(guard.reached());
+  EXPECT_EQ(r.step(guard), ActStatus::kSucceeded);  // keeps holding
+  EXPECT_EQ(guard.state(), GuardAct::Phase::kOnPost);
+}
+
+TEST(GuardAct, ReplaceNamesTheRelievedGuardAndFailsWhenUnreachable) {
+  Rig r;
+  const PathPlanner closed(inflate_obstacles(test::room(false), 0.2));
+  GuardAct rep(closed, {8.0, 4.0}, r.params, 42U);
+  EXPECT_EQ(rep.name(), "replace");
+  EXPECT_EQ(rep.relieves(), 42U);
+  EXPECT_EQ(r.step(rep), ActStatus::kFailed);
+  EXPECT_EQ(rep.state(), GuardAct::Phase::kFailed);
+}
+
+TEST(VideoAct, FacesThenFilms) {
+  Rig r;
+  VideoAct v(M_PI / 2, r.params);
+  r.step(v);
+  EXPECT_EQ(v.state(), VideoAct::Phase::kFacing);
+  for (int i = 0; i < 50 && v.state() == VideoAct::Phase::kFacing; ++i) r.step(v);
+  EXPECT_EQ(v.state(), VideoAct::Phase::kFilming);
+  EXPECT_NEAR(r.bot.s.odometry_pose.yaw_rad, M_PI / 2, 0.2);
+  r.bot.s.odometry_pose.yaw_rad = 0.0;  // pushed away: faces again
+  r.step(v);
+  EXPECT_EQ(v.state(), VideoAct::Phase::kFacing);
+}
+
+TEST(TrackAct, LooksFollowsAndLoses) {
+  Rig r;
+  r.params.track_lost_after_s = 1.0;
+  TrackAct track(5, r.params);
+  r.step(track);
+  EXPECT_EQ(track.state(), TrackAct::Phase::kLooking);
+  r.bot.seen = {{5, false, 0.2, {6.0, 2.5}}};
+  EXPECT_EQ(r.step(track), ActStatus::kRunning);
+  EXPECT_EQ(track.state(), TrackAct::Phase::kFollowing);
+  EXPECT_GT(r.bot.v, 0.0);
+  r.bot.seen.clear();
+  ActStatus s = ActStatus::kRunning;
+  for (int i = 0; i < 30 && s == ActStatus::kRunning; ++i) s = r.step(track);
+  EXPECT_EQ(s, ActStatus::kFailed);
+  EXPECT_EQ(track.state(), TrackAct::Phase::kLost);
+}
+
+TEST(SearchRoomAct, VisitsEveryPoint) {
+  Rig r;
+  SearchRoomAct room(r.planner, {{3.0, 3.0}, {4.0, 1.5}}, r.params);
+  ActStatus s = ActStatus::kRunning;
+  for (int i = 0; i < 500 && s == ActStatus::kRunning; ++i) s = r.step(room);
+  EXPECT_EQ(s, ActStatus::kSucceeded);
+  EXPECT_EQ(room.state(), SearchRoomAct::Phase::kDone);
+  EXPECT_EQ(room.visited(), 2U);
+}
+
+class ListMapper final : public MapperBehaviour {
+ public:
+  std::vector<Eigen::Vector2d> goals;
+  std::optional<Eigen::Vector2d> next_goal(const Pose2&) override {
+    if (goals.empty()) return std::nullopt;
+    auto g = goals.front();
+    goals.erase(goals.begin());
+    return g;
+  }
+};
+
+TEST(MapAct, AsksTravelsUntilNoFrontierLeft) {
+  Rig r;
+  ListMapper mapper;
+  mapper.goals = {{3.0, 3.0}, {8.0, 4.0}};
+  MapAct map(r.planner, mapper, r.params);
+  r.step(map);
+  EXPECT_EQ(map.state(), MapAct::Phase::kTravelling);
+  ActStatus s = ActStatus::kRunning;
+  for (int i = 0; i < 200 && s == ActStatus::kRunning; ++i) s = r.step(map);
+  EXPECT_EQ(s, ActStatus::kSucceeded);
+  EXPECT_EQ(map.state(), MapAct::Phase::kDone);
+  EXPECT_NEAR(r.bot.s.odometry_pose.x_m, 8.0, 0.3);
+}
+
+}  // namespace
+}  // namespace centibots::robot

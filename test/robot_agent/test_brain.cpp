@@ -1,0 +1,203 @@
+// The behaviour loop on a fake body and a queued in-memory radio, with a real Dispatcher.
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <map>
+
+#include "centibots/common/inflation.hpp"
+#include "centibots/common/radio_addresses.hpp"
+#include "centibots/dispatch/dispatcher.hpp"
+#include "centibots/robot/brain.hpp"
+#include "fakes.hpp"
+
+namespace centibots::robot {
+namespace {
+
+/// Frames wait in a queue until pump(): no re-entrant handlers.
+class QueueBus {
+ public:
+  class End final : public radio::Transport {
+   public:
+    End(QueueBus& bus, int a) : bus_(bus), a_(a) {}
+    [[nodiscard]] int address() const override { return a_; }
+    bool transmit(const radio::Frame& f) override {
+      if (!bus_.connected) return false;
+      bus_.queue.push_back(f);
+      return true;
+    }
+    void set_receiver(std::function<void(const radio::Frame&)> r) override { rx = std::move(r); }
+    std::function<void(const radio::Frame&)> rx;
+
+   private:
+    QueueBus& bus_;
+    int a_;
+  };
+  End& attach(int a) { return *ends.emplace(a, std::make_unique<End>(*this, a)).first->second; }
+  void pump() {
+    while (!queue.empty()) {
+      auto f = queue.front();
+      queue.pop_front();
+      for (auto& [a, e] : ends) {
+        const bool base = radio::is_base_station(a);
+        if (a == f.source || !e->rx) continue;
+        if (f.destination == a || (base && f.destination == radio::kAllBaseServices)) e->rx(f);
+      }
+    }
+  }
+  bool connected = true;
+  std::deque<radio::Frame> queue;
+  std::map<int, std::unique_ptr<End>> ends;
+};
+
+struct World {
+  double t = 0.0;
+  QueueBus bus;
+  PathPlanner planner{inflate_obstacles(test::room(true), 0.2)};
+  test::FakeRobot bot;
+  std::shared_ptr<dispatch::EuclideanTravelCost> cost = std::make_shared<dispatch::EuclideanTravelCost>();
+  radio::Radio robot_radio{bus.attach(1), {}, [this] { return t; }};
+  radio::Radio disp_radio{bus.attach(radio::kDispatcherBase), {}, [this] { return t; }};
+  radio::Radio cmd_radio{bus.attach(radio::kCommanderAddress), {}, [this] { return t; }};
+  dispatch::Dispatcher dispatcher{dispatch::DispatcherConfig{}, cost};
+  std::unique_ptr<RobotBrain> brain;
+  std::vector<dispatch::JobId> done;
+  int ooi_reports = 0;
+  bool ack_ooi = true;
+
+  explicit World(BrainConfig c = {}) {
+    bot.s.odometry_pose = {1.0, 1.0, 0.0};
+    c.robot = 1;
+    c.start_m = {1.0, 1.0};
+    brain = std::make_unique<RobotBrain>(c, planner, cost, bot, bot, robot_radio);
+    on_incoming(disp_radio, [this](const radio::Envelope&, const dispatch::Incoming& in) {
+      if (const auto* d = std::get_if<dispatch::JobDone>(&in)) done.push_back(d->job);
+      for (const auto& o : dispatcher.handle(in, t)) send_outgoing(disp_radio, o);
+    });
+    cmd_radio.on<OoiReport>([this](const radio::Envelope& e, const OoiReport& r) {
+      ++ooi_reports;
+      if (ack_ooi) cmd_radio.send(e.source, OoiAck{r.robot});
+    });
+  }
+  void run(double seconds) {
+    for (double end = t + seconds; t < end; t += 0.1) {
+      brain->step(t);
+      bus.pump();
+      for (const auto& o : dispatcher.tick(t)) send_outgoing(disp_radio, o);
+      bus.pump();
+      bot.tick(0.1);
+    }
+  }
+};
+
+dispatch::Job job(dispatch::JobId id, double x, double y,
+                  dispatch::JobKind k = dispatch::JobKind::search_for) {
+  dispatch::Job j;
+  j.id = id;
+  j.kind = k;
+  j.position_m = {x, y};
+  return j;
+}
+
+TEST(RobotBrain, ManagedModeDoesEveryJobAndReportsIt) {
+  World w;
+  w.dispatcher.add_jobs({job(1, 3.0, 3.0), job(2, 8.0, 4.0)});
+  w.run(60.0);
+  EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 2U);
+  EXPECT_EQ(w.brain->jobs_done(), 2U);
+  // Nothing left: it keeps asking (waiting for an answer, or idle until the retry).
+  EXPECT_TRUE(w.brain->mode() == RobotBrain::Mode::kWaiting ||
+              w.brain->mode() == RobotBrain::Mode::kIdle)
+      << w.brain->mode_name();
+}
+
+TEST(RobotBrain, AuctionModeBidsAndWorks) {
+  BrainConfig c;
+  c.mode = dispatch::DispatchMode::auction;
+  World w(c);
+  dispatch::DispatcherConfig dc;
+  dc.mode = dispatch::DispatchMode::auction;
+  w.dispatcher = dispatch::Dispatcher(dc, w.cost);
+  w.dispatcher.add_jobs({job(1, 3.0, 3.0), job(2, 4.0, 1.5)});
+  w.run(60.0);
+  EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 2U);
+}
+
+TEST(RobotBrain, GuardJobEndsInGuardingAndRelieveSendsHome) {
+  World w;
+  w.dispatcher.add_jobs({job(7, 3.0, 3.0, dispatch::JobKind::guard)});
+  w.run(20.0);
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
+  EXPECT_EQ(w.done, std::vector<dispatch::JobId>{7});
+  w.disp_radio.send(1, RelieveMsg({1, 2, 7}));
+  w.bus.pump();
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kHeadingHome);
+  w.run(20.0);
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kHome);
+}
+
+TEST(RobotBrain, ConnectivityLossReturnsTowardStart) {
+  BrainConfig c;
+  c.connectivity_wait_s = 5.0;
+  World w(c);
+  w.bot.s.odometry_pose = {8.0, 4.0, 0.0};
+  w.bus.connected = false;
+  w.run(4.0);
+  EXPECT_NE(w.brain->mode(), RobotBrain::Mode::kReturning);
+  w.run(3.0);
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kReturning);
+  w.run(10.0);
+  EXPECT_LT(w.bot.s.odometry_pose.position().x(), 5.0);  // went back through the door
+  w.bus.connected = true;
+  w.dispatcher.add_jobs({job(1, 3.0, 3.0)});
+  w.run(30.0);
+  EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 1U);
+}
+
+TEST(RobotBrain, LowBatteryGivesJobBackAndHeadsHome) {
+  World w;
+  w.dispatcher.add_jobs({job(1, 8.0, 4.0)});
+  w.run(0.5);
+  ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kWorking);
+  w.bot.s.battery_level = 0.05;
+  w.run(0.1);
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kHeadingHome);
+  w.run(5.0);
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kHome);
+  EXPECT_TRUE(w.dispatcher.jobs().is_open(1));
+}
+
+TEST(RobotBrain, OoiReportedUntilAcknowledged) {
+  World w;
+  w.bot.seen = {{3, true, 0.0, {2.0, 2.0}}};
+  w.run(0.5);
+  w.bot.seen.clear();
+  w.run(5.0);
+  EXPECT_TRUE(w.brain->ooi_reported());
+  EXPECT_EQ(w.ooi_reports, 1);
+}
+
+TEST(RobotBrain, UnacknowledgedOoiIsCarriedHome) {
+  BrainConfig c;
+  c.ooi_carry_after_s = 3.0;
+  World w(c);
+  w.ack_ooi = false;
+  w.bot.s.odometry_pose = {8.0, 4.0, 0.0};
+  w.bot.seen = {{3, true, 0.0, {9.0, 4.0}}};
+  w.run(0.5);
+  w.bot.seen.clear();
+  bool carried = false;
+  for (int i = 0; i < 50; ++i) {
+    w.run(0.1);
+    carried = carried || w.brain->mode() == RobotBrain::Mode::kCarryingOoi;
+  }
+  EXPECT_TRUE(carried);
+  EXPECT_FALSE(w.brain->ooi_reported());
+  EXPECT_GT(w.ooi_reports, 1);
+  w.ack_ooi = true;
+  w.run(3.0);
+  EXPECT_TRUE(w.brain->ooi_reported());
+  EXPECT_NE(w.brain->mode(), RobotBrain::Mode::kCarryingOoi);
+}
+
+}  // namespace
+}  // namespace centibots::robot

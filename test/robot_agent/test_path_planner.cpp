@@ -1,0 +1,66 @@
+// A*: a path exists iff start and goal are connected; the path is collision-free (every
+// cell and every waypoint segment on free cells); never shorter than the straight line.
+#include <gtest/gtest.h>
+
+#include "centibots/common/inflation.hpp"
+#include "centibots/robot/path_planner.hpp"
+#include "fakes.hpp"
+
+namespace centibots::robot {
+namespace {
+
+TEST(PathPlanner, FindsPathThroughDoorAndItIsCollisionFree) {
+  const PathPlanner p(inflate_obstacles(test::room(true), 0.2));
+  const Eigen::Vector2d a(2.0, 1.5), b(8.0, 4.5);
+  const auto r = p.plan(a, b);
+  ASSERT_TRUE(r.has_value());
+  for (const auto& c : r->cells_m) EXPECT_TRUE(p.grid().is_free(p.grid().cell_at(c)));
+  Eigen::Vector2d prev = r->cells_m.front();
+  for (const auto& w : r->waypoints_m) {
+    EXPECT_TRUE(p.line_of_sight(p.grid().cell_at(prev), p.grid().cell_at(w)));
+    prev = w;
+  }
+  EXPECT_GE(r->length_m + 0.2, (b - a).norm());  // within a cell of snapping
+  EXPECT_LT((r->waypoints_m.back() - b).norm(), 0.2);
+}
+
+TEST(PathPlanner, NoPathWhenDisconnected) {
+  const PathPlanner p(inflate_obstacles(test::room(false), 0.2));
+  const auto r = p.plan({2.0, 3.0}, {8.0, 3.0});
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().code, PlanErrorCode::kNoPath);
+  EXPECT_EQ(p.failures(), 1U);
+}
+
+TEST(PathPlanner, StraightLineInOpenRoomIsOneWaypoint) {
+  const PathPlanner p(inflate_obstacles(test::room(true), 0.2));
+  const auto r = p.plan({1.0, 1.0}, {4.0, 5.0});
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->waypoints_m.size(), 1U);
+  EXPECT_GE(r->length_m + 0.15, std::hypot(3.0, 4.0));
+}
+
+TEST(PathPlanner, BlockedGoalAndCancel) {
+  const PathPlanner p(inflate_obstacles(test::room(true), 0.2), 0.2);
+  const auto blocked = p.plan({2.0, 2.0}, {5.0, 1.0});  // deep inside the wall's inflation
+  ASSERT_FALSE(blocked.has_value());
+  EXPECT_EQ(blocked.error().code, PlanErrorCode::kGoalBlocked);
+  PlanStop stop;
+  stop.cancel = [] { return true; };
+  const auto c = p.plan({1.0, 1.0}, {8.0, 5.0}, stop);
+  if (!c) {  // small searches may finish before the first cancel check
+    EXPECT_EQ(c.error().code, PlanErrorCode::kCancelled);
+  }
+}
+
+TEST(PathPlanner, RandomPairsAgreeWithConnectivity) {
+  const PathPlanner p(inflate_obstacles(test::room(false), 0.2));
+  for (int i = 0; i < 20; ++i) {
+    const Eigen::Vector2d a(1.0 + 0.19 * i, 1.0 + 0.2 * i), b(i % 2 == 0 ? 8.5 : 3.5, 5.0 - 0.2 * i);
+    const bool same_side = (a.x() < 5.0) == (b.x() < 5.0);
+    EXPECT_EQ(p.plan(a, b).has_value(), same_side) << i;
+  }
+}
+
+}  // namespace
+}  // namespace centibots::robot

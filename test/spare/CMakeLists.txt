@@ -1,0 +1,6 @@
+# SPARE invariants (issue 3): one binary per area.
+foreach(area skeleton graph costs annealer io coverage)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${area}.cpp)
+    centibots_add_test(test_spare_${area} SOURCES test_${area}.cpp DEPS centibots::spare LABELS spare)
+  endif()
+endforeach()

@@ -1,0 +1,167 @@
+// Each cost function's value on small hand-built graphs, and the incremental deltas
+// against full recomputation.
+#include <gtest/gtest.h>
+
+#include "centibots/spare/costs.hpp"
+#include "centibots/common/rng.hpp"
+
+namespace centibots::spare {
+namespace {
+
+// A path 0-1-2-3-4 of 1 m edges plus a spur 2-5 (2 m); 0, 1 corridor, the rest room.
+TopoGraph line_graph() {
+  TopoGraph g;
+  for (int i = 0; i < 6; ++i) {
+    TgVertex v;
+    v.position_m = i < 5 ? Eigen::Vector2d(i, 0) : Eigen::Vector2d(2, 2);
+    v.type = i < 2 ? AreaType::kCorridor : AreaType::kRoom;
+    g.add_vertex(v);
+  }
+  for (const auto& [a, b, len] : {std::tuple{0, 1, 1.0}, {1, 2, 1.0}, {2, 3, 1.0}, {3, 4, 1.0}, {2, 5, 2.0}}) {
+    TgEdge e;
+    e.a = a;
+    e.b = b;
+    e.length_m = len;
+    g.add_edge(e);
+  }
+  return g;
+}
+
+CostWeights only(int i) {
+  CostWeights w{};
+  w[static_cast<std::size_t>(i - 1)] = 1.0;
+  return w;
+}
+
+std::vector<std::uint8_t> alloc_of(std::initializer_list<int> on, int n = 6) {
+  std::vector<std::uint8_t> a(static_cast<std::size_t>(n), 0);
+  for (const int v : on) a[static_cast<std::size_t>(v)] = 1;
+  return a;
+}
+
+struct Costs : ::testing::Test {
+  TopoGraph g = line_graph();
+  GraphFacts f{g};
+  CostParams p = [] {
+    CostParams q;
+    q.sensor_range_m = 2.0;
+    q.c5_intervals = {{-0.6, 5.0}, {0.0, -1.0}, {0.5, 2.0}};  // d<0.8: 5, d<=2: -1, d<=3: 2
+    q.c5_far_cost = 7.0;
+    q.c5_uncovered_cost = 0.0;
+    q.ooi_threshold_m = 1.5;
+    q.desired_robots = 2;
+    return q;
+  }();
+  double cost(int i, std::initializer_list<int> on, MissionFacts mf = {}) {
+    return CostModel(g, f, only(i), p, mf).total(alloc_of(on));
+  }
+};
+
+TEST_F(Costs, CorridorAndOfficeOccupancy) {
+  EXPECT_EQ(cost(1, {0}), -1.0);  // c1: corridor vertex
+  EXPECT_EQ(cost(1, {3}), 1.0);
+  EXPECT_EQ(cost(1, {0, 3}), 0.0);
+  EXPECT_EQ(cost(2, {3}), -1.0);  // c2: room vertex
+  EXPECT_EQ(cost(2, {0}), 1.0);
+  EXPECT_EQ(cost(3, {0, 1}), -2.0);  // c3, c4: the paper's rules as printed
+  EXPECT_EQ(cost(4, {0, 1}), 2.0);
+  EXPECT_EQ(cost(1, {}), 0.0);  // deallocated vertices cost nothing
+}
+
+TEST_F(Costs, SensorCoverageIntervals) {
+  EXPECT_EQ(cost(5, {0}), 7.0);          // alone: the far value
+  EXPECT_EQ(cost(5, {0, 1}), -2.0);      // d = 1: (d - R) / R = -0.5 -> -1 each
+  EXPECT_EQ(cost(5, {0, 4}), 7.0 * 2);   // d = 4: beyond the last interval
+  EXPECT_EQ(cost(5, {0, 3}), 2.0 * 2);   // d = 3: (3 - 2) / 2 = 0.5 -> 2 each
+  EXPECT_EQ(cost(5, {0, 1, 2}), -3.0);   // nearest is 1 m for everyone
+  EXPECT_EQ(cost(5, {3, 5}), 2.0 * 2);   // 3-2-5 is 3 m along the graph
+}
+
+TEST_F(Costs, UncoveredVerticesCostTheirDeallocateValue) {
+  p.c5_uncovered_cost = 4.0;
+  std::vector<std::vector<int>> sees = {{1}, {0, 2}, {1, 3, 5}, {2, 4}, {3}, {2}};
+  MissionFacts mf;
+  mf.sees = &sees;
+  const CostModel m(g, f, only(5), p, mf);
+  EXPECT_EQ(m.total(alloc_of({2})), 7.0 + 4.0 * 2);  // 0 and 4 unseen
+  EXPECT_EQ(m.total(alloc_of({})), 4.0 * 6);
+}
+
+TEST_F(Costs, BackboneOoiVisibilityArticulation) {
+  MissionFacts mf;
+  mf.backbone = {0, 1, 1, 1, 0, 0};
+  EXPECT_EQ(cost(6, {1, 4}, mf), -1.0 + 1.0);  // c6
+  mf.ooi_vertex = 4;
+  EXPECT_EQ(cost(7, {3}, mf), -1.0);  // 1 m from the OOI
+  EXPECT_EQ(cost(7, {1}, mf), 1.0);   // 3 m > 1.5 m
+  EXPECT_EQ(cost(8, {2}), 0.0);       // c8 = N_Emax - N_E: vertex 2 has the max degree 3
+  EXPECT_EQ(cost(8, {0, 4}), 4.0);
+  EXPECT_EQ(cost(9, {2}), 0.0);       // c9: 2 is an articulation point
+  EXPECT_EQ(cost(9, {0}), 1.0);
+}
+
+TEST_F(Costs, RobotCount) {
+  EXPECT_EQ(cost(10, {}), 2.0);  // |N* - N_R|
+  EXPECT_EQ(cost(10, {0, 1}), 0.0);
+  EXPECT_EQ(cost(10, {0, 1, 2, 3}), 2.0);
+}
+
+TEST_F(Costs, IncrementalDeltasMatchFullRecomputation) {
+  p.c5_uncovered_cost = 3.0;
+  std::vector<std::vector<int>> sees = {{1}, {0, 2}, {1, 3, 5}, {2, 4}, {3}, {2}};
+  MissionFacts mf;
+  mf.sees = &sees;
+  mf.backbone = {1, 1, 0, 0, 0, 1};
+  mf.ooi_vertex = 5;
+  const CostWeights w = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  const CostModel m(g, f, w, p, mf);
+  Allocation a(m, alloc_of({1, 4}));
+  EXPECT_NEAR(a.cost(), m.total(a.flags()), 1e-9);
+  Rng rng = make_rng(3, "test");
+  for (int i = 0; i < 500; ++i) {
+    const int v = static_cast<int>(rng() % 6);
+    const double predicted = a.delta_toggle(v);
+    const double before = a.cost();
+    const double applied = a.toggle(v);
+    EXPECT_NEAR(predicted, applied, 1e-9);
+    EXPECT_NEAR(a.cost(), before + applied, 1e-9);
+    EXPECT_NEAR(a.cost(), m.total(a.flags()), 1e-6);
+  }
+}
+
+TEST_F(Costs, RelocationDeltaMatchesFullRecomputation) {
+  p.c5_uncovered_cost = 3.0;
+  std::vector<std::vector<int>> sees = {{1}, {0, 2}, {1, 3, 5}, {2, 4}, {3}, {2}};
+  MissionFacts mf;
+  mf.sees = &sees;
+  mf.backbone = {1, 0, 0, 1, 0, 1};
+  mf.ooi_vertex = 2;
+  const CostWeights w = {3, 1, 0, 2, 7, 5, 4, 2, 6, 30};
+  const CostModel m(g, f, w, p, mf);
+  Allocation a(m, alloc_of({0, 3}));
+  Rng rng = make_rng(5, "test");
+  int checked = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const int u = static_cast<int>(rng() % 6);
+    const int v = static_cast<int>(rng() % 6);
+    if (!a.allocated(u) || a.allocated(v)) {
+      a.toggle(static_cast<int>(rng() % 6));  // wander through allocations of every size
+      continue;
+    }
+    const std::vector<std::uint8_t> before = a.flags();
+    std::vector<std::uint8_t> after = before;
+    after[static_cast<std::size_t>(u)] = 0;
+    after[static_cast<std::size_t>(v)] = 1;
+    EXPECT_NEAR(a.delta_relocate(u, v), m.total(after) - m.total(before), 1e-6) << u << " -> " << v;
+    EXPECT_EQ(a.flags(), before);  // evaluating changes nothing
+    ++checked;
+    if (rng() % 2 == 0) {
+      a.toggle(u);
+      a.toggle(v);
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+}  // namespace
+}  // namespace centibots::spare
