@@ -55,7 +55,10 @@ void RobotBrain::register_handlers() {
       send_request(team_of(e));
       return;
     }
-    if (mode_ != Mode::kWaiting && mode_ != Mode::kIdle && mode_ != Mode::kReturning) return;
+    const bool can_work = state_.battery_level >= config_.battery_home_below &&
+                          (mode_ == Mode::kHeadingHome || mode_ == Mode::kHome);
+    if (mode_ != Mode::kWaiting && mode_ != Mode::kIdle && mode_ != Mode::kReturning && !can_work)
+      return;
     chooser_.on_job(team_of(e), now_s_);
     nearby_known_ = m.nearby_open;
     start_job(m.job);
@@ -67,6 +70,10 @@ void RobotBrain::register_handlers() {
     if (const auto next = chooser_.on_no_jobs(team_of(e), now_s_)) return send_request(*next);
     mode_ = Mode::kIdle;
     next_request_s_ = now_s_ + config_.request_retry_s;
+    // Nothing to do anywhere: clear the corridors (an idle robot parked in a doorway blocks
+    // the others) and wait at the start, still asking.
+    if ((state_.odometry_pose.position() - config_.start_m).norm() > 3.0)
+      go(Mode::kHeadingHome, config_.start_m);
   });
   radio_.on<OpenJobsOfferMsg>([this](const radio::Envelope& e, const OpenJobsOfferMsg& m) {
     heard_from(e);
@@ -296,12 +303,22 @@ void RobotBrain::step(double now_s) {
       break;
     case Mode::kHeadingHome:
     case Mode::kCarryingOoi:
+      if (mode_ == Mode::kHeadingHome && state_.battery_level >= config_.battery_home_below &&
+          now_s >= next_request_s_) {
+        next_request_s_ = now_s + 5.0 * config_.request_retry_s;
+        if (const auto team = chooser_.begin_request(now_s)) {
+          send_request(*team);
+          mode_ = Mode::kHeadingHome;
+        }
+      }
       if (act_ && act_->step(in, drive_) != ActStatus::kRunning) {
         act_.reset();
         mode_ = mode_ == Mode::kCarryingOoi ? Mode::kIdle : Mode::kHome;
       }
       break;
-    case Mode::kHome: break;
+    case Mode::kHome:
+      if (state_.battery_level >= config_.battery_home_below) ask_for_work();
+      break;
   }
 }
 

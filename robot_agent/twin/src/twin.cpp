@@ -94,6 +94,8 @@ Expected<bool, std::string> Mission::setup() {
     dc.start_m = start;
     dc.requeue_after_s = c_.requeue_after_s;
     dc.protect.enabled = c_.protect;
+    // Far guards are out of range until the backbone is manned: do not take silence for death too soon.
+    dc.protect.guard_silent_after_s = 60.0;
     TeamSlot t;
     t.team = team;
     t.dispatcher = std::make_unique<dispatch::Dispatcher>(dc, cost_);
