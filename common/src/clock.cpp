@@ -43,7 +43,7 @@ double SimClockFollower::now_locked() const {
   double t = *sample_sim_s_;
   if (!paused_) {
     const double wall_dt = std::chrono::duration<double>(Steady::now() - sample_wall_).count();
-    t += std::min(wall_dt * rtf_, max_extrapolation_s_);
+    t += std::min(wall_dt, max_extrapolation_s_) * rtf_;
   }
   last_reported_s_ = std::max(last_reported_s_, t);
   return last_reported_s_;

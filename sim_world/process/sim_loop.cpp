@@ -69,12 +69,21 @@ void SimLoop::publish_bodies(bool force_all) {
     const auto id = static_cast<world::RobotId>(robot_id);
     const auto state = world_->robot(id);
     if (!state) continue;
-    const bool event = state->bumped || state->waypoints_done != book.last_done || state->alive != book.last_alive;
-    if (force_all || event || now >= book.next_state_s) {
+    const bool event = state->bumped != book.last_bumped || state->waypoints_done != book.last_done ||
+                       state->alive != book.last_alive;
+    // Periodic states are also bounded in wall time: far faster than real time, 0.5 sim
+    // seconds would be thousands of samples per second per robot process.
+    const auto wall = Steady::now();
+    const bool periodic_due = now >= book.next_state_s &&
+                              std::chrono::duration<double>(wall - book.last_publish_wall).count() >=
+                                  config_.state_min_wall_period_s;
+    if (force_all || event || periodic_due) {
       bodies_.publish_state(*state, now, book.last_command);
       book.next_state_s = now + config_.state_period_s;
       book.last_done = state->waypoints_done;
       book.last_alive = state->alive;
+      book.last_bumped = state->bumped;
+      book.last_publish_wall = wall;
     }
     if (!state->alive) continue;
     if (const auto* scan = world_->latest_laser(id); scan != nullptr && scan->stamp_s > book.last_laser_s) {

@@ -1,6 +1,7 @@
 #pragma once
 // The sim_world process's loop: applies body commands and radio frames, steps the world,
 // publishes what the bodies sense, paces to the real-time factor and publishes the clock.
+#include <chrono>
 #include <deque>
 #include <map>
 #include <memory>
@@ -30,6 +31,8 @@ class SimLoop {
     double last_camera_s = -1.0;
     bool last_done = true;
     bool last_alive = true;
+    bool last_bumped = false;
+    std::chrono::steady_clock::time_point last_publish_wall{};
   };
   void apply(const BodyCommandIn& c);
   void publish_bodies(bool force_all);

@@ -29,9 +29,12 @@ struct SimWorldConfig {
   bool as_fast_as_possible = false;
   /// Each body's state is published this often (sim seconds), and at once on events
   /// (waypoints reached, bumped, died, a new command).
-  double state_period_s = 0.5;
-  /// The clock topic is published this often, in wall seconds.
-  double clock_period_wall_s = 0.05;
+  double state_period_s = 1.0;
+  /// ... but a periodic state goes out no more often than this, in wall seconds per robot.
+  double state_min_wall_period_s = 0.1;
+  /// The clock topic is published this often, in wall seconds. Every process reads it, so
+  /// at 200 robots each sample costs 200 deliveries; followers extrapolate in between.
+  double clock_period_wall_s = 0.25;
   /// Ground truth (poses, batteries, links), sim seconds.
   double ground_truth_period_s = 1.0;
   /// Radio statistics to the log, sim seconds.

@@ -36,8 +36,8 @@ class WallClock final : public Clock {
 };
 
 /// Follows a published sim clock. Between samples it extrapolates with the last measured
-/// real-time factor, never by more than `max_extrapolation_s` sim seconds, and never goes
-/// backward. Before the first sample it reports the wall clock (mode kAuto) or blocks
+/// real-time factor, for at most `max_extrapolation_s` wall seconds after a sample, and never
+/// goes backward. Before the first sample it reports the wall clock (mode kAuto) or blocks
 /// sleepers (mode kSimOnly).
 class SimClockFollower final : public Clock {
  public:
