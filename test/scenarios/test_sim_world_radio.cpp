@@ -33,10 +33,12 @@ using testing_support::slurp;
 const std::string kBin = CENTIBOTS_BIN_DIR;
 
 struct Spawned {
+  int domain = 0;
   std::vector<pid_t> pids;
   ~Spawned() {
     for (pid_t p : pids) kill(p, SIGTERM);
     for (pid_t p : pids) waitpid(p, nullptr, 0);
+    testing_support::clean_domain_shm(domain);
   }
   pid_t spawn(const std::string& cmd, const std::string& log) {
     const pid_t pid = fork();
@@ -85,6 +87,7 @@ TEST(SimWorldRadioScenario, ChainRelaysOutOfRangeDropsAndAKilledRobotBreaksTheCh
   const int domain = testing_support::private_domain();
   const std::string common = " --domain " + std::to_string(domain) + " --seed 11 --config " + dir + "/scenario.yaml";
   Spawned procs;
+  procs.domain = domain;
   procs.spawn(kBin + "/sim_world" + common, dir + "/sim_world.log");
   std::vector<pid_t> robot_pid(20);
   for (int i = 0; i < 20; ++i) {

@@ -2,6 +2,7 @@
 // Running real executables from tests: exit status, stdout and stderr captured in files.
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -44,6 +45,20 @@ inline bool process_running(int pid) {
   const auto paren = text.rfind(')');
   if (paren == std::string::npos || paren + 2 >= text.size()) return false;
   return text[paren + 2] != 'Z';
+}
+
+/// Removes the shared-memory port files a test's domain left behind (a SIGKILLed process
+/// leaves its ports; senders re-create ports of peers that already removed theirs). Only
+/// unlocked ports of this domain's range are touched, so other runs are safe.
+inline void clean_domain_shm(int domain) {
+  std::system("fastdds shm clean > /dev/null 2>&1");
+  const int first = 7400 + 250 * domain;
+  for (int port = first; port < first + 250; ++port) {
+    const std::string base = "/dev/shm/fastrtps_port" + std::to_string(port);
+    if (std::ifstream(base + "_el").good()) continue;  // a live participant holds it
+    std::remove(base.c_str());
+    std::remove(("/dev/shm/sem.fastrtps_port" + std::to_string(port) + "_mutex").c_str());
+  }
 }
 
 inline std::size_t line_count(const std::string& s) {

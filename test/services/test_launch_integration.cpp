@@ -87,6 +87,7 @@ TEST(LaunchIntegration, TwentyProcessesFindEachOtherAndKilledOnesLeave) {
 
   r = run_command(kSource + "/scripts/stop " + run_dir);
   EXPECT_EQ(r.status, 0) << r.err;
+  testing_support::clean_domain_shm(domain);  // ports of the centibots_list runs
   std::istringstream pids(slurp(run_dir + "/pids.tsv"));
   std::string line;
   std::getline(pids, line);  // header
