@@ -12,6 +12,7 @@ centibots_add_library(services
     src/sim_radio.cpp
     src/body_link.cpp
     src/process.cpp
+    src/base_service.cpp
   DEPS centibots::common centibots::idl spdlog::spdlog CLI11::CLI11 Threads::Threads)
 target_compile_definitions(centibots_services PRIVATE CENTIBOTS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 

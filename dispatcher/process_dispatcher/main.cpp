@@ -1,29 +1,17 @@
-// dispatcher: One team's job queue: managed and auction modes.
+// dispatcher --team T: One team's job queue: managed and auction modes.
 // Today it runs the skeleton, announces itself and watches the registry; its real work
 // comes with its own issue.
 #include "centibots/common/radio_addresses.hpp"
-#include "centibots/services/process.hpp"
-
-using namespace centibots;
+#include "centibots/services/base_service.hpp"
 
 int main(int argc, char** argv) {
-  int instance = 0;
-  ProcessDefinition def;
-  def.kind = "dispatcher";
-  def.description = "One team's job queue: managed and auction modes.";
-  def.add_flags = [&](CLI::App& app) { app.add_option("--team", instance, "Instance id")->check(CLI::Range(0, 1000)); };
-  def.run = [&](ProcessContext& ctx) {
-    ServiceInfo info;
-    info.id = instance;
-    info.name = "dispatcher-" + std::to_string(instance);
-    info.radio_location = RadioLocation::kCommandCenter;
-    info.radio_id = radio::kDispatcherBase + instance;
-    info.team = instance;
-    ctx.announce(info);
-    ctx.watch_registry(log_registry_changes(ctx.logger()));
-    ctx.log().info("{} up", info.name);
-    ctx.wait_for_stop();
-    return 0;
-  };
-  return run_process(argc, argv, std::move(def));
+  using namespace centibots;
+  BaseServiceSpec spec;
+  spec.kind = "dispatcher";
+  spec.description = "One team's job queue: managed and auction modes.";
+  spec.id_flag = "--team";
+  spec.id_is_team = true;
+  spec.radio_location = RadioLocation::kCommandCenter;
+  spec.radio_id = [](int team) { return radio::kDispatcherBase + team; };
+  return run_base_service(argc, argv, spec);
 }

@@ -48,8 +48,7 @@ bool DirectRadioTransport::transmit(const radio::Frame& frame) {
 }
 
 void DirectRadioTransport::set_receiver(std::function<void(const radio::Frame&)> receiver) {
-  std::lock_guard lock(mutex_);
-  receiver_ = std::move(receiver);
+  receiver_.set(std::move(receiver));
 }
 
 void DirectRadioTransport::on_data() {
@@ -65,12 +64,7 @@ void DirectRadioTransport::on_data() {
     // The filter already did this on the writer side; a writer without filtering support
     // (another vendor, an old version) may still send us everything.
     if (frame->destination != address_ && frame->destination != radio::kBroadcast) continue;
-    std::function<void(const radio::Frame&)> r;
-    {
-      std::lock_guard lock(mutex_);
-      r = receiver_;
-    }
-    if (r) r(*frame);
+    receiver_.deliver(*frame);
   }
 }
 

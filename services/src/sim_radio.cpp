@@ -53,8 +53,7 @@ bool SimRadioTransport::transmit(const radio::Frame& frame) {
 }
 
 void SimRadioTransport::set_receiver(std::function<void(const radio::Frame&)> receiver) {
-  std::lock_guard lock(mutex_);
-  receiver_ = std::move(receiver);
+  receiver_.set(std::move(receiver));
 }
 
 void SimRadioTransport::on_data() {
@@ -75,12 +74,7 @@ void SimRadioTransport::on_data() {
     f.sequence_number = m.sequence_number();
     f.sent_time_s = m.sent_time_s();
     f.body = m.body();
-    std::function<void(const radio::Frame&)> r;
-    {
-      std::lock_guard lock(mutex_);
-      r = receiver_;
-    }
-    if (r) r(f);
+    receiver_.deliver(f);
   }
 }
 

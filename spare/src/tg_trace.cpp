@@ -149,7 +149,9 @@ class Tracer {
     while (true) {
       if (tag_[cur] >= 0) {  // reached a vertex
         e.b = tag_[cur];
-        if (e.b == from && e.cells.empty()) return;  // a stub inside the junction blob
+        // Back to its own vertex without a single skeleton cell: the walk never left the
+        // junction blob, so there is no edge to record.
+        if (e.b == from && e.cells.empty()) return;
         break;
       }
       state_[cur] = 2;

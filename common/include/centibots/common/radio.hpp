@@ -43,6 +43,29 @@ class Transport {
   virtual void set_receiver(std::function<void(const Frame&)> receiver) = 0;
 };
 
+/// The receiver a transport hands frames to: set from the radio's thread, called from the
+/// transport's thread. Shared by every transport so each does not guard it anew.
+class ReceiverSlot {
+ public:
+  void set(std::function<void(const Frame&)> receiver) {
+    std::lock_guard lock(mutex_);
+    receiver_ = std::move(receiver);
+  }
+  /// Calls the receiver (if any) outside the lock, so it may take its own locks.
+  void deliver(const Frame& frame) {
+    std::function<void(const Frame&)> r;
+    {
+      std::lock_guard lock(mutex_);
+      r = receiver_;
+    }
+    if (r) r(frame);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::function<void(const Frame&)> receiver_;
+};
+
 struct RadioLimits {
   /// Frames with a larger body are refused at send and dropped at receive.
   std::size_t max_body_bytes = 4096;

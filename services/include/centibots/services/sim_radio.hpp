@@ -30,8 +30,7 @@ class SimRadioTransport final : public radio::Transport {
 
   Participant& participant_;
   int address_;
-  std::mutex mutex_;
-  std::function<void(const radio::Frame&)> receiver_;
+  radio::ReceiverSlot receiver_;
   std::unique_ptr<Listener> listener_;
   dds::DataWriter* writer_ = nullptr;
   dds::DataReader* reader_ = nullptr;
