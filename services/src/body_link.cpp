@@ -34,10 +34,10 @@ BodyLink::BodyLink(Participant& participant, int robot_id, Handlers handlers, bo
     : participant_(participant), robot_id_(robot_id), handlers_(std::move(handlers)) {
   command_writer_ = participant_.make_writer(participant_.topic<msg::BodyCommandPubSubType>(topics::kBodyCommand),
                                              "body_command_writer");
-  const std::vector<std::string> params{std::to_string(robot_id)};
+
   auto add_reader = [&](dds::Topic* topic, const char* name, std::function<void(dds::DataReader*)> on_data) {
     auto* cft = participant_.filtered_topic(topic, std::string(name) + "/robot_" + std::to_string(robot_id),
-                                            "robot_id = %0", params);
+                                            0, {robot_id});
     filters_.push_back(cft);
     listeners_.push_back(std::make_unique<Listener>(std::move(on_data)));
     readers_.push_back(participant_.make_reader(cft != nullptr ? static_cast<dds::TopicDescription*>(cft) : topic,

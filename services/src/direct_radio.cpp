@@ -25,8 +25,8 @@ DirectRadioTransport::DirectRadioTransport(Participant& participant, int address
   auto* topic = participant_.topic<msg::RadioFramePubSubType>(topics::kRadioDirect);
   writer_ = participant_.make_writer(topic, "radio_writer");
   filtered_ = participant_.filtered_topic(topic, std::string(topics::kRadioDirect) + "/to_" + std::to_string(address),
-                                          "destination = %0 OR destination = %1",
-                                          {std::to_string(address), std::to_string(radio::kBroadcast)});
+                                          /*destination*/ 4,
+                                          {address, radio::kBroadcast});
   listener_ = std::make_unique<Listener>(*this);
   reader_ = participant_.make_reader(filtered_ != nullptr ? static_cast<dds::TopicDescription*>(filtered_) : topic,
                                      "radio_reader", listener_.get(), 1);

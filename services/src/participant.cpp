@@ -1,5 +1,7 @@
 #include "centibots/services/participant.hpp"
 
+#include "centibots/services/key_filter.hpp"
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
@@ -92,6 +94,9 @@ Expected<std::unique_ptr<Participant>, std::string> Participant::create(const Dd
 
 Participant::Participant(DdsConfig config, dds::DomainParticipant* p)
     : config_(std::move(config)), participant_(p) {
+  // Registered before any topic, on writers' and readers' participants alike: the writer
+  // side filters only with a factory it knows.
+  participant_->register_content_filter_factory(kKeyFilterClass, &key_filter_factory());
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
 }
@@ -102,10 +107,13 @@ Participant::~Participant() {
 }
 
 dds::ContentFilteredTopic* Participant::filtered_topic(dds::Topic* topic, const std::string& name,
-                                                       const std::string& expression,
-                                                       const std::vector<std::string>& parameters) {
+                                                       std::uint32_t field_offset,
+                                                       const std::vector<std::int32_t>& values) {
+  std::vector<std::string> parameters;
+  for (auto v : values) parameters.push_back(std::to_string(v));
   std::lock_guard lock(mutex_);
-  return participant_->create_contentfilteredtopic(name, topic, expression, parameters);
+  return participant_->create_contentfilteredtopic(name, topic, std::to_string(field_offset), parameters,
+                                                   kKeyFilterClass);
 }
 
 dds::DataWriter* Participant::make_writer(dds::Topic* topic, const std::string& profile,

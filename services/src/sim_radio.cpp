@@ -31,7 +31,7 @@ SimRadioTransport::SimRadioTransport(Participant& participant, int address)
   // Base-station services also hear broadcasts that reached the command center.
   const int also = radio::is_base_station(address) ? radio::kAllBaseServices : address;
   filtered_ = participant_.filtered_topic(down, std::string(topics::kRadioDownlink) + "/to_" + std::to_string(address),
-                                          "receiver = %0 OR receiver = %1", {std::to_string(address), std::to_string(also)});
+                                          /*receiver*/ 0, {address, also});
   listener_ = std::make_unique<Listener>(*this);
   reader_ = participant_.make_reader(filtered_ != nullptr ? static_cast<dds::TopicDescription*>(filtered_) : down,
                                      "radio_reader", listener_.get(), 1);

@@ -54,10 +54,11 @@ class Participant {
     topics_[name] = t;
     return t;
   }
-  /// A content filter on a topic, e.g. "destination = %0 OR destination = -1".
+  /// A content filter on a topic: samples whose int32 field at `field_offset` bytes into the
+  /// CDR body (0: the leading key) is one of `values` (see key_filter.hpp for why not SQL).
   dds::ContentFilteredTopic* filtered_topic(dds::Topic* topic, const std::string& name,
-                                            const std::string& expression,
-                                            const std::vector<std::string>& parameters);
+                                            std::uint32_t field_offset,
+                                            const std::vector<std::int32_t>& values);
 
   /// A writer with the XML profile's QoS.
   dds::DataWriter* make_writer(dds::Topic* topic, const std::string& profile,
