@@ -9,7 +9,6 @@ centibots_add_library(services
     src/registry.cpp
     src/dds_clock.cpp
     src/radio_frame_convert.cpp
-    src/direct_radio.cpp
     src/sim_radio.cpp
     src/body_link.cpp
     src/process.cpp

@@ -2,6 +2,7 @@
 # process (app/, appended below by its owner).
 centibots_add_library(world
   SOURCES
+    src/command_center.cpp
     src/connectivity.cpp
     src/kinematics.cpp
     src/radio_medium.cpp

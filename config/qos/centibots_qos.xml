@@ -54,6 +54,20 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_reader>
 
+    <!-- The command center's wired network: reliable, and payload memory taken as needed
+         (a map or a placement can be hundreds of kilobytes; preallocating that for every
+         history slot would cost every base service megabytes). -->
+    <data_writer profile_name="wired_writer">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="wired_reader">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_reader>
+
     <!-- sim_world's end of the uplink: every robot's frames into one reader; deep enough
          that a flood is queued and dropped by the radio model, not by DDS. -->
     <data_reader profile_name="radio_uplink_reader">

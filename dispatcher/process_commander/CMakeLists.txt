@@ -1,1 +1,1 @@
-centibots_add_executable(commander SOURCES main.cpp DEPS centibots::services)
+centibots_add_executable(commander SOURCES main.cpp DEPS centibots::services centibots::twin)

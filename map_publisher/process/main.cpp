@@ -1,15 +1,53 @@
-// map_publisher: Fuses mapper scans into the occupancy grid and publishes it.
-// Today it runs the skeleton, announces itself and watches the registry; its real work
-// comes with its own issue.
+// map_publisher: the occupancy grid of the command center, offered to the other base
+// services over the wired network (twin/wired_messages.hpp: MapRequest -> MapOffer).
+// Today it offers the known map of the mission (mission.map, or the shipped office): the
+// search-only mission, where the building is known. Fusing the mappers' scans into a
+// growing map comes with the mapping issue and replaces the source, not the protocol.
+#include "centibots/common/map_io.hpp"
 #include "centibots/common/radio_addresses.hpp"
+#include "centibots/services/base_radios.hpp"
 #include "centibots/services/base_service.hpp"
+#include "centibots/twin/mission_config.hpp"
+#include "centibots/twin/wired_messages.hpp"
 
 int main(int argc, char** argv) {
   using namespace centibots;
+  twin::MissionConfig mission;
   BaseServiceSpec spec;
   spec.kind = "map_publisher";
-  spec.description = "Fuses mapper scans into the occupancy grid and publishes it.";
+  spec.description = "Fuses mapper scans into the occupancy grid and offers it to the base services.";
   spec.radio_location = RadioLocation::kCommandCenter;
   spec.radio_id = [](int) { return radio::kMapPublisherAddress; };
+  spec.read_config = [&](const YAML::Node& root, ConfigErrors& errors) { mission = twin::read_mission_config(root, errors); };
+  spec.run = [&](ProcessContext& ctx, int, ServiceRegistry&) {
+    const std::string file = twin::mission_map_file(mission);
+    auto grid = load_map_server(file);
+    if (!grid) {
+      ctx.log().error("{}: {}", file, grid.error().message);
+      return 2;
+    }
+    auto offer = twin::encode_map(*grid, 1, /*final=*/true);
+    if (!offer) {
+      ctx.log().error("{}: {}", file, offer.error());
+      return 2;
+    }
+    ctx.log().info("offering {} ({}x{} cells at {} m, {} bytes as PNG)", file, grid->width(), grid->height(),
+                   grid->resolution_m(), offer->png.size());
+    BaseRadios radios(ctx, radio::kMapPublisherAddress, /*with_radio=*/false);
+    std::uint64_t served = 0;
+    radios.wired().on<twin::MapRequest>([&](const radio::Envelope& e, const twin::MapRequest& r) {
+      if (r.have_version >= offer->version) return;
+      const auto sent = radios.wired().send(e.source, *offer);
+      ++served;
+      ctx.log().debug("map v{} to {}: {}", offer->version, e.source, radio::to_string(sent));
+    });
+    WallClock wall;
+    while (!ctx.stop_requested()) {
+      wall.sleep_for(0.05, ctx.stop_flag());
+      radios.pump();
+    }
+    ctx.log().info("served the map {} times", served);
+    return 0;
+  };
   return run_base_service(argc, argv, spec);
 }

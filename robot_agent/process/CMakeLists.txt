@@ -1,1 +1,3 @@
-centibots_add_executable(robot_agent SOURCES main.cpp robot_agent_config.cpp DEPS centibots::services)
+centibots_add_executable(robot_agent
+  SOURCES main.cpp robot_agent_config.cpp linked_body.cpp brain_runner.cpp
+  DEPS centibots::services centibots::robot centibots::twin)

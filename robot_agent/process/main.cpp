@@ -1,11 +1,12 @@
 // robot_agent --id N --role mapper|explorer|link: one robot's brain as its own process.
 // It announces itself, gets its body from sim_world (body I/O) and its radio (relayed by
-// sim_world, or direct on a real network). Today's behaviour: idle, or a scripted path with
-// radio probes (robot_agent.script); the mission behaviours come with the search issue.
+// sim_world, or direct on a real network), then runs its behaviour: the mission brain
+// (brain_runner.hpp), a scripted path with radio probes (robot_agent.script), or nothing.
 #include <atomic>
 
 #include "centibots/common/radio_ping.hpp"
-#include "centibots/services/body_link.hpp"
+#include "brain_runner.hpp"
+#include "linked_body.hpp"
 #include "centibots/services/direct_radio.hpp"
 #include "centibots/services/process.hpp"
 #include "centibots/services/sim_radio.hpp"
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
   int id = -1;
   std::string role = "explorer";
   RobotAgentConfig config;
+  BrainSetup brain_setup;
   ProcessDefinition def;
   def.kind = "robot_agent";
   def.description = "One robot's brain: behaviours, path planner, radio.";
@@ -58,7 +60,10 @@ int main(int argc, char** argv) {
     app.add_option("--role", role, "Agent role")->check(CLI::IsMember({"mapper", "explorer", "link"}));
   };
   def.flags_to_config = [&](YAML::Node& root) { root["_process_name"] = "robot-" + std::to_string(id); };
-  def.read_config = [&](const YAML::Node& root, ConfigErrors& errors) { config = read_robot_agent_config(root, errors); };
+  def.read_config = [&](const YAML::Node& root, ConfigErrors& errors) {
+    config = read_robot_agent_config(root, errors);
+    brain_setup = read_brain_setup(root, errors);
+  };
   def.run = [&](ProcessContext& ctx) {
     ServiceInfo info;
     info.id = id;
@@ -71,6 +76,26 @@ int main(int argc, char** argv) {
     std::unique_ptr<radio::Transport> transport;
     if (config.radio == RadioTransportKind::kSim) transport = std::make_unique<SimRadioTransport>(ctx.participant(), id);
     else transport = std::make_unique<DirectRadioTransport>(ctx.participant(), id);
+    std::unique_ptr<LinkedBody> body;
+    if (config.body) {
+      body = std::make_unique<LinkedBody>(ctx.participant(), id, role == "mapper");
+      const std::string type = config.robot_type.value_or(role == "mapper" ? "pioneer2" : "amigobot");
+      WallClock wall;
+      while (!ctx.stop_requested() && !body->latest()) {
+        body->link().hello(type);
+        ctx.log().debug("hello to sim_world ({} matched)", body->link().matched_sim_worlds());
+        wall.sleep_for(config.hello_period_s, ctx.stop_flag());
+      }
+      if (const auto s = body->latest()) {
+        ctx.log().info("robot {} up as {}: body {} at ({:.2f}, {:.2f})", id, role, type, s->x_m, s->y_m);
+      }
+    } else {
+      ctx.log().info("robot {} up as {} (no body)", id, role);
+    }
+    if (!config.script && config.behaviour == RobotBehaviour::kMission && body && !ctx.stop_requested()) {
+      return run_brain(ctx, brain_setup, id, *body, *transport);
+    }
+    // Idle or scripted: the radio answers nothing but logs the probes it hears.
     auto logger = ctx.logger();
     radio::Radio radio(*transport, ctx.services_config().radio, [&ctx] { return ctx.clock().now_s(); },
                        [logger](const std::string& s) { logger->warn("{}", s); });
@@ -78,24 +103,7 @@ int main(int argc, char** argv) {
       ctx.log().info("ping {} from {} received (sent {:.2f}, now {:.2f})", p.sequence, e.source, p.sent_s,
                      ctx.clock().now_s());
     });
-
-    std::unique_ptr<BodyLink> body;
-    if (config.body) {
-      body = std::make_unique<BodyLink>(ctx.participant(), id, BodyLink::Handlers{}, role == "mapper");
-      const std::string type = config.robot_type.value_or(role == "mapper" ? "pioneer2" : "amigobot");
-      WallClock wall;
-      while (!ctx.stop_requested() && !body->latest_state()) {
-        body->hello(type);
-        ctx.log().debug("hello to sim_world ({} matched)", body->matched_sim_worlds());
-        wall.sleep_for(config.hello_period_s, ctx.stop_flag());
-      }
-      if (const auto s = body->latest_state()) {
-        ctx.log().info("robot {} up as {}: body {} at ({:.2f}, {:.2f})", id, role, type, s->x_m, s->y_m);
-      }
-    } else {
-      ctx.log().info("robot {} up as {} (no body)", id, role);
-    }
-    if (config.script && body) run_script(ctx, id, *config.script, *body, radio);
+    if (config.script && body) run_script(ctx, id, *config.script, body->link(), radio);
     ctx.wait_for_stop();
     const auto st = radio.stats();
     ctx.log().info("radio: sent {} received {} refused {} dropped {}", st.sent, st.received,

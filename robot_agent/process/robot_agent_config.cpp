@@ -8,6 +8,7 @@ RobotAgentConfig read_robot_agent_config(const YAML::Node& root, ConfigErrors& e
   r.get("robot_type", c.robot_type);
   r.get_enum("radio", c.radio, {{"sim", RadioTransportKind::kSim}, {"direct", RadioTransportKind::kDirect}});
   r.get("body", c.body);
+  r.get_enum("behaviour", c.behaviour, {{"mission", RobotBehaviour::kMission}, {"idle", RobotBehaviour::kIdle}});
   r.get("hello_period_s", c.hello_period_s);
   r.require(c.hello_period_s > 0, "hello_period_s", "must be > 0");
   if (const auto node = r.raw("script"); node && !node.IsNull()) {

@@ -10,6 +10,10 @@ namespace centibots {
 
 enum class RadioTransportKind { kSim, kDirect };
 
+/// What the robot does once it has its body: the mission (the brain: dispatchers, jobs,
+/// acts), nothing (foundation benchmarks and tests), or a script (robot_agent.script).
+enum class RobotBehaviour { kMission, kIdle };
+
 /// A scripted robot: drives a fixed path and probes the radio mesh. For experiments on the
 /// world and the radio, and for tests; the mission behaviours replace it.
 struct RobotScript {
@@ -30,6 +34,8 @@ struct RobotAgentConfig {
   /// Seconds between hello messages until sim_world answers.
   double hello_period_s = 1.0;
   std::optional<RobotScript> script;
+  /// Ignored when a script is given.
+  RobotBehaviour behaviour = RobotBehaviour::kMission;
 };
 
 RobotAgentConfig read_robot_agent_config(const YAML::Node& root, ConfigErrors& errors);

@@ -1,5 +1,7 @@
 #include "centibots/robot/messages.hpp"
 
+#include <stdexcept>
+
 namespace centibots::robot {
 using nlohmann::json;
 namespace {
@@ -16,6 +18,8 @@ void get_opt(const json& j, const char* key, std::optional<T>& v) {
 }
 json pt(const dispatch::Point2& p) { return json::array({p.x_m, p.y_m}); }
 dispatch::Point2 pt(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
+}  // namespace
+
 json job_json(const dispatch::Job& b) {
   json j{{"id", b.id}, {"kind", static_cast<int>(b.kind)}, {"p", pt(b.position_m)},
          {"node", b.node}, {"team", b.team}};
@@ -25,7 +29,9 @@ json job_json(const dispatch::Job& b) {
 dispatch::Job job_of(const json& j) {
   dispatch::Job b;
   b.id = j.at("id").get<dispatch::JobId>();
-  b.kind = static_cast<dispatch::JobKind>(j.at("kind").get<int>());
+  const int kind = j.at("kind").get<int>();
+  if (kind < 0 || kind > static_cast<int>(dispatch::JobKind::search_room)) throw std::out_of_range("job kind");
+  b.kind = static_cast<dispatch::JobKind>(kind);
   b.position_m = pt(j.at("p"));
   b.node = j.at("node").get<dispatch::NodeId>();
   b.team = j.at("team").get<dispatch::TeamId>();
@@ -42,7 +48,6 @@ std::vector<dispatch::Job> jobs_of(const json& j) {
   for (const auto& e : j) v.push_back(job_of(e));
   return v;
 }
-}  // namespace
 
 void to_json(json& j, const RobotStatusMsg& m) {
   j = json{{"r", m.robot}, {"p", pt(m.position_m)}, {"b", m.battery},

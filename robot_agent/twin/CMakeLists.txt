@@ -2,11 +2,15 @@
 centibots_add_library(twin
   SOURCES
     src/commander.cpp
+    src/map_fetch.cpp
+    src/mission_config.cpp
     src/mission_record.cpp
     src/tg_travel_cost.cpp
     src/twin.cpp
     src/world_radio.cpp
-  DEPS centibots::robot centibots::world centibots::spare centibots::dispatch)
+    src/wired_messages.cpp
+  DEPS centibots::robot centibots::world centibots::spare centibots::dispatch opencv_imgcodecs)
+target_compile_definitions(centibots_twin PRIVATE CENTIBOTS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 # Target name differs from the library (centibots_twin); the binary is bin/centibots_twin.
 centibots_add_executable(centibots_twin_app SOURCES app/main.cpp DEPS centibots::twin CLI11::CLI11)
 set_target_properties(centibots_twin_app PROPERTIES OUTPUT_NAME centibots_twin)

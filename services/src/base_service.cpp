@@ -12,6 +12,7 @@ int run_base_service(int argc, char** argv, const BaseServiceSpec& spec) {
   def.add_flags = [&](CLI::App& app) {
     app.add_option(spec.id_flag, instance, spec.id_is_team ? "Team id" : "Instance id")->check(CLI::Range(0, 1000));
   };
+  def.read_config = spec.read_config;
   def.run = [&](ProcessContext& ctx) {
     ServiceInfo info;
     info.id = instance;
@@ -21,8 +22,13 @@ int run_base_service(int argc, char** argv, const BaseServiceSpec& spec) {
     info.radio_location = spec.radio_location;
     info.radio_id = spec.radio_id ? spec.radio_id(instance) : -1;
     ctx.announce(info);
-    ctx.watch_registry(log_registry_changes(ctx.logger()));
+    auto log_change = log_registry_changes(ctx.logger());
+    auto& registry = ctx.watch_registry([log_change, &spec](const RegistryChange& c) {
+      log_change(c);
+      if (spec.on_registry_change) spec.on_registry_change(c);
+    });
     ctx.log().info("{} up", info.name);
+    if (spec.run) return spec.run(ctx, instance, registry);
     ctx.wait_for_stop();
     return 0;
   };

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "body.hpp"
+#include "centibots/world/command_center.hpp"
 
 namespace centibots::world {
 
@@ -38,20 +39,9 @@ Expected<bool, WorldError> World::init() {
                      "world.command_center_x_m: the command center is not in free space"});
     }
   } else {
-    // The most open point of the map: deterministic and room for a crowd to start.
-    double best = -1.0;
-    for (int y = 0; y < g.height(); ++y) {
-      for (int x = 0; x < g.width(); ++x) {
-        const double c = walls_->blocked({x, y}) ? -1.0 : walls_->center_clearance_m({x, y});
-        if (c > best) {
-          best = c;
-          command_center_m_ = g.cell_center({x, y});
-        }
-      }
-    }
-    if (best <= 0.0) {
-      return unexpected(WorldError{WorldError::Kind::kNoFreeSpace, "the map has no free cell"});
-    }
+    const auto open = most_open_point(*walls_);
+    if (!open) return unexpected(WorldError{WorldError::Kind::kNoFreeSpace, "the map has no free cell"});
+    command_center_m_ = *open;
   }
   radio_ = std::make_unique<RadioMedium>(*walls_, config_.radio, master_seed_);
   for (const auto& bs : config_.base_stations) {

@@ -46,7 +46,7 @@ TEST(LaunchIntegration, TwentyProcessesFindEachOtherAndKilledOnesLeave) {
   // 15 robots + sim_world, map_publisher, spare, commander, one dispatcher = 20 processes.
   auto r = run_command(kSource + "/scripts/launch --robots 15 --run-dir " + run_dir + " --build-dir " + build_dir +
                        " --ds-port " + std::to_string(ds_port) + " --domain " + std::to_string(domain) +
-                       " --seed 7 --batch 5 --batch-pause 0.2");
+                       " --seed 7 --batch 5 --batch-pause 0.2 --set robot_agent.behaviour=idle");
   ASSERT_EQ(r.status, 0) << r.err;
   std::set<std::string> expected;
   for (int i = 0; i < 15; ++i) expected.insert("robot_agent/" + std::to_string(i));

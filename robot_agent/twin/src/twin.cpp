@@ -17,7 +17,7 @@
 #include "centibots/twin/tg_travel_cost.hpp"
 #include "centibots/twin/world_body.hpp"
 #include "centibots/twin/world_radio.hpp"
-#include "spare_placements.hpp"
+#include "centibots/twin/spare_placements.hpp"
 
 namespace centibots::twin {
 namespace {

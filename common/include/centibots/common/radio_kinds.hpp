@@ -34,4 +34,12 @@ inline constexpr std::uint16_t kMappingBase = 300;
 inline constexpr std::uint16_t kMappingScan = 301;           // mapping::ScanMessage
 inline constexpr std::uint16_t kMappingFrontierClaim = 302;  // mapping::FrontierClaim
 
+// 400..499: the command center's wired network (twin/wired_messages.hpp)
+inline constexpr std::uint16_t kMapRequest = 401;
+inline constexpr std::uint16_t kMapOffer = 402;
+inline constexpr std::uint16_t kPlacementRequest = 403;
+inline constexpr std::uint16_t kPlacementReply = 404;
+inline constexpr std::uint16_t kTeamJobList = 405;
+inline constexpr std::uint16_t kDispatcherReport = 406;
+
 }  // namespace centibots::radio::kinds

@@ -54,6 +54,12 @@ void from_json(const nlohmann::json& j, OoiReport& m);
 void to_json(nlohmann::json& j, const OoiAck& m);
 void from_json(const nlohmann::json& j, OoiAck& m);
 
+/// Jobs as the messages encode them (also used on the wired network).
+nlohmann::json job_json(const dispatch::Job& job);
+dispatch::Job job_of(const nlohmann::json& j);
+nlohmann::json jobs_json(const std::vector<dispatch::Job>& jobs);
+std::vector<dispatch::Job> jobs_of(const nlohmann::json& j);
+
 /// Sends a dispatcher's outgoing message to its robot (dispatch::destination).
 radio::SendResult send_outgoing(radio::Radio& radio, const dispatch::Outgoing& message);
 /// Registers handlers for every robot -> dispatcher message; each is handed over as Incoming.

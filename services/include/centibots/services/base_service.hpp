@@ -1,11 +1,15 @@
 #pragma once
-// A base-station service that, for now, only runs the skeleton, announces itself and keeps
-// a registry view (logging joins and leaves). commander, dispatcher, map_publisher and spare
-// start from it until their libraries are wired to DDS.
+// The skeleton of a base-station service (commander, dispatcher, map_publisher, spare): the
+// process skeleton, its instance flag, the announcement, a registry view that logs joins
+// and leaves (the discovery benchmark reads them), then the service's own work.
+#include <yaml-cpp/yaml.h>
+
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "centibots/common/config.hpp"
+#include "centibots/services/process.hpp"
 #include "centibots/services/service_info.hpp"
 
 namespace centibots {
@@ -21,6 +25,12 @@ struct BaseServiceSpec {
   /// Radio address from the instance id; unset: no radio (-1).
   std::function<int(int instance)> radio_id;
   std::vector<std::string> capabilities;
+  /// Reads and validates the service's own config sections (errors: exit 2 at start).
+  std::function<void(const YAML::Node& root, ConfigErrors& errors)> read_config;
+  /// The service's work, until stop; the registry view is live. Unset: wait for stop.
+  std::function<int(ProcessContext& ctx, int instance, ServiceRegistry& registry)> run;
+  /// Registry changes, after they are logged (called on a DDS thread).
+  std::function<void(const RegistryChange&)> on_registry_change;
 };
 
 int run_base_service(int argc, char** argv, const BaseServiceSpec& spec);

@@ -11,6 +11,8 @@ inline constexpr const char* kServiceAnnouncements = "centibots/registry/announc
 inline constexpr const char* kSimClock = "centibots/sim/clock";
 /// Radio frames on a real network: every radio writes and reads (filtered by destination).
 inline constexpr const char* kRadioDirect = "centibots/radio/direct";
+/// The command center's wired network among base-station services (WiredFrame).
+inline constexpr const char* kWired = "centibots/wired";
 /// Radio frames from robots to sim_world's radio medium.
 inline constexpr const char* kRadioUplink = "centibots/radio/uplink";
 /// Radio frames from sim_world's radio medium to each receiver (filtered by receiver).

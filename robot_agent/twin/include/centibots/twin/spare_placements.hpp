@@ -1,5 +1,6 @@
 #pragma once
-// PlacementSource on an in-process spare::Planner (private to the twin).
+// PlacementSource on an in-process spare::Planner: the twin calls it directly, the spare
+// service answers placement requests with it.
 #include <Eigen/Core>
 #include <algorithm>
 #include <set>

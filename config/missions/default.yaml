@@ -1,0 +1,30 @@
+# The default mission: the shipped office (config/buildings/office.yaml, ~2,200 m2), the
+# robots started by scripts/launch, search then protect, one team dispatcher in managed
+# mode with our partition strategy. Every process reads this one document and takes its
+# own sections; `scripts/launch --config` passes it to all of them.
+# Mission processes time everything by sim_world's clock (DESIGN.md, "Time").
+clock: sim
+mission:
+  # map: config/buildings/office.yaml   # the known building (search without mapping)
+  dispatchers: 1
+  wait_for_robots: 100       # start the search when this many robots are registered ...
+  start_timeout_s: 60.0      # ... or this long after the commander is up, with those there are
+  protect: true
+  protect_after_search: true
+  guard_fraction: 0.8
+  protect_hold_s: 20.0
+  max_sim_s: 3600.0
+  connectivity_wait_s: 120.0
+dispatcher:
+  mode: managed              # managed | auction | auction_as_managed
+  strategy: partition        # closest | farthest | clustering | partition (ours)
+  requeue_after_s: 30.0
+  protect:
+    replace_below_battery: 0.25
+    guard_silent_after_s: 60.0
+chooser:
+  answer_timeout_s: 3.0
+  retry_unreachable_after_s: 20.0
+  retry_empty_after_s: 10.0
+sim_world:
+  real_time_factor: 1.0

@@ -1,0 +1,103 @@
+#include "brain_runner.hpp"
+
+#include "centibots/common/inflation.hpp"
+#include "centibots/common/map_io.hpp"
+#include "centibots/common/radio_queue.hpp"
+#include "centibots/dispatch/dispatcher_config.hpp"
+#include "centibots/robot/brain.hpp"
+#include "centibots/spare/planner.hpp"
+#include "centibots/twin/mission_config.hpp"
+#include "centibots/twin/tg_travel_cost.hpp"
+
+namespace centibots {
+namespace {
+
+/// Brain step period, sim seconds: acts poll the body this often.
+constexpr double kStepPeriodS = 0.2;
+/// Path-planning inflation: the AmigoBot's radius plus a margin (as in the twin).
+constexpr double kInflationM = 0.14 + 0.06;
+
+}  // namespace
+
+BrainSetup read_brain_setup(const YAML::Node& root, ConfigErrors& errors) {
+  BrainSetup s;
+  s.mission = twin::read_mission_config(root, errors);
+  s.dispatcher = dispatch::read_dispatcher_config(root["dispatcher"], "dispatcher", errors);
+  s.chooser = dispatch::read_chooser_config(root["chooser"], "chooser", errors);
+  return s;
+}
+
+int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, LinkedBody& body,
+              radio::Transport& transport) {
+  const BrainSetup* setup = &setup_in;
+  const std::string map_file = twin::mission_map_file(setup->mission);
+  auto grid = load_map_server(map_file);
+  if (!grid) {
+    ctx.log().error("{}: {}", map_file, grid.error().message);
+    return 2;
+  }
+  robot::PathPlanner planner(inflate_obstacles(*grid, kInflationM));
+  // Managed robots never rank jobs: straight-line costs are enough for the dispatcher
+  // chooser, and a robot process stays small. Bidders rank on the TG like the dispatcher.
+  std::unique_ptr<spare::Planner> tg;
+  std::shared_ptr<const dispatch::TravelCost> cost = std::make_shared<dispatch::EuclideanTravelCost>();
+  if (setup->dispatcher.mode == dispatch::DispatchMode::auction) {
+    const auto cc = twin::mission_command_center(setup->mission, *grid);
+    if (!cc) {
+      ctx.log().error("{}", cc.error());
+      return 2;
+    }
+    auto p = spare::Planner::create(*grid, spare::SpareConfig{}, Eigen::Vector2d(cc->x_m, cc->y_m));
+    if (!p) {
+      ctx.log().error("{}: cannot build the TG for auction ranking", map_file);
+      return 2;
+    }
+    tg = std::make_unique<spare::Planner>(std::move(*p));
+    cost = std::make_shared<twin::TgTravelCost>(*tg);
+  }
+
+  radio::QueuedTransport queued(transport);
+  auto logger = ctx.logger();
+  radio::Radio radio(queued, ctx.services_config().radio, [&ctx] { return ctx.clock().now_s(); },
+                     [logger](const std::string& s) { logger->warn("{}", s); });
+
+  const auto start = body.latest();
+  robot::BrainConfig bc;
+  bc.robot = static_cast<std::uint32_t>(robot_id);
+  // Home is where the robot started: the command center's room (paper: all start together).
+  if (start) bc.start_m = {start->x_m, start->y_m};
+  for (int t = 0; t < setup->mission.dispatchers; ++t) bc.teams.push_back(static_cast<dispatch::TeamId>(t));
+  bc.preferred_team = bc.teams[static_cast<std::size_t>(robot_id) % bc.teams.size()];
+  bc.mode = setup->dispatcher.mode;
+  bc.strategy = setup->dispatcher.strategy;
+  bc.chooser = setup->chooser;
+  bc.connectivity_wait_s = setup->mission.connectivity_wait_s;
+  robot::RobotBrain brain(bc, planner, cost, body, body, radio);
+  ctx.log().info("robot {} brain up: {} mode, preferred team {} of {}", robot_id,
+                 dispatch::to_string(bc.mode), bc.preferred_team, bc.teams.size());
+
+  std::string last_mode;
+  PeriodicTimer timer(ctx.clock(), kStepPeriodS);
+  while (timer.wait(ctx.stop_flag())) {
+    queued.pump();
+    const auto s = body.latest();
+    if (s && !s->alive) {
+      ctx.log().info("body dead (battery {:.2f}): the brain stops", s->battery_level);
+      ctx.wait_for_stop();
+      break;
+    }
+    brain.step(ctx.clock().now_s());
+    if (brain.mode_name() != last_mode) {
+      last_mode = std::string(brain.mode_name());
+      ctx.log().info("mode {} (job {}, jobs done {})", last_mode,
+                     brain.job() ? std::to_string(brain.job()->id) : std::string("-"), brain.jobs_done());
+    }
+  }
+  const auto st = radio.stats();
+  ctx.log().info("radio: sent {} received {} refused {} dropped {}; jobs done {}", st.sent, st.received,
+                 st.refused_oversize + st.refused_rate + st.refused_transport,
+                 st.dropped_malformed + st.dropped_unknown_kind + st.dropped_oversize, brain.jobs_done());
+  return 0;
+}
+
+}  // namespace centibots

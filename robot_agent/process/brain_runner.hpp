@@ -1,0 +1,25 @@
+#pragma once
+// The mission behaviour of a robot process: the RobotBrain library on the body link and the
+// radio, stepped on the sim clock. Everything it needs comes from the config document the
+// whole run shares (mission, dispatcher, chooser sections) and the shipped or named map.
+#include "centibots/common/radio.hpp"
+#include "centibots/dispatch/dispatcher_config.hpp"
+#include "centibots/twin/mission_config.hpp"
+#include "centibots/services/process.hpp"
+#include "linked_body.hpp"
+
+namespace centibots {
+
+/// The sections of the shared config document the brain reads.
+struct BrainSetup {
+  twin::MissionConfig mission;
+  dispatch::DispatcherConfig dispatcher;
+  dispatch::ChooserConfig chooser;
+};
+BrainSetup read_brain_setup(const YAML::Node& root, ConfigErrors& errors);
+
+/// Runs until stop; returns the exit status (2 for a map error, logged).
+int run_brain(ProcessContext& ctx, const BrainSetup& setup, int robot_id, LinkedBody& body,
+              radio::Transport& transport);
+
+}  // namespace centibots

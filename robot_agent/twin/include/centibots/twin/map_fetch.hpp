@@ -1,0 +1,22 @@
+#pragma once
+// A base service's first step: ask map_publisher for the map over the wired network until
+// an offer arrives (map_publisher may start later, or restart). DDS-free.
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "centibots/common/clock.hpp"
+#include "centibots/common/expected.hpp"
+#include "centibots/common/occupancy_grid.hpp"
+#include "centibots/common/radio.hpp"
+#include "centibots/twin/wired_messages.hpp"
+
+namespace centibots::twin {
+
+/// `pump` runs the wired handlers (BaseRadios::pump); asks every `retry_s` wall seconds.
+/// Returns the grid and the offer's version, or an error (stopped, or a bad offer).
+Expected<std::pair<OccupancyGrid, MapOffer>, std::string> fetch_map(
+    radio::Radio& wired, const std::function<void()>& pump, const std::atomic<bool>& stop,
+    double retry_s = 1.0);
+
+}  // namespace centibots::twin

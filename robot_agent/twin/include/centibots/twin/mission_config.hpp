@@ -1,0 +1,50 @@
+#pragma once
+// The `mission` config section every mission process reads (commander, dispatchers, spare,
+// map_publisher, robots): which building, where the command center is, how many team
+// dispatchers, which stages. Dispatch mode and strategy live in the `dispatcher` section,
+// which robots read too, so both ends agree.
+#include <optional>
+#include <string>
+
+#include "centibots/common/config.hpp"
+#include "centibots/common/expected.hpp"
+#include "centibots/common/occupancy_grid.hpp"
+#include "centibots/dispatch/job.hpp"
+
+namespace centibots::twin {
+
+struct MissionConfig {
+  /// map_server YAML of the known building (search without mapping); unset: the shipped office.
+  std::optional<std::string> map;
+  /// Unset: the most open point of the map (world::most_open_point), as sim_world chooses.
+  std::optional<dispatch::Point2> command_center_m;
+  /// Team dispatchers 0..dispatchers-1; the commander splits the jobs among them.
+  int dispatchers = 1;
+  /// Robots the search placement is made for (SPARE's N_R*); unset: the robots registered
+  /// when the search starts.
+  std::optional<int> robots;
+  /// The commander starts the search once this many robots are registered (or after
+  /// start_timeout_s of sim time, with those there are).
+  std::optional<int> wait_for_robots;
+  double start_timeout_s = 60.0;
+  bool protect = true;
+  /// Protect only once every search job is done (else as soon as the OOI is reported).
+  bool protect_after_search = true;
+  double guard_fraction = 0.8;
+  /// Posts all occupied this long (sim seconds) ends the mission.
+  double protect_hold_s = 20.0;
+  /// The commander ends the mission at this sim time whatever happened.
+  double max_sim_s = 3600.0;
+  /// Robots: connectivity loss wait before driving home (paper 4.2: 2 min).
+  double connectivity_wait_s = 120.0;
+  /// Where the commander writes the run record (events.csv, summary.json); unset: nowhere.
+  std::optional<std::string> record_dir;
+};
+
+MissionConfig read_mission_config(const YAML::Node& root, ConfigErrors& errors);
+/// The map file the mission names (or the shipped office).
+std::string mission_map_file(const MissionConfig& config);
+/// The command center on `grid`: the config's, or the most open point.
+Expected<dispatch::Point2, std::string> mission_command_center(const MissionConfig& config, const OccupancyGrid& grid);
+
+}  // namespace centibots::twin

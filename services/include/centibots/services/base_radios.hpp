@@ -1,0 +1,51 @@
+#pragma once
+// The two links of a base-station service (DESIGN.md, "Two planes"): the command center's
+// wired network to the other base services, and optionally the radio to the robots (through
+// the base station that sim_world relays). Both queue what they receive until pump(), so the
+// service's logic runs on one thread.
+#include <memory>
+
+#include "centibots/common/radio.hpp"
+#include "centibots/common/radio_queue.hpp"
+#include "centibots/services/process.hpp"
+#include "centibots/services/sim_radio.hpp"
+#include "centibots/services/wired.hpp"
+
+namespace centibots {
+
+class BaseRadios {
+ public:
+  BaseRadios(ProcessContext& ctx, int address, bool with_radio)
+      : wired_transport_(ctx.participant(), address), wired_queue_(wired_transport_),
+        wired_(wired_queue_, wired_limits(), clock_of(ctx), log_of(ctx)) {
+    if (!with_radio) return;
+    radio_transport_ = std::make_unique<SimRadioTransport>(ctx.participant(), address);
+    radio_queue_ = std::make_unique<radio::QueuedTransport>(*radio_transport_);
+    radio_ = std::make_unique<radio::Radio>(*radio_queue_, ctx.services_config().radio, clock_of(ctx), log_of(ctx));
+  }
+  radio::Radio& wired() { return wired_; }
+  /// Only with with_radio.
+  radio::Radio& radio() { return *radio_; }
+  [[nodiscard]] bool has_radio() const { return radio_ != nullptr; }
+  /// Runs the handlers of everything received since the last call, on this thread.
+  void pump() {
+    wired_queue_.pump();
+    if (radio_queue_) radio_queue_->pump();
+  }
+
+ private:
+  static radio::Radio::Clock clock_of(ProcessContext& ctx) {
+    return [&ctx] { return ctx.clock().now_s(); };
+  }
+  static radio::Radio::LogDrop log_of(ProcessContext& ctx) {
+    return [log = ctx.logger()](const std::string& s) { log->warn("{}", s); };
+  }
+  WiredTransport wired_transport_;
+  radio::QueuedTransport wired_queue_;
+  radio::Radio wired_;
+  std::unique_ptr<SimRadioTransport> radio_transport_;
+  std::unique_ptr<radio::QueuedTransport> radio_queue_;
+  std::unique_ptr<radio::Radio> radio_;
+};
+
+}  // namespace centibots
