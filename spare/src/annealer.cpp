@@ -17,6 +17,10 @@ void read_config(ConfigReader& r, AnnealOptions& o) {
   r.get("greedy_start", o.greedy_start);
   r.get("greedy_guard", o.greedy_guard);
   r.get("polish", o.polish);
+  r.get("window_size", o.window_size);
+  r.get("window_passes", o.window_passes);
+  r.get("picks_per_vertex", o.picks_per_vertex);
+  r.get("kicks_per_robot", o.kicks_per_robot);
 }
 
 void validate(const AnnealOptions& o, const std::string& path, ConfigErrors& e) {
@@ -26,6 +30,10 @@ void validate(const AnnealOptions& o, const std::string& path, ConfigErrors& e) 
   if (o.initial_temperature && !(*o.initial_temperature > 0)) e.add(key("initial_temperature"), "must be > 0");
   if (!(o.initial_acceptance > 0 && o.initial_acceptance < 1)) e.add(key("initial_acceptance"), "must be in (0, 1)");
   if (o.relocate_probability < 0 || o.relocate_probability > 1) e.add(key("relocate_probability"), "must be in [0, 1]");
+  if (o.window_size < 0 || o.window_size > 16) e.add(key("window_size"), "must be in [0, 16], got " + std::to_string(o.window_size));
+  if (!(o.picks_per_vertex > 0)) e.add(key("picks_per_vertex"), "must be > 0");
+  if (!(o.kicks_per_robot >= 0)) e.add(key("kicks_per_robot"), "must be >= 0");
+  if (o.window_passes < 0) e.add(key("window_passes"), "must be >= 0, got " + std::to_string(o.window_passes));
   if (o.relocate_local_fraction < 0 || o.relocate_local_fraction > 1) {
     e.add(key("relocate_local_fraction"), "must be in [0, 1]");
   }
@@ -95,7 +103,8 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
   // Linear cooling (paper, 3.2): T_k = T0 (1 - k / steps); at least n picks per level, more
   // on small graphs so every instance gets min_moves picks.
   const double dt = t0 / o.cooling_steps;
-  const long per_level = std::max<long>(n, (o.min_moves + o.cooling_steps - 1) / o.cooling_steps);
+  const long per_level = std::max<long>(std::lround(n * o.picks_per_vertex),
+                                        (o.min_moves + o.cooling_steps - 1) / o.cooling_steps);
   std::vector<std::uint8_t> best = t.a.flags();
   double best_cost = t.a.cost();
   bool deadline = false;
@@ -127,7 +136,30 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
     Tracked g(m, std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
     moves += detail::greedy_fill(m, g);
     if (o.polish) moves += detail::polish(m, g, 50);
-    if (g.a.cost() < best_cost - 1e-9) best = g.a.flags();
+    if (g.a.cost() < best_cost - 1e-9) {
+      best_cost = g.a.cost();
+      best = g.a.flags();
+    }
+  }
+  if (o.polish && o.window_size > 1 && !deadline) {
+    // The winner's windows (see detail::window_polish) and the single-move descent again
+    // (relocations beyond the window), the local search from there, and the windows last, so
+    // the result is a local minimum of every window when window_passes let them converge.
+    Tracked w(m, best);
+    moves += detail::window_polish(m, w, o.window_size, o.window_passes);
+    moves += detail::polish(m, w, 50);
+    const long kicks = std::lround(o.kicks_per_robot * w.a.count());
+    if (kicks > 0) {
+      const auto over = [&] {
+        return (stop.cancel && stop.cancel()) || (stop.deadline && std::chrono::steady_clock::now() >= *stop.deadline);
+      };
+      moves += detail::kick_search(m, w, f, o.window_size, kicks, over);
+      if (stop.cancel && stop.cancel()) return unexpected(SpareError{SpareError::Kind::kCancelled, "annealing cancelled"});
+      deadline = stop.deadline && std::chrono::steady_clock::now() >= *stop.deadline;
+      if (!deadline) moves += detail::polish(m, w, 50);
+    }
+    if (!deadline) moves += detail::window_polish(m, w, o.window_size, o.window_passes);
+    if (w.a.cost() < best_cost - 1e-9) best = w.a.flags();
   }
   AnnealResult r = detail::finish(m, std::move(best), moves);
   r.deadline_reached = deadline;

@@ -1,6 +1,9 @@
-// The paper's random baseline, the greedy baseline and the deterministic local descent the
-// annealer ends with (see annealer.hpp).
+// The paper's random baseline, the greedy baseline, and what the annealer ends with (see
+// annealer.hpp): the single-move descent, the exact window descent and the iterated local
+// search built on it.
 #include <algorithm>
+#include <bit>
+#include <cstdlib>
 #include <numeric>
 
 #include "centibots/spare/annealer.hpp"
@@ -27,21 +30,65 @@ std::vector<std::uint8_t> random_allocation(const CostModel& m, Fast& f, bool re
 }
 
 long greedy_fill(const CostModel& m, Tracked& t) {
+  // The greedy rule (add the vertex with the best delta while it is negative) with each
+  // vertex's delta cached: adding b changes only the deltas of vertices that have b or one of
+  // b's neighbouring robots within c5's horizon, or that see what b sees (reverse lists
+  // below), and the c10 term, which is the same for every vertex and changes only when the
+  // count crosses N_R*. The cached values are the ones a full scan would compute, so the
+  // allocation is that of the plain rescanning greedy, at a fraction of the evaluations.
+  const int n = m.size();
+  const auto sn = static_cast<std::size_t>(n);
+  std::vector<std::vector<int>> near_rev(sn);
+  std::vector<std::vector<int>> seen_rev(sn);
+  for (int v = 0; v < n; ++v) {
+    for (const CostModel::Near& nb : m.near(v)) near_rev[static_cast<std::size_t>(nb.v)].push_back(v);
+    for (const int u : m.sees(v)) seen_rev[static_cast<std::size_t>(u)].push_back(v);
+  }
+  std::vector<double> delta(sn, 0.0);
+  std::vector<std::uint32_t> mark(sn, 0);
+  std::uint32_t stamp = 0;
   long moves = 0;
+  const auto refresh = [&](int v) {
+    if (t.a.allocated(v)) return;
+    delta[static_cast<std::size_t>(v)] = t.a.delta_toggle(v);
+    ++moves;
+  };
+  const auto c10_step = [&] { return std::abs(m.desired_robots() - (t.a.count() + 1)) - std::abs(m.desired_robots() - t.a.count()); };
+  for (int v = 0; v < n; ++v) refresh(v);
+  int step = c10_step();
   while (true) {
     int best = -1;
     double best_d = -1e-9;
-    for (int v = 0; v < m.size(); ++v) {
-      if (t.a.allocated(v)) continue;
-      ++moves;
-      const double d = t.a.delta_toggle(v);
-      if (d < best_d) {
-        best_d = d;
+    for (int v = 0; v < n; ++v) {
+      if (!t.a.allocated(v) && delta[static_cast<std::size_t>(v)] < best_d) {
+        best_d = delta[static_cast<std::size_t>(v)];
         best = v;
       }
     }
     if (best < 0) break;
     t.toggle(best);
+    if (c10_step() != step) {  // crossed N_R*: every delta's c10 term changed
+      step = c10_step();
+      for (int v = 0; v < n; ++v) refresh(v);
+      continue;
+    }
+    ++stamp;
+    const auto touch = [&](int v) {
+      if (mark[static_cast<std::size_t>(v)] == stamp) return;
+      mark[static_cast<std::size_t>(v)] = stamp;
+      refresh(v);
+    };
+    const auto sb = static_cast<std::size_t>(best);
+    for (const int v : near_rev[sb]) touch(v);
+    for (const CostModel::Near& nb : m.near(best)) {
+      if (!t.a.allocated(nb.v)) continue;
+      for (const int v : near_rev[static_cast<std::size_t>(nb.v)]) touch(v);
+    }
+    for (const int v : seen_rev[sb]) touch(v);
+    for (const int u : m.sees(best)) {
+      touch(u);
+      for (const int v : seen_rev[static_cast<std::size_t>(u)]) touch(v);
+    }
   }
   return moves;
 }
@@ -78,6 +125,138 @@ long polish(const CostModel& m, Tracked& t, int max_passes) {
       }
     }
     if (!improved) break;
+  }
+  return moves;
+}
+
+namespace {
+
+// One window (vertex c and its window - 1 nearest vertices) set to its cheapest subset by
+// a Gray-code walk (one toggle per subset). Returns true when it changed; `journal` (when
+// given) gets every vertex toggled, so the caller can undo.
+bool best_window(const CostModel& m, Tracked& t, int c, int window, std::vector<int>& w, long& moves,
+                 std::vector<int>* journal) {
+  w.assign(1, c);
+  for (const CostModel::Near& nb : m.near(c)) {
+    if (static_cast<int>(w.size()) >= window) break;
+    w.push_back(nb.v);
+  }
+  const auto k = static_cast<unsigned>(w.size());
+  const unsigned full = 1U << k;
+  const double start = t.a.cost();
+  double best = start;
+  unsigned best_code = 0;  // Gray code of the best subset, relative to the start
+  for (unsigned i = 1; i < full; ++i) {
+    t.toggle(w[static_cast<std::size_t>(std::countr_zero(i))]);
+    ++moves;
+    if (t.a.cost() < best - 1e-6) {
+      best = t.a.cost();
+      best_code = i ^ (i >> 1);
+    }
+  }
+  // Now at Gray code (full - 1) ^ ((full - 1) >> 1); toggle back to the best subset.
+  const unsigned diff = ((full - 1) ^ ((full - 1) >> 1)) ^ best_code;
+  for (unsigned b = 0; b < k; ++b) {
+    if ((diff >> b) & 1U) t.toggle(w[b]);
+  }
+  if (journal != nullptr) {
+    for (unsigned b = 0; b < k; ++b) {
+      if ((best_code >> b) & 1U) journal->push_back(w[b]);
+    }
+  }
+  return best_code != 0;
+}
+
+// Scratch reused across window descents.
+struct WindowScratch {
+  std::vector<std::uint32_t> mark;  // stamped per pass (no clearing)
+  std::uint32_t stamp = 0;
+  std::vector<int> w;
+  std::vector<int> next;
+  explicit WindowScratch(int n) : mark(static_cast<std::size_t>(n), 0) {}
+};
+
+// Windows centred on the robots among `seeds`, then on the robots near any change, until
+// none changes or max_passes rounds (`seeds` is used up).
+long window_descent(const CostModel& m, Tracked& t, std::vector<int>& seeds, int window, int max_passes,
+                    std::vector<int>* journal, WindowScratch& s) {
+  long moves = 0;
+  auto& mark = s.mark;
+  auto& stamp = s.stamp;
+  auto& w = s.w;
+  auto& next = s.next;
+  for (int pass = 0; pass < max_passes && !seeds.empty(); ++pass) {
+    next.clear();
+    ++stamp;
+    for (const int c : seeds) {
+      if (!t.a.allocated(c)) continue;  // moved by an earlier window of this pass
+      if (!best_window(m, t, c, window, w, moves, journal)) continue;
+      for (const int x : w) {
+        for (const CostModel::Near& nb : m.near(x)) {
+          if (mark[static_cast<std::size_t>(nb.v)] != stamp) {
+            mark[static_cast<std::size_t>(nb.v)] = stamp;
+            next.push_back(nb.v);
+          }
+        }
+        if (mark[static_cast<std::size_t>(x)] != stamp) {
+          mark[static_cast<std::size_t>(x)] = stamp;
+          next.push_back(x);
+        }
+      }
+    }
+    std::sort(next.begin(), next.end());
+    seeds.swap(next);
+  }
+  return moves;
+}
+
+}  // namespace
+
+long window_polish(const CostModel& m, Tracked& t, int window, int max_passes) {
+  // Every subset of a small window (a robot and the vertices nearest it along paths) is
+  // visited in Gray-code order, so each step is one toggle with its local delta; the window
+  // ends on its cheapest subset. This shifts two or three robots at once (a chain of robots
+  // along a corridor moving by one vertex), which no single toggle or relocation can do
+  // without going uphill. The start subset is a candidate, so the cost never increases.
+  // After the first pass only windows near a change are looked at again.
+  window = std::clamp(window, 1, 16);
+  std::vector<int> seeds = t.allocated_list();
+  std::sort(seeds.begin(), seeds.end());
+  WindowScratch scratch(m.size());
+  return window_descent(m, t, seeds, window, max_passes, nullptr, scratch);
+}
+
+long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks, const std::function<bool()>& stop) {
+  // Iterated local search: a random robot jumps to a random vertex near it, the windows
+  // around it descend, and the result is kept unless it is worse (ties are kept, so the
+  // search drifts across plateaus); otherwise every toggle is undone.
+  long moves = 0;
+  window = std::clamp(window, 1, 16);
+  WindowScratch scratch(m.size());
+  std::vector<int> journal;
+  std::vector<int> seeds;
+  for (long it = 0; it < kicks && t.any(); ++it) {
+    if (stop && it % 32 == 31 && stop()) break;
+    const double start = t.a.cost();
+    seeds.clear();
+    journal.clear();
+    const int u = t.random_allocated(f);
+    const auto& near = m.near(u);
+    if (near.empty()) continue;
+    const int v = near[static_cast<std::size_t>(f.below(static_cast<int>(near.size())))].v;
+    if (t.a.allocated(v)) continue;
+    journal.assign({u, v});
+    t.toggle(u);
+    t.toggle(v);
+    seeds.push_back(v);
+    for (const CostModel::Near& nb : m.near(v)) seeds.push_back(nb.v);
+    for (const CostModel::Near& nb : near) seeds.push_back(nb.v);
+    std::sort(seeds.begin(), seeds.end());
+    seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+    moves += 2 + window_descent(m, t, seeds, window, 3, &journal, scratch);
+    if (t.a.cost() > start + 1e-6) {
+      for (auto r = journal.rbegin(); r != journal.rend(); ++r) t.toggle(*r);
+    }
   }
   return moves;
 }

@@ -2,6 +2,7 @@
 // Internal to the annealer and its baselines: a fast generator for the inner loop and an
 // Allocation that also lists its allocated vertices (O(1) random picks).
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "centibots/common/rng.hpp"
@@ -63,6 +64,14 @@ long greedy_fill(const CostModel& m, Tracked& t);
 /// Deterministic descent to a local minimum of single toggles and of relocations of a robot
 /// to a vertex within c5's horizon (each pass takes every improving move it finds).
 long polish(const CostModel& m, Tracked& t, int max_passes);
+/// Exhaustive descent over small windows: for each robot, the cheapest allocation of the
+/// robot's vertex and its window - 1 nearest neighbours (others fixed); never raises the cost.
+long window_polish(const CostModel& m, Tracked& t, int window, int max_passes);
+/// Iterated local search: `kicks` random local relocations, each followed by a window descent
+/// around it and undone when the cost rose; never raises the cost. `stop` (checked every 32
+/// kicks) ends it early.
+long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks,
+                 const std::function<bool()>& stop = {});
 /// The result of an allocation, its cost fully recomputed.
 AnnealResult finish(const CostModel& m, std::vector<std::uint8_t> alloc, long moves);
 

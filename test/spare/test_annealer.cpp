@@ -139,6 +139,103 @@ TEST_F(Annealer, CancelAndDeadline) {
   EXPECT_FALSE(late->vertices.empty());
 }
 
+// The greedy baseline caches each vertex's delta and refreshes only the vertices an addition
+// can affect; it must pick exactly what the plain rule (rescan every vertex) picks.
+TEST_F(Annealer, CachedGreedyEqualsRescanningGreedy) {
+  for (const char* mission : {"search", "protect"}) {
+    for (const int robots : {3, 30, 80}) {
+      PlaceRequest r = request(mission);
+      r.robots = robots;
+      auto model = planner_->model_for(r);
+      ASSERT_TRUE(model);
+      const CostModel& m = **model;
+      Allocation a(m, std::vector<std::uint8_t>(static_cast<std::size_t>(m.size()), 0));
+      while (true) {
+        int best = -1;
+        double best_d = -1e-9;
+        for (int v = 0; v < m.size(); ++v) {
+          if (a.allocated(v)) continue;
+          const double d = a.delta_toggle(v);
+          if (d < best_d) {
+            best_d = d;
+            best = v;
+          }
+        }
+        if (best < 0) break;
+        a.toggle(best);
+      }
+      const AnnealResult g = greedy_baseline(m);
+      EXPECT_EQ(g.alloc, a.flags()) << mission << " robots " << robots;
+      EXPECT_NEAR(g.cost, m.total(a.flags()), 1e-6);
+    }
+  }
+}
+
+// The window descent and the local search start from the annealer's (and the greedy guard's)
+// best allocation, consume the random stream only after the annealing, and never accept a
+// worse allocation: with the same seed they can only lower the cost of what the annealing
+// and the guard reach alone.
+TEST_F(Annealer, LocalSearchNeverRaisesTheCost) {
+  for (const char* mission : {"search", "protect"}) {
+    PlaceRequest r = request(mission);
+    auto model = planner_->model_for(r);
+    ASSERT_TRUE(model);
+    AnnealOptions full = planner_->config().annealing;
+    full.window_size = 5;
+    full.kicks_per_robot = 3.0;
+    AnnealOptions no_kicks = full;
+    no_kicks.kicks_per_robot = 0.0;
+    AnnealOptions none = full;
+    none.window_size = 0;
+    for (const bool guard : {true, false}) {
+      full.greedy_guard = no_kicks.greedy_guard = none.greedy_guard = guard;
+      for (std::uint64_t seed : {1U, 2U, 3U, 4U}) {
+        const double c_none = anneal(**model, none, seed)->cost;
+        const double c_windows = anneal(**model, no_kicks, seed)->cost;
+        auto res = anneal(**model, full, seed);
+        ASSERT_TRUE(res);
+        EXPECT_LE(c_windows, c_none + 1e-9) << mission << " seed " << seed;
+        EXPECT_LE(res->cost, c_none + 1e-9) << mission << " seed " << seed;
+        EXPECT_NEAR(res->cost, (*model)->total(res->alloc), 1e-6);
+      }
+    }
+  }
+}
+
+// The annealer ends with the window descent; run to convergence, it leaves no window (a
+// robot's vertex and its nearest vertices) with a cheaper subset: checked by brute force on
+// the full cost.
+TEST_F(Annealer, WindowDescentLeavesNoCheaperWindow) {
+  PlaceRequest r = request("search");
+  auto model = planner_->model_for(r);
+  ASSERT_TRUE(model);
+  const CostModel& m = **model;
+  AnnealOptions o = planner_->config().annealing;
+  o.window_size = 3;
+  o.window_passes = 1000;
+  o.kicks_per_robot = 0.0;
+  auto res = anneal(m, o, 9);
+  ASSERT_TRUE(res);
+  const double base = m.total(res->alloc);
+  int windows = 0;
+  for (const int c : res->placements) {
+    std::vector<int> w{c};
+    for (const CostModel::Near& nb : m.near(c)) {
+      if (w.size() >= 3) break;
+      w.push_back(nb.v);
+    }
+    for (unsigned mask = 1; mask < (1U << w.size()); ++mask) {
+      std::vector<std::uint8_t> alt = res->alloc;
+      for (std::size_t b = 0; b < w.size(); ++b) {
+        if ((mask >> b) & 1U) alt[static_cast<std::size_t>(w[b])] ^= 1;
+      }
+      EXPECT_GE(m.total(alt), base - 1e-6) << "window of " << c << " mask " << mask;
+    }
+    ++windows;
+  }
+  EXPECT_GT(windows, 0);
+}
+
 TEST_F(Annealer, BadRequestsAreTypedErrors) {
   PlaceRequest r = request("protect");
   r.ooi_m.reset();

@@ -3,8 +3,14 @@
 // linear cooling (T <- T - dt), a random start that respects the robot count when w10 != 0,
 // n random picks per temperature, local deltas and acceptance with exp(-dC / T). Beyond the
 // paper: a relocation move (a robot moves to a vertex near it, so N_R is kept and the search
-// does not have to cross the w10 barrier twice), the best allocation seen is kept, and a short
-// steepest descent polishes the result. Plus the baselines the paper compares against.
+// does not have to cross the w10 barrier twice), the best allocation seen is kept, a short
+// steepest descent polishes the result, and the better of it and the polished greedy
+// allocation goes through an exact window descent and an iterated local search (random local
+// relocations, each followed by window descents around it, undone when worse). Good
+// allocations often differ by robots shifted together (a chain along a corridor moving by
+// one vertex), which costs a single-move search an uphill climb; on the benchmark maps these
+// two lowered the cost more per millisecond than more annealing picks did (they do not reach
+// the best of 20 runs 20x longer on every map). Plus the baselines the paper compares against.
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -19,8 +25,12 @@ namespace centibots::spare {
 
 struct AnnealOptions {
   int cooling_steps = 60;  ///< temperature levels from T0 down to 0
-  /// picks per level are max(n, min_moves / cooling_steps): small TGs get more picks
+  /// picks per level are max(picks_per_vertex x n, min_moves / cooling_steps): small TGs get
+  /// more picks
   int min_moves = 20000;
+  /// the paper picks n vertices per level (1.0); less leaves time for the local search at
+  /// the end (it only matters when n > min_moves / cooling_steps / picks_per_vertex)
+  double picks_per_vertex = 0.5;
   /// T0; when absent it is estimated so that an average uphill move is first accepted with
   /// probability initial_acceptance
   std::optional<double> initial_temperature;
@@ -36,6 +46,14 @@ struct AnnealOptions {
   /// cut the annealing short, which then returns its best so far)
   bool greedy_guard = true;
   bool polish = true;
+  /// with polish: the final allocation's windows (a robot and its window_size - 1 nearest
+  /// vertices along paths) are each set to their cheapest subset, window_passes times at
+  /// most (later passes only near a change); 2^window_size toggles per window; 0 or 1 turns
+  /// the window descent and the local search off
+  int window_size = 4;
+  int window_passes = 3;
+  /// then kicks_per_robot x N_R iterations of the local search (see above); 0: none
+  double kicks_per_robot = 1.0;
 };
 
 void read_config(ConfigReader& reader, AnnealOptions& options);
