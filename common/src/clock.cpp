@@ -9,6 +9,8 @@ namespace {
 // How long a sleeper waits between looks at the clock and its stop flag. Sim samples wake it
 // sooner; this bounds the latency of stop() and of wall-clock deadlines.
 constexpr auto kPoll = std::chrono::milliseconds(50);
+// A floor on computed waits, so rounding near a deadline cannot spin the sleeper.
+constexpr std::chrono::duration<double> kMinWait(0.0002);
 }  // namespace
 
 double WallClock::now_s() const {
@@ -61,11 +63,28 @@ bool SimClockFollower::is_sim_time() const {
 
 bool SimClockFollower::has_sample() const { return is_sim_time(); }
 
+bool SimClockFollower::paused() const {
+  std::lock_guard lock(mutex_);
+  return paused_;
+}
+
 bool SimClockFollower::sleep_until(double t_s, const std::atomic<bool>& stop) {
   std::unique_lock lock(mutex_);
   while (!stop.load()) {
     if ((sample_sim_s_ || mode_ == Mode::kAuto) && now_locked() >= t_s) return true;
-    cv_.wait_for(lock, kPoll);
+    // Wake when extrapolated time should reach t_s, not at the next poll: a 10 ms timer must
+    // not tick at the 50 ms poll (paused, or before the first sample, a sample wakes it).
+    // Past the extrapolation cap time stands still until the next sample: poll.
+    std::chrono::duration<double> wait = kPoll;
+    const bool extrapolating =
+        sample_sim_s_ && !paused_ &&
+        std::chrono::duration<double>(Steady::now() - sample_wall_).count() < max_extrapolation_s_;
+    if (extrapolating) {
+      wait = std::min(wait, std::chrono::duration<double>((t_s - now_locked()) / rtf_));
+    } else if (!sample_sim_s_ && mode_ == Mode::kAuto) {
+      wait = std::min(wait, std::chrono::duration<double>(t_s - wall_.now_s()));
+    }
+    cv_.wait_for(lock, std::max(wait, kMinWait));
   }
   return false;
 }

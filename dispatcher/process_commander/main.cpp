@@ -55,6 +55,11 @@ class CommandCenter {
     commander_ = std::make_unique<twin::Commander>(c, cost_, placements_, record_);
     radios_.wired().on<twin::DispatcherReport>(
         [this](const radio::Envelope&, const twin::DispatcherReport& r) { on_report(r); });
+    // Robot status is for the dispatchers (paper 4.2); the commander counts robots from the
+    // registry, so it only takes note that it heard one.
+    radios_.radio().on<robot::RobotStatusMsg>([this](const radio::Envelope&, const robot::RobotStatusMsg&) {
+      ++status_heard_;
+    });
     radios_.radio().on<robot::OoiReport>([this](const radio::Envelope& e, const robot::OoiReport& r) {
       if (commander_->on_ooi_report(r.robot, r.position_m, now()))
         ctx_.log().info("OOI reported by robot {} at ({:.2f}, {:.2f})", r.robot, r.position_m.x_m, r.position_m.y_m);
@@ -239,6 +244,7 @@ class CommandCenter {
                      {"robots_registered", live_robots_},
                      {"robots_lost", robots_lost_},
                      {"dispatchers_lost", dispatchers_lost_},
+                     {"robot_status_heard", status_heard_},
                      {"seed", ctx_.master_seed()}};
     s["search_complete_s"] = search_done_s_ ? nlohmann::json(*search_done_s_) : nlohmann::json();
     s["protect_complete_s"] = posts_full_s_ ? nlohmann::json(*posts_full_s_) : nlohmann::json();
@@ -279,6 +285,7 @@ class CommandCenter {
   std::set<dispatch::JobId> completed_;
   std::set<int> known_robots_;
   std::size_t live_robots_ = 0;
+  std::uint64_t status_heard_ = 0;
   std::size_t robots_lost_ = 0;
   std::size_t dispatchers_lost_ = 0;
   bool search_started_ = false;

@@ -130,6 +130,11 @@ dds::DataWriter* Participant::make_writer(dds::Topic* topic, const std::string& 
   qos.resource_limits().max_samples_per_instance = depth;
   qos.resource_limits().max_samples = instances * depth;
   qos.resource_limits().allocated_samples = std::min(instances * depth, 64);
+  // Writer-side filtering is done for at most this many content-filtered readers (Fast DDS
+  // default 32); past it every sample for robot 7 also wakes the other 199 robots.
+  // Grown as readers match, not preallocated: most writers have no filtered reader.
+  qos.writer_resource_limits().reader_filters_allocation =
+      eprosima::fastrtps::ResourceLimitedContainerConfig(0u, static_cast<std::size_t>(instances), 1u);
   return publisher_->create_datawriter(topic, qos, listener);
 }
 

@@ -1,5 +1,7 @@
 #include "centibots/services/radio_frame_convert.hpp"
 
+#include "centibots/common/radio_addresses.hpp"
+
 namespace centibots {
 
 msg::RadioFrame to_dds_frame(const radio::Frame& f) {
@@ -14,7 +16,9 @@ msg::RadioFrame to_dds_frame(const radio::Frame& f) {
 }
 
 std::optional<radio::Frame> from_dds_frame(const msg::RadioFrame& m) {
-  if (m.source() < 0 || m.destination() < radio::kBroadcast) return std::nullopt;
+  // kAllBaseServices: a frame for every base-station service (robot status, paper 4.2:
+  // the dispatchers overhear it); anything below is not an address.
+  if (m.source() < 0 || m.destination() < radio::kAllBaseServices) return std::nullopt;
   radio::Frame f;
   f.source = m.source();
   f.destination = m.destination();

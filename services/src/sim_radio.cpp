@@ -34,7 +34,10 @@ SimRadioTransport::SimRadioTransport(Participant& participant, int address)
                                           /*receiver*/ 0, {address, also});
   listener_ = std::make_unique<Listener>(*this);
   reader_ = participant_.make_reader(filtered_ != nullptr ? static_cast<dds::TopicDescription*>(filtered_) : down,
-                                     "radio_reader", listener_.get(), 1);
+                                     "radio_reader", listener_.get(),
+                                     // Instances are receivers: ours, and kAllBaseServices for a base
+                                     // service. A reader sized for one silently refuses the second.
+                                     also == address ? 1 : 2);
 }
 
 SimRadioTransport::~SimRadioTransport() {
@@ -63,7 +66,7 @@ void SimRadioTransport::on_data() {
     if (!info.valid_data) continue;
     const bool for_us = m.receiver() == address_ ||
                         (m.receiver() == radio::kAllBaseServices && radio::is_base_station(address_));
-    if (!for_us || m.source() < 0 || m.destination() < radio::kBroadcast) {
+    if (!for_us || m.source() < 0 || m.destination() < radio::kAllBaseServices) {
       ++malformed_;
       continue;
     }

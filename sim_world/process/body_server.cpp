@@ -21,16 +21,13 @@ class BodyServer::Listener final : public dds::DataReaderListener {
   BodyServer& s_;
 };
 
-BodyServer::BodyServer(Participant& participant) : participant_(participant) {
+BodyServer::BodyServer(Participant& participant) : participant_(participant), writers_(participant) {
   listener_ = std::make_unique<Listener>(*this);
   commands_ = participant_.make_reader(participant_.topic<msg::BodyCommandPubSubType>(topics::kBodyCommand),
                                        "body_command_reader", listener_.get());
-  state_ = participant_.make_writer(participant_.topic<msg::BodyStatePubSubType>(topics::kBodyState),
-                                    "body_state_writer");
-  laser_ = participant_.make_writer(participant_.topic<msg::LaserScanMsgPubSubType>(topics::kBodyLaser),
-                                    "body_state_writer");
-  camera_ = participant_.make_writer(participant_.topic<msg::CameraMsgPubSubType>(topics::kBodyCamera),
-                                     "body_state_writer");
+  state_ = writers_.make(participant_.topic<msg::BodyStatePubSubType>(topics::kBodyState), "body_state_writer");
+  laser_ = writers_.make(participant_.topic<msg::LaserScanMsgPubSubType>(topics::kBodyLaser), "body_state_writer");
+  camera_ = writers_.make(participant_.topic<msg::CameraMsgPubSubType>(topics::kBodyCamera), "body_state_writer");
   truth_ = participant_.make_writer(participant_.topic<msg::GroundTruthMsgPubSubType>(topics::kGroundTruth),
                                     "ground_truth_writer");
 }
@@ -40,7 +37,7 @@ BodyServer::~BodyServer() {
     commands_->set_listener(nullptr);
     participant_.delete_reader(commands_);
   }
-  for (auto* w : {state_, laser_, camera_, truth_}) participant_.delete_writer(w);
+  participant_.delete_writer(truth_);  // the filtered writers go with writers_
 }
 
 void BodyServer::on_data() {
@@ -126,6 +123,11 @@ void BodyServer::publish_camera(int robot_id, const world::CameraFrame& frame) {
     m.detections().push_back(dm);
   }
   camera_->write(&m);
+}
+
+bool BodyServer::ground_truth_wanted() const {
+  dds::PublicationMatchedStatus status;
+  return truth_->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK && status.current_count > 0;
 }
 
 void BodyServer::publish_ground_truth(const world::GroundTruth& truth, const std::optional<world::Target>& ooi) {

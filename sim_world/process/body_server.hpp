@@ -11,6 +11,7 @@
 
 #include "centibots/services/participant.hpp"
 #include "centibots/world/world.hpp"
+#include "filtered_writer.hpp"
 
 namespace centibots {
 
@@ -37,6 +38,8 @@ class BodyServer {
   void publish_laser(int robot_id, const world::LaserScan& scan);
   void publish_camera(int robot_id, const world::CameraFrame& frame);
   void publish_ground_truth(const world::GroundTruth& truth, const std::optional<world::Target>& ooi);
+  /// Someone (a monitor, a recorder) reads the ground truth: else it is not worth building.
+  [[nodiscard]] bool ground_truth_wanted() const;
   [[nodiscard]] std::uint64_t malformed_commands() const { return malformed_; }
 
  private:
@@ -44,6 +47,7 @@ class BodyServer {
   void on_data();
 
   Participant& participant_;
+  FilteredWriters writers_;
   std::unique_ptr<Listener> listener_;
   dds::DataReader* commands_ = nullptr;
   dds::DataWriter* state_ = nullptr;

@@ -1,5 +1,7 @@
 // sim_world: the ground truth — building, robot bodies (motion, collisions, batteries),
 // sensors, the radio medium and the sim clock — served to the robot processes over DDS.
+#include <unistd.h>
+
 #include "centibots/common/map_io.hpp"
 #include "centibots/services/process.hpp"
 #include "sim_loop.hpp"
@@ -37,9 +39,20 @@ int main(int argc, char** argv) {
     info.capabilities = {"clock", "radio-medium", "bodies"};
     ctx.announce(info);
     auto log_changes = log_registry_changes(ctx.logger());
+    char host[256] = {0};
+    ::gethostname(host, sizeof(host) - 1);
+    const std::string this_host = host;
     ctx.watch_registry([&](const RegistryChange& c) {
       log_changes(c);
-      if (c.kind == RegistryChange::Kind::kLeft && c.info.kind == "robot_agent") loop.on_robot_gone(c.info.id);
+      if (c.info.kind != "robot_agent") return;
+      if (c.kind == RegistryChange::Kind::kJoined) {
+        loop.on_robot_joined(c.info.id);
+      } else if (c.kind == RegistryChange::Kind::kLeft) {
+        // Only a lease can expire on a live process (200 processes on 2 cores starve some);
+        // a shutdown or a lost participant means it is gone.
+        const bool maybe_alive = c.reason == "lease expired" && c.info.host == this_host && c.info.pid > 0;
+        loop.on_robot_gone(c.info.id, maybe_alive ? std::optional<int>(c.info.pid) : std::nullopt);
+      }
     });
     loop.run();
     return 0;

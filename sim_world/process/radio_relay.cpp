@@ -65,21 +65,44 @@ class RadioRelay::Listener final : public dds::DataReaderListener {
   RadioRelay& r_;
 };
 
+struct RadioRelay::Outgoing {
+  msg::RadioDelivery m;
+};
+
 RadioRelay::RadioRelay(Participant& participant, world::NodeId base_station_node)
-    : participant_(participant), base_node_(base_station_node) {
+    : participant_(participant), base_node_(base_station_node), writers_(participant) {
   listener_ = std::make_unique<Listener>(*this);
   uplink_ = participant_.make_reader(participant_.topic<msg::RadioFramePubSubType>(topics::kRadioUplink),
                                      "radio_uplink_reader", listener_.get(), 1);
-  downlink_ = participant_.make_writer(participant_.topic<msg::RadioDeliveryPubSubType>(topics::kRadioDownlink),
-                                       "radio_writer");
+  downlink_ = writers_.make(participant_.topic<msg::RadioDeliveryPubSubType>(topics::kRadioDownlink), "radio_writer");
+  writer_thread_ = std::thread([this] { write_loop(); });
+}
+
+void RadioRelay::write_loop() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    outgoing_cv_.wait(lock, [&] { return stop_ || !outgoing_.empty(); });
+    if (stop_) return;
+    std::deque<std::unique_ptr<Outgoing>> batch;
+    batch.swap(outgoing_);
+    lock.unlock();
+    for (auto& o : batch) downlink_->write(&o->m);
+    lock.lock();
+    stats_.frames_out += batch.size();
+  }
 }
 
 RadioRelay::~RadioRelay() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  outgoing_cv_.notify_all();
+  if (writer_thread_.joinable()) writer_thread_.join();
   if (uplink_ != nullptr) {
     uplink_->set_listener(nullptr);
     participant_.delete_reader(uplink_);
   }
-  participant_.delete_writer(downlink_);
 }
 
 void RadioRelay::on_data() {
@@ -111,7 +134,8 @@ void RadioRelay::push_uplink(world::World& world) {
   for (const auto& f : frames) {
     world::RadioFrame wf;
     wf.source = node_of(f.source);
-    if (f.destination != radio::kBroadcast) wf.destination = node_of(f.destination);
+    if (f.destination == radio::kAllBaseServices) wf.destination = base_node_;
+    else if (f.destination != radio::kBroadcast) wf.destination = node_of(f.destination);
     wf.kind = f.kind;
     wf.payload = pack_envelope(f);
     if (wf.destination && *wf.destination == wf.source) {
@@ -126,16 +150,18 @@ void RadioRelay::push_uplink(world::World& world) {
 
 void RadioRelay::deliver(world::World& world) {
   const auto delivered = world.take_delivered();
-  std::uint64_t out = 0;
+  std::vector<std::unique_ptr<Outgoing>> out;
   for (const auto& d : delivered) {
     radio::Frame f;
     if (!unpack_envelope(d.frame->payload, f)) continue;
     int receiver = static_cast<int>(d.receiver);
     if (d.receiver == base_node_) {
-      receiver = f.destination == radio::kBroadcast ? radio::kAllBaseServices : f.destination;
+      const bool every_service = f.destination == radio::kBroadcast || f.destination == radio::kAllBaseServices;
+      receiver = every_service ? radio::kAllBaseServices : f.destination;
     }
     if (receiver == f.source) continue;
-    msg::RadioDelivery m;
+    auto o = std::make_unique<Outgoing>();
+    msg::RadioDelivery& m = o->m;
     m.receiver(receiver);
     m.delivery_time_s(d.delivery_time_s);
     m.hops(d.hops);
@@ -145,11 +171,18 @@ void RadioRelay::deliver(world::World& world) {
     m.sequence_number(f.sequence_number);
     m.sent_time_s(f.sent_time_s);
     m.body(std::move(f.body));
-    downlink_->write(&m);
-    ++out;
+    out.push_back(std::move(o));
   }
-  std::lock_guard lock(mutex_);
-  stats_.frames_out += out;
+  if (out.empty()) return;
+  {
+    std::lock_guard lock(mutex_);
+    for (auto& o : out) outgoing_.push_back(std::move(o));
+    while (outgoing_.size() > kMaxQueued) {
+      outgoing_.pop_front();
+      ++stats_.dropped_overload;
+    }
+  }
+  outgoing_cv_.notify_one();
 }
 
 RelayStats RadioRelay::stats() const {

@@ -3,13 +3,17 @@
 // through the world's radio medium (range, walls, multi-hop, channel capacity, loss) and
 // the survivors go down to their receivers. Base-station services (addresses from
 // radio::kCommandCenterBase) all sit behind the command center's base-station node.
+#include <condition_variable>
+#include <deque>
 #include <memory>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 #include "centibots/common/radio.hpp"
 #include "centibots/services/participant.hpp"
 #include "centibots/world/world.hpp"
+#include "filtered_writer.hpp"
 
 namespace centibots {
 
@@ -18,6 +22,8 @@ struct RelayStats {
   std::uint64_t frames_out = 0;
   std::uint64_t malformed = 0;
   std::uint64_t refused_by_medium = 0;
+  /// Delivered by the medium but dropped because the downlink writer fell this far behind.
+  std::uint64_t dropped_overload = 0;
 };
 
 class RadioRelay {
@@ -29,7 +35,10 @@ class RadioRelay {
 
   /// Hands every frame received since the last call to the world's medium.
   void push_uplink(world::World& world);
-  /// Delivers what the medium delivered up to the world's current time.
+  /// Delivers what the medium delivered up to the world's current time. The DDS writes
+  /// happen on the relay's writer thread: under load a write costs milliseconds, and a flood
+  /// written from the simulation thread stopped the sim clock (measured: 9 ticks in 187 s at
+  /// 200 pinging robots). Past kMaxQueued frames the oldest are dropped and counted.
   void deliver(world::World& world);
   [[nodiscard]] RelayStats stats() const;
 
@@ -39,12 +48,20 @@ class RadioRelay {
 
   Participant& participant_;
   world::NodeId base_node_;
+  FilteredWriters writers_;
   std::unique_ptr<Listener> listener_;
   dds::DataReader* uplink_ = nullptr;
   dds::DataWriter* downlink_ = nullptr;
+  void write_loop();
+  static constexpr std::size_t kMaxQueued = 4096;  // as deep as the uplink reader
   mutable std::mutex mutex_;
   std::vector<radio::Frame> queue_;
   RelayStats stats_;
+  struct Outgoing;
+  std::deque<std::unique_ptr<Outgoing>> outgoing_;
+  std::condition_variable outgoing_cv_;
+  bool stop_ = false;
+  std::thread writer_thread_;  // last: joined before the writer it uses goes
 };
 
 /// The frame envelope travels inside the medium's opaque payload (its bytes take air time,

@@ -1,16 +1,21 @@
 #pragma once
 // The sim_world process's loop: applies body commands and radio frames, steps the world,
 // publishes what the bodies sense, paces to the real-time factor and publishes the clock.
+// The clock obeys control requests (pause, resume, a new real-time factor) from the
+// sim-control topic, e.g. `centibots_sim_control pause`.
 #include <chrono>
 #include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "body_server.hpp"
+#include "phase_timer.hpp"
 #include "centibots/services/dds_clock.hpp"
 #include "centibots/services/process.hpp"
 #include "radio_relay.hpp"
+#include "state_publisher.hpp"
 #include "sim_world_config.hpp"
 
 namespace centibots {
@@ -21,7 +26,12 @@ class SimLoop {
   /// Runs until the process is asked to stop.
   void run();
   /// A robot process left the registry (killed or stopped): its body stops, its radio dies.
-  void on_robot_gone(int robot_id);
+  /// `local_pid`: set when only its lease expired and the process runs on this host; the
+  /// body then stays while that pid lives (a starved process misses heartbeats, it is not
+  /// dead) and dies when the pid does.
+  void on_robot_gone(int robot_id, std::optional<int> local_pid = std::nullopt);
+  /// A robot process (re)joined the registry: no longer a suspect.
+  void on_robot_joined(int robot_id);
 
  private:
   struct BodyBook {
@@ -34,7 +44,13 @@ class SimLoop {
     bool last_bumped = false;
     std::chrono::steady_clock::time_point last_publish_wall{};
   };
+  using Steady = std::chrono::steady_clock;
   void apply(const BodyCommandIn& c);
+  /// Returns true when the clock changed state (so it is published at once).
+  bool apply_control(const SimControlCommand& c);
+  std::deque<SimControlCommand> take_controls();
+  /// Pacing restarts from here after a resume or a new factor.
+  void reanchor_pacing();
   void publish_bodies(bool force_all);
   void log_stats();
 
@@ -42,13 +58,27 @@ class SimLoop {
   SimWorldConfig config_;
   std::unique_ptr<world::World> world_;
   BodyServer bodies_;
+  StatePublisher states_{bodies_};
   RadioRelay relay_;
   SimClockPublisher clock_;
   std::map<int, BodyBook> books_;
+  PhaseTimer phases_;
+  void handle_departures();
   std::mutex gone_mutex_;
-  std::deque<int> gone_;
+  std::deque<std::pair<int, std::optional<int>>> gone_;
+  /// Robots whose lease expired while their process still ran: robot id -> pid.
+  std::map<int, int> suspects_;
+  Steady::time_point next_suspect_check_ = Steady::now();
   double next_truth_s_ = 0.0;
+  Steady::time_point last_truth_wall_{};
   double next_stats_s_ = 0.0;
+  Steady::time_point last_stats_wall_{};
+  Steady::time_point pace_wall0_ = Steady::now();
+  double pace_sim0_ = 0.0;
+  // Control requests arrive on a DDS listener thread; the loop applies them.
+  std::mutex control_mutex_;
+  std::deque<SimControlCommand> controls_;
+  SimControlReceiver control_;  // last: its listener uses the queue above
 };
 
 }  // namespace centibots

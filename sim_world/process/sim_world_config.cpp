@@ -38,7 +38,9 @@ SimWorldConfig read_sim_world_config(const YAML::Node& root, ConfigErrors& error
   r.get("state_min_wall_period_s", c.state_min_wall_period_s);
   r.get("clock_period_wall_s", c.clock_period_wall_s);
   r.get("ground_truth_period_s", c.ground_truth_period_s);
+  r.get("ground_truth_min_wall_period_s", c.ground_truth_min_wall_period_s);
   r.get("stats_log_period_s", c.stats_log_period_s);
+  r.get("stats_log_min_wall_period_s", c.stats_log_min_wall_period_s);
   r.get("start_within_m", c.start_within_m);
   if (const auto poses = r.raw("start_poses")) {
     if (!poses.IsSequence()) {
@@ -60,7 +62,9 @@ SimWorldConfig read_sim_world_config(const YAML::Node& root, ConfigErrors& error
   r.require(c.state_min_wall_period_s >= 0, "state_min_wall_period_s", "must be >= 0");
   r.require(c.clock_period_wall_s > 0, "clock_period_wall_s", "must be > 0");
   r.require(c.ground_truth_period_s > 0, "ground_truth_period_s", "must be > 0");
+  r.require(c.ground_truth_min_wall_period_s >= 0, "ground_truth_min_wall_period_s", "must be >= 0");
   r.require(c.stats_log_period_s > 0, "stats_log_period_s", "must be > 0");
+  r.require(c.stats_log_min_wall_period_s >= 0, "stats_log_min_wall_period_s", "must be >= 0");
   r.require(c.start_within_m > 0, "start_within_m", "must be > 0");
   return c;
 }

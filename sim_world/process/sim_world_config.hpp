@@ -35,10 +35,16 @@ struct SimWorldConfig {
   /// The clock topic is published this often, in wall seconds. Every process reads it, so
   /// at 200 robots each sample costs 200 deliveries; followers extrapolate in between.
   double clock_period_wall_s = 0.25;
-  /// Ground truth (poses, batteries, links), sim seconds.
+  /// Ground truth (poses, batteries, links), sim seconds...
   double ground_truth_period_s = 1.0;
-  /// Radio statistics to the log, sim seconds.
+  /// ... and no more often than this in wall seconds: at 300x, one per sim second would be
+  /// 300 snapshots a second, each listing every radio link (O(N^2) in a crowd).
+  double ground_truth_min_wall_period_s = 0.2;
+  /// Radio statistics to the log, sim seconds...
   double stats_log_period_s = 10.0;
+  /// ... and no more often than this in wall seconds (flat out with no robots yet, 10 sim
+  /// seconds pass in a millisecond).
+  double stats_log_min_wall_period_s = 1.0;
   /// Robots without an explicit start pose start at a seeded free pose within this distance
   /// of the command center (the paper's robots all started from one place).
   double start_within_m = 6.0;

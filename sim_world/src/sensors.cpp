@@ -3,12 +3,63 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace centibots::world {
 
+double ray_disc(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& dir, const LaserDisc& disc) {
+  // |o + t d - c| = r with |d| = 1: t^2 + 2 b t + k = 0, b = (o - c).d, k = |o - c|^2 - r^2.
+  const Eigen::Vector2d m = origin_m - disc.center_m;
+  const double k = m.squaredNorm() - disc.radius_m * disc.radius_m;
+  if (k <= 0.0) return 0.0;
+  const double b = m.dot(dir);
+  const double disc_q = b * b - k;
+  if (b >= 0.0 || disc_q < 0.0) return std::numeric_limits<double>::infinity();
+  return -b - std::sqrt(disc_q);
+}
+
+namespace {
+
+/// Lowers the ranges of the beams that can hit `disc`. Only the beams inside the disc's
+/// angular extent (bearing +- asin(r / d), one beam of margin each side) are tested, so a
+/// robot costs a few beams, not the whole sweep.
+void cast_disc(const LaserDisc& disc, const Eigen::Vector2d& origin, double first_beam_rad,
+               double increment_rad, bool full_circle, const std::vector<Eigen::Vector2d>& dirs,
+               std::vector<double>& range) {
+  const int n = static_cast<int>(range.size());
+  const auto test = [&](int j) {
+    const auto u = static_cast<std::size_t>(j);
+    range[u] = std::min(range[u], ray_disc(origin, dirs[u], disc));
+  };
+  const Eigen::Vector2d to = disc.center_m - origin;
+  const double dist = to.norm();
+  if (dist <= disc.radius_m || increment_rad <= 0.0) {
+    for (int j = 0; j < n; ++j) test(j);
+    return;
+  }
+  const double half = std::asin(disc.radius_m / dist);
+  double rel = std::atan2(to.y(), to.x()) - first_beam_rad;
+  rel -= 2.0 * M_PI * std::floor(rel / (2.0 * M_PI));  // in [0, 2 pi)
+  // A partial fan can meet the disc's extent across the wrap, on either side.
+  for (const double centre : {rel, rel - 2.0 * M_PI, rel + 2.0 * M_PI}) {
+    const int lo = static_cast<int>(std::floor((centre - half) / increment_rad)) - 1;
+    const int hi = static_cast<int>(std::ceil((centre + half) / increment_rad)) + 1;
+    for (int i = lo; i <= hi; ++i) {
+      if (full_circle) {
+        test(((i % n) + n) % n);
+      } else if (i >= 0 && i < n) {
+        test(i);
+      }
+    }
+    if (full_circle) break;  // the modulo already covers the wrap
+  }
+}
+
+}  // namespace
+
 LaserScan simulate_laser(const WallMap& walls, const Pose2d& pose, const LaserConfig& c, Rng& rng,
-                         double stamp_s) {
+                         double stamp_s, std::span<const LaserDisc> discs) {
   LaserScan scan;
   scan.stamp_s = stamp_s;
   scan.pose = pose;
@@ -18,25 +69,36 @@ LaserScan simulate_laser(const WallMap& walls, const Pose2d& pose, const LaserCo
   scan.angle_min_rad = full_circle ? -M_PI : -0.5 * c.fov_rad;
   const int n = c.beam_count;
   scan.angle_increment_rad = n > 1 ? c.fov_rad / (full_circle ? n : n - 1) : 0.0;
-  scan.ranges_m.resize(static_cast<std::size_t>(n));
-  std::normal_distribution<double> noise(0.0, c.range_noise_sigma_m);
+  const auto un = static_cast<std::size_t>(n);
+  scan.ranges_m.resize(un);
   const Eigen::Vector2d origin = pose.position();
   // Beam directions by rotating the first one (one sin/cos pair per scan, not per beam);
   // re-anchored every 32 beams so rounding cannot accumulate.
   const Eigen::Rotation2Dd step(scan.angle_increment_rad);
-  Eigen::Vector2d dir;
+  std::vector<Eigen::Vector2d> dirs(un);
+  std::vector<double> range(un);
   for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
     if (i % 32 == 0) {
       const double a = pose.yaw_rad + scan.angle_min_rad + i * scan.angle_increment_rad;
-      dir = {std::cos(a), std::sin(a)};
+      dirs[u] = {std::cos(a), std::sin(a)};
     } else {
-      dir = step * dir;
+      dirs[u] = step * dirs[u - 1];
     }
-    double r = walls.cast_ray(origin, dir, c.max_range_m);
+    range[u] = walls.cast_ray(origin, dirs[u], c.max_range_m);
+  }
+  for (const LaserDisc& d : discs) {
+    if ((d.center_m - origin).norm() - d.radius_m >= c.max_range_m) continue;
+    cast_disc(d, origin, pose.yaw_rad + scan.angle_min_rad, scan.angle_increment_rad, full_circle,
+              dirs, range);
+  }
+  std::normal_distribution<double> noise(0.0, c.range_noise_sigma_m);
+  for (std::size_t u = 0; u < un; ++u) {
+    double r = std::min(range[u], c.max_range_m);
     if (r < c.max_range_m && c.range_noise_sigma_m > 0.0) {
       r = std::clamp(r + noise(rng), 0.0, c.max_range_m);
     }
-    scan.ranges_m[static_cast<std::size_t>(i)] = static_cast<float>(r);
+    scan.ranges_m[u] = static_cast<float>(r);
   }
   return scan;
 }

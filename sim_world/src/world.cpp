@@ -199,7 +199,24 @@ void World::step_for(double duration_s) {
 void World::update_sensors(Body& b) {
   const double now = time_s();
   if (b.type.laser.enabled && now + 1e-9 >= b.next_laser_s) {
-    b.laser = simulate_laser(*walls_, b.pose, b.type.laser, b.laser_rng(), now);
+    // The beams stop at other robots' bodies too (robots are solid when congestion is on;
+    // with it off they are transparent, as in the paper's simulator). The spatial hash
+    // yields only the bodies within laser range, never the whole team.
+    laser_discs_.clear();
+    if (config_.congestion) {
+      const std::size_t self = index_.at(b.id);
+      const Eigen::Vector2d p = b.pose.position();
+      const double reach = b.type.laser.max_range_m + max_radius_m_;
+      hash_->for_each_near(p, reach, [&](int j) {
+        const auto k = static_cast<std::size_t>(j);
+        if (k == self) return;
+        const double r = b.type.laser.max_range_m + body_radius_m_[k];
+        if ((body_position_m_[k] - p).squaredNorm() < r * r) {
+          laser_discs_.push_back({body_position_m_[k], body_radius_m_[k]});
+        }
+      });
+    }
+    b.laser = simulate_laser(*walls_, b.pose, b.type.laser, b.laser_rng(), now, laser_discs_);
     b.next_laser_s = std::max(b.next_laser_s + 1.0 / b.type.laser.rate_hz, now);
   }
   if (b.type.camera.enabled && now + 1e-9 >= b.next_camera_s) {

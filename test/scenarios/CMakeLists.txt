@@ -3,3 +3,11 @@ centibots_add_test(test_scenario_sim_world_radio SOURCES test_sim_world_radio.cp
   DEPS centibots::services centibots::common LABELS process TIMEOUT 300)
 target_include_directories(test_scenario_sim_world_radio PRIVATE ${PROJECT_SOURCE_DIR}/test/services)
 add_dependencies(test_scenario_sim_world_radio sim_world robot_agent)
+centibots_add_test(test_scenario_sim_clock_control SOURCES test_sim_clock_control.cpp
+  DEPS centibots::services centibots::common LABELS process TIMEOUT 300)
+target_include_directories(test_scenario_sim_clock_control PRIVATE ${PROJECT_SOURCE_DIR}/test/services)
+add_dependencies(test_scenario_sim_clock_control sim_world centibots_sim_control)
+centibots_add_test(test_scenario_mission SOURCES test_mission_processes.cpp
+  DEPS centibots::services nlohmann_json::nlohmann_json LABELS process TIMEOUT 1200)
+target_include_directories(test_scenario_mission PRIVATE ${PROJECT_SOURCE_DIR}/test/services)
+add_dependencies(test_scenario_mission sim_world robot_agent dispatcher commander spare map_publisher)

@@ -37,8 +37,8 @@ class WallClock final : public Clock {
 
 /// Follows a published sim clock. Between samples it extrapolates with the last measured
 /// real-time factor, for at most `max_extrapolation_s` wall seconds after a sample, and never
-/// goes backward. Before the first sample it reports the wall clock (mode kAuto) or blocks
-/// sleepers (mode kSimOnly).
+/// goes backward; while the clock is paused it does not extrapolate at all. Before the first
+/// sample it reports the wall clock (mode kAuto) or blocks sleepers (mode kSimOnly).
 class SimClockFollower final : public Clock {
  public:
   enum class Mode { kAuto, kSimOnly };
@@ -53,6 +53,8 @@ class SimClockFollower final : public Clock {
   [[nodiscard]] bool is_sim_time() const override;
   void wake_all() override;
   [[nodiscard]] bool has_sample() const;
+  /// The last sample said sim_world is paused: now_s() stands still until a running sample.
+  [[nodiscard]] bool paused() const;
 
  private:
   double now_locked() const;

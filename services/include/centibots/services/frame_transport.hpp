@@ -10,6 +10,7 @@
 #include <string>
 
 #include "centibots/common/radio.hpp"
+#include "centibots/common/radio_addresses.hpp"
 #include "centibots/services/participant.hpp"
 
 namespace centibots {
@@ -30,8 +31,11 @@ class DdsFrameTransport : public radio::Transport {
       : participant_(participant), address_(address), spec_(spec) {
     auto* topic = participant_.topic<PubSub>(spec.topic);
     writer_ = participant_.make_writer(topic, spec.writer_profile);
+    // Base-station services also take frames for all of them (robot status).
+    std::vector<std::int32_t> accepted{address, radio::kBroadcast};
+    if (radio::is_base_station(address)) accepted.push_back(radio::kAllBaseServices);
     filtered_ = participant_.filtered_topic(topic, std::string(spec.topic) + "/to_" + std::to_string(address),
-                                            /*destination*/ 4, {address, radio::kBroadcast});
+                                            /*destination*/ 4, accepted);
     listener_ = std::make_unique<Listener>(*this);
     reader_ = participant_.make_reader(filtered_ != nullptr ? static_cast<dds::TopicDescription*>(filtered_) : topic,
                                        spec.reader_profile, listener_.get(), 1);
@@ -80,13 +84,14 @@ class DdsFrameTransport : public radio::Transport {
     dds::SampleInfo info;
     while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (m.source() < 0 || m.destination() < radio::kBroadcast) {
+      if (m.source() < 0 || m.destination() < radio::kAllBaseServices) {
         ++malformed_;
         continue;
       }
       // The writer side filtered already; a writer without our filter factory (another
       // vendor, a tool) may still send us everything.
-      if (m.destination() != address_ && m.destination() != radio::kBroadcast) continue;
+      const bool for_all_base = m.destination() == radio::kAllBaseServices && radio::is_base_station(address_);
+      if (m.destination() != address_ && m.destination() != radio::kBroadcast && !for_all_base) continue;
       radio::Frame f;
       f.source = m.source();
       f.destination = m.destination();

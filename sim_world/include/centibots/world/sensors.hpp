@@ -24,8 +24,21 @@ struct LaserScan {
   std::vector<float> ranges_m;
 };
 
+/// Something solid besides the walls that a laser beam stops at: another robot's body.
+struct LaserDisc {
+  Eigen::Vector2d center_m = Eigen::Vector2d::Zero();
+  double radius_m = 0.0;
+};
+
+/// Distance along the unit direction `dir` from `origin_m` to where the ray enters the disc;
+/// 0 when the origin is inside it, +inf when the ray misses.
+double ray_disc(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& dir, const LaserDisc& disc);
+
+/// Casts every beam against the true grid and against `discs` (the other robots near the
+/// sensor; a real laser returns their bodies, not the wall behind them). Each beam reads the
+/// nearest hit, then the range noise.
 LaserScan simulate_laser(const WallMap& walls, const Pose2d& pose, const LaserConfig& config,
-                         Rng& rng, double stamp_s);
+                         Rng& rng, double stamp_s, std::span<const LaserDisc> discs = {});
 
 /// Something a camera can see: the OOI or an intruder.
 struct Target {

@@ -181,6 +181,8 @@ class World {
   bool paused_ = false;
   double next_connectivity_s_ = 0.0;
   mutable std::unordered_map<long long, std::vector<int>> reachable_cache_;
+  /// Scratch for update_sensors: the bodies near a laser (kept to avoid an allocation per scan).
+  std::vector<LaserDisc> laser_discs_;
 };
 
 }  // namespace centibots::world

@@ -1,0 +1,161 @@
+// Scenario tests (issue 5, item 2): the mission as real processes over DDS, launched by
+// scripts/launch with the default mission config — sim_world, map_publisher, spare, the
+// commander, team dispatchers and the robot processes — each with a checked end condition
+// read from the commander's summary.json:
+//  (a) search finds the OOI and the protect stage ends with every guard post occupied;
+//  (b) 10 % of the robots are SIGKILLed during the search: every search job still completes;
+//  (c) three team dispatchers, the busiest one SIGKILLed mid-search: no job is lost.
+// The robot count is CENTIBOTS_SCENARIO_ROBOTS (default 30, so CI stays within its time; the
+// issue's 100-robot runs use the same test with the variable set).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include "dds_test_support.hpp"
+#include "process_test_support.hpp"
+
+namespace centibots {
+namespace {
+
+using testing_support::eventually;
+using testing_support::run_command;
+using testing_support::slurp;
+
+const std::string kSource = CENTIBOTS_SOURCE_DIR;
+const std::string kBin = CENTIBOTS_BIN_DIR;
+
+int scenario_robots() {
+  const char* v = std::getenv("CENTIBOTS_SCENARIO_ROBOTS");
+  return v != nullptr ? std::max(5, std::atoi(v)) : 30;
+}
+
+/// A launched run, stopped (by pid, through scripts/stop) whatever the test's outcome.
+class LaunchedRun {
+ public:
+  LaunchedRun(const std::string& name, int robots, int dispatchers, bool protect, int port_offset)
+      : dir_(testing_support::temp_path("mission_" + name)), domain_(testing_support::private_domain()) {
+    std::filesystem::remove_all(dir_);
+    const int ds_port = 21000 + port_offset * 1000 + static_cast<int>(::getpid() % 1000);
+    const std::string build_dir = std::filesystem::path(kBin).parent_path().string();
+    std::string cmd = kSource + "/scripts/launch --robots " + std::to_string(robots) + " --dispatchers " +
+                      std::to_string(dispatchers) + " --run-dir " + dir_ + " --build-dir " + build_dir +
+                      " --ds-port " + std::to_string(ds_port) + " --domain " + std::to_string(domain_ + port_offset) +
+                      " --seed 5 --config " + kSource + "/config/missions/default.yaml" +
+                      " --set mission.wait_for_robots=" + std::to_string(robots) +
+                      " --set mission.dispatchers=" + std::to_string(dispatchers) +
+                      " --set mission.protect=" + (protect ? "true" : "false") +
+                      " --set mission.record_dir=" + dir_ + "/record --set mission.max_sim_s=3000" +
+                      " --set sim_world.real_time_factor=4";
+    const auto r = run_command(cmd);
+    launched_ = r.status == 0;
+    launch_error_ = r.err;
+  }
+  ~LaunchedRun() { run_command(kSource + "/scripts/stop " + dir_); }
+  [[nodiscard]] bool launched() const { return launched_; }
+  [[nodiscard]] const std::string& launch_error() const { return launch_error_; }
+  [[nodiscard]] const std::string& dir() const { return dir_; }
+  [[nodiscard]] std::string log(const std::string& name) const { return slurp(dir_ + "/logs/" + name + ".log"); }
+
+  /// Search jobs done and total from the commander's latest progress line.
+  [[nodiscard]] std::pair<int, int> search_progress() const {
+    static const std::regex re(R"(search jobs (\d+)/(\d+))");
+    const std::string text = log("commander-0");
+    std::pair<int, int> last{0, 0};
+    for (std::sregex_iterator it(text.begin(), text.end(), re), end; it != end; ++it)
+      last = {std::stoi((*it)[1]), std::stoi((*it)[2])};
+    return last;
+  }
+  /// The summary the commander writes when the mission ends.
+  [[nodiscard]] std::optional<nlohmann::json> summary() const {
+    const std::string text = slurp(dir_ + "/record/summary.json");
+    if (text.empty()) return std::nullopt;
+    auto j = nlohmann::json::parse(text, nullptr, false);
+    if (j.is_discarded()) return std::nullopt;
+    return j;
+  }
+  /// Polling reads whole log files: once a second is plenty.
+  static void pause() { std::this_thread::sleep_for(std::chrono::seconds(1)); }
+  std::optional<nlohmann::json> wait_for_summary(double timeout_s) const {
+    std::optional<nlohmann::json> s;
+    eventually([&] { return (s = summary()).has_value(); }, timeout_s, pause);
+    return s;
+  }
+  bool wait_for_search_fraction(double fraction, double timeout_s) const {
+    return eventually([&] {
+      const auto [done, total] = search_progress();
+      return total > 0 && done >= fraction * total;
+    }, timeout_s, pause);
+  }
+
+ private:
+  std::string dir_;
+  int domain_;
+  bool launched_ = false;
+  std::string launch_error_;
+};
+
+constexpr double kMissionTimeoutS = 900.0;
+
+TEST(MissionScenario, SearchFindsTheOoiAndProtectOccupiesEveryPost) {
+  const int robots = scenario_robots();
+  LaunchedRun run("protect", robots, 1, /*protect=*/true, 0);
+  ASSERT_TRUE(run.launched()) << run.launch_error();
+  const auto s = run.wait_for_summary(kMissionTimeoutS);
+  ASSERT_TRUE(s.has_value()) << "no summary.json; commander log tail:\n" << run.log("commander-0").substr(0, 4000);
+  EXPECT_EQ((*s)["reason"], "protect held") << s->dump();
+  EXPECT_GT((*s)["search_jobs"].get<int>(), 0);
+  EXPECT_EQ((*s)["search_jobs_done"], (*s)["search_jobs"]) << s->dump();
+  EXPECT_FALSE((*s)["ooi_found_s"].is_null()) << s->dump();
+  EXPECT_GT((*s)["guard_posts"].get<int>(), 0);
+  EXPECT_EQ((*s)["guard_posts_occupied"], (*s)["guard_posts"]) << s->dump();
+}
+
+TEST(MissionScenario, TenPercentOfTheRobotsKilledDuringTheSearchLoseNoJob) {
+  const int robots = scenario_robots();
+  LaunchedRun run("kills", robots, 1, /*protect=*/false, 1);
+  ASSERT_TRUE(run.launched()) << run.launch_error();
+  ASSERT_TRUE(run.wait_for_search_fraction(0.2, kMissionTimeoutS)) << "the search did not get going";
+  const auto k = run_command(kSource + "/scripts/kill --run-dir " + run.dir() + " --role robot_agent --fraction 0.1 --seed 9");
+  ASSERT_EQ(k.status, 0) << k.err;
+  const auto killed = testing_support::line_count(k.out);
+  EXPECT_EQ(killed, static_cast<std::size_t>(std::lround(0.1 * robots)));
+  const auto s = run.wait_for_summary(kMissionTimeoutS);
+  ASSERT_TRUE(s.has_value()) << "no summary.json";
+  EXPECT_EQ((*s)["reason"], "search complete") << s->dump();
+  EXPECT_EQ((*s)["search_jobs_done"], (*s)["search_jobs"]) << s->dump();
+  EXPECT_GE((*s)["robots_lost"].get<std::size_t>(), killed) << s->dump();
+}
+
+TEST(MissionScenario, HierarchicalBusiestDispatcherKilledLosesNoJob) {
+  const int robots = scenario_robots();
+  LaunchedRun run("hierarchical", robots, 3, /*protect=*/false, 2);
+  ASSERT_TRUE(run.launched()) << run.launch_error();
+  ASSERT_TRUE(run.wait_for_search_fraction(0.2, kMissionTimeoutS)) << "the search did not get going";
+  // The busiest team: the most jobs known, from each dispatcher's "(N known)" lines.
+  static const std::regex known(R"(\((\d+) known\))");
+  int busiest = 0, most = -1;
+  for (int t = 0; t < 3; ++t) {
+    const std::string text = run.log("dispatcher-" + std::to_string(t));
+    int n = 0;
+    for (std::sregex_iterator it(text.begin(), text.end(), known), end; it != end; ++it) n = std::stoi((*it)[1]);
+    if (n > most) most = n, busiest = t;
+  }
+  ASSERT_GT(most, 0);
+  const auto k = run_command(kSource + "/scripts/kill --run-dir " + run.dir() + " --role dispatcher --id " +
+                             std::to_string(busiest));
+  ASSERT_EQ(k.status, 0) << k.err;
+  const auto s = run.wait_for_summary(kMissionTimeoutS);
+  ASSERT_TRUE(s.has_value()) << "no summary.json";
+  EXPECT_EQ((*s)["reason"], "search complete") << s->dump();
+  EXPECT_EQ((*s)["dispatchers_lost"], 1) << s->dump();
+  EXPECT_EQ((*s)["search_jobs_done"], (*s)["search_jobs"]) << s->dump();
+}
+
+}  // namespace
+}  // namespace centibots
