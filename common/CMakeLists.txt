@@ -7,5 +7,6 @@ centibots_add_library(common
     src/radio.cpp
     src/inflation.cpp
     src/map_io.cpp
+    src/image_io.cpp
     src/office_generator.cpp
-  DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgcodecs opencv_imgproc)
+  DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgproc PNG::PNG)

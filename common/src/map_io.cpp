@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
+#include "image_io.hpp"
 #include <sstream>
 
 namespace centibots {
@@ -204,23 +204,15 @@ Expected<OccupancyGrid, MapError> load_map_server(const std::string& yaml_path) 
     return unexpected(error(MapError::Kind::kFileNotFound, yaml_path, "image",
                             "image file '" + img_path + "' does not exist"));
   }
-  cv::Mat img;
-  try {
-    img = cv::imread(img_path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    img = cv::Mat();
-  }
-  if (img.empty()) {
+  std::string why;
+  const auto img = image_io::read(img_path, why);
+  if (!img) {
     return unexpected(error(MapError::Kind::kImageUnreadable, img_path, "",
-                            "cannot decode image (named by " + yaml_path + " field 'image')"));
+                            "cannot decode image (" + why + "; named by " + yaml_path + " field 'image')"));
   }
-  if (img.depth() == CV_16U) img.convertTo(img, CV_8U, 1.0 / 257.0);
-  if (img.depth() != CV_8U || img.channels() > 4) {
-    return unexpected(error(MapError::Kind::kImageUnreadable, img_path, "",
-                            "unsupported pixel format (need 8 or 16 bit, 1-4 channels)"));
-  }
-  if (!img.isContinuous()) img = img.clone();
-  return grid_from_pixels(img.data, img.cols, img.rows, img.channels(), *meta);
+  // libpng gives RGB(A), OpenCV gave BGR(A): the rules below average the colour channels
+  // and read alpha last, so the order does not matter.
+  return grid_from_pixels(img->pixels.data(), img->width, img->height, img->channels, *meta);
 }
 
 Expected<Saved, MapError> save_map_server(const OccupancyGrid& grid, const std::string& yaml_path,
@@ -242,7 +234,8 @@ Expected<Saved, MapError> save_map_server(const OccupancyGrid& grid, const std::
   const int w = grid.width();
   const int h = grid.height();
   const bool scale = options.mode == MapMode::kScale;
-  cv::Mat img(h, w, scale ? CV_8UC4 : CV_8UC1);
+  image_io::Image img{w, h, scale ? 4 : 1, {}};
+  img.pixels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(img.channels));
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
       const std::int8_t v = grid.at({i, h - 1 - j});
@@ -251,20 +244,16 @@ Expected<Saved, MapError> save_map_server(const OccupancyGrid& grid, const std::
         std::uint8_t px = 205;
         if (v >= 0 && v < options.free_thresh * 100.0) px = 254;
         else if (v >= 0 && v > options.occupied_thresh * 100.0) px = 0;
-        img.at<std::uint8_t>(j, i) = px;
+        img.pixels[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)] = px;
       } else {
         const auto grey = static_cast<std::uint8_t>(v < 0 ? 205 : std::lround(255.0 - v * 2.55));
-        img.at<cv::Vec4b>(j, i) = cv::Vec4b(grey, grey, grey, v < 0 ? 0 : 255);
+        auto* p = &img.pixels[(static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)) * 4];
+        p[0] = p[1] = p[2] = grey;
+        p[3] = v < 0 ? 0 : 255;
       }
     }
   }
-  bool ok = false;
-  try {
-    ok = cv::imwrite(image.string(), img);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) return unexpected(error(K::kWriteFailed, image.string(), "", "cannot write image"));
+  if (!image_io::write(image.string(), img)) return unexpected(error(K::kWriteFailed, image.string(), "", "cannot write image"));
 
   std::ofstream out(yaml_path);
   if (!out) return unexpected(error(K::kWriteFailed, yaml_path, "", "cannot open for writing"));

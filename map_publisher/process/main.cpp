@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
       ctx.log().error("{}: {}", file, offer.error());
       return 2;
     }
-    ctx.log().info("offering {} ({}x{} cells at {} m, {} bytes as PNG)", file, grid->width(), grid->height(),
-                   grid->resolution_m(), offer->png.size());
+    ctx.log().info("offering {} ({}x{} cells at {} m, {} bytes deflated)", file, grid->width(), grid->height(),
+                   grid->resolution_m(), offer->cells_z.size());
     BaseRadios radios(ctx, radio::kMapPublisherAddress, /*with_radio=*/false);
     std::uint64_t served = 0;
     radios.wired().on<twin::MapRequest>([&](const radio::Envelope& e, const twin::MapRequest& r) {

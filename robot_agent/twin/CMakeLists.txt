@@ -9,7 +9,7 @@ centibots_add_library(twin
     src/twin.cpp
     src/world_radio.cpp
     src/wired_messages.cpp
-  DEPS centibots::robot centibots::world centibots::spare centibots::dispatch opencv_imgcodecs)
+  DEPS centibots::robot centibots::world centibots::spare centibots::dispatch ZLIB::ZLIB)
 target_compile_definitions(centibots_twin PRIVATE CENTIBOTS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 # Target name differs from the library (centibots_twin); the binary is bin/centibots_twin.
 centibots_add_executable(centibots_twin_app SOURCES app/main.cpp DEPS centibots::twin CLI11::CLI11)

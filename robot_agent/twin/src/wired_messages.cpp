@@ -1,6 +1,6 @@
 #include "centibots/twin/wired_messages.hpp"
 
-#include <opencv2/imgcodecs.hpp>
+#include <zlib.h>
 
 #include "centibots/robot/messages.hpp"
 
@@ -13,12 +13,10 @@ dispatch::Point2 pt(const json& j) { return {j.at(0).get<double>(), j.at(1).get<
 
 Expected<MapOffer, std::string> encode_map(const OccupancyGrid& grid, std::uint32_t version, bool final) {
   if (grid.width() <= 0 || grid.height() <= 0) return unexpected(std::string("encode_map: empty grid"));
-  // value + 1 as an 8-bit grey image: exact for every OccupancyGrid value (-1..100), and a
-  // PNG of an office floor is a few kilobytes.
-  cv::Mat img(grid.height(), grid.width(), CV_8UC1);
-  for (int y = 0; y < grid.height(); ++y)
-    for (int x = 0; x < grid.width(); ++x)
-      img.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(grid.at({x, y}) + 1);
+  // value + 1 as bytes, deflated: exact for every OccupancyGrid value (-1..100), and an
+  // office floor is a few kilobytes.
+  std::vector<std::uint8_t> raw(grid.cell_count());
+  for (std::size_t i = 0; i < raw.size(); ++i) raw[i] = static_cast<std::uint8_t>(grid.data()[i] + 1);
   MapOffer m;
   m.version = version;
   m.resolution_m = grid.resolution_m();
@@ -27,30 +25,28 @@ Expected<MapOffer, std::string> encode_map(const OccupancyGrid& grid, std::uint3
   m.width = grid.width();
   m.height = grid.height();
   m.final = final;
-  if (!cv::imencode(".png", img, m.png)) return unexpected(std::string("encode_map: PNG encoding failed"));
+  uLongf size = compressBound(static_cast<uLong>(raw.size()));
+  m.cells_z.resize(size);
+  if (compress2(m.cells_z.data(), &size, raw.data(), static_cast<uLong>(raw.size()), Z_BEST_SPEED) != Z_OK)
+    return unexpected(std::string("encode_map: deflate failed"));
+  m.cells_z.resize(size);
   return m;
 }
 
 Expected<OccupancyGrid, std::string> decode_map(const MapOffer& offer) {
-  if (offer.width <= 0 || offer.height <= 0 || !(offer.resolution_m > 0.0))
+  if (offer.width <= 0 || offer.height <= 0 || offer.width > 100000 || offer.height > 100000 ||
+      !(offer.resolution_m > 0.0))
     return unexpected(std::string("map offer: bad size or resolution"));
-  cv::Mat img;
-  try {
-    img = cv::imdecode(offer.png, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-    img = cv::Mat();
-  }
-  if (img.empty()) return unexpected(std::string("map offer: the PNG does not decode"));
-  if (img.cols != offer.width || img.rows != offer.height)
-    return unexpected("map offer: the PNG is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
-                      ", the offer says " + std::to_string(offer.width) + "x" + std::to_string(offer.height));
   OccupancyGrid g(offer.width, offer.height, offer.resolution_m, {offer.origin_x_m, offer.origin_y_m});
-  for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < g.width(); ++x) {
-      const int v = img.at<std::uint8_t>(y, x);
-      if (v > OccupancyGrid::kOccupied + 1) return unexpected(std::string("map offer: cell value out of range"));
-      g.set({x, y}, static_cast<std::int8_t>(v - 1));
-    }
+  std::vector<std::uint8_t> raw(g.cell_count());
+  uLongf size = static_cast<uLongf>(raw.size());
+  if (uncompress(raw.data(), &size, offer.cells_z.data(), static_cast<uLong>(offer.cells_z.size())) != Z_OK ||
+      size != raw.size())
+    return unexpected(std::string("map offer: the cells do not inflate to width x height"));
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (raw[i] > OccupancyGrid::kOccupied + 1) return unexpected(std::string("map offer: cell value out of range"));
+    g.data()[i] = static_cast<std::int8_t>(raw[i] - 1);
+  }
   return g;
 }
 
@@ -59,7 +55,7 @@ void from_json(const json& j, MapRequest& m) { m.have_version = j.at("have").get
 
 void to_json(json& j, const MapOffer& m) {
   j = json{{"v", m.version}, {"res", m.resolution_m}, {"ox", m.origin_x_m}, {"oy", m.origin_y_m},
-           {"w", m.width},   {"h", m.height},       {"png", json::binary(m.png)}, {"final", m.final}};
+           {"w", m.width},   {"h", m.height},       {"cells", json::binary(m.cells_z)}, {"final", m.final}};
 }
 void from_json(const json& j, MapOffer& m) {
   m.version = j.at("v").get<std::uint32_t>();
@@ -68,7 +64,7 @@ void from_json(const json& j, MapOffer& m) {
   m.origin_y_m = j.at("oy").get<double>();
   m.width = j.at("w").get<int>();
   m.height = j.at("h").get<int>();
-  m.png = j.at("png").get_binary();
+  m.cells_z = j.at("cells").get_binary();
   m.final = j.at("final").get<bool>();
 }
 

@@ -2,7 +2,7 @@
 // Messages of the command center's wired network (DESIGN.md, "Two planes"): among the
 // base-station services only — map_publisher, spare, commander, dispatchers. Every message
 // is idempotent or answered, so a lost or repeated one costs a retry, never a job:
-//   any -> map_publisher   MapRequest            -> MapOffer (the grid, PNG-encoded)
+//   any -> map_publisher   MapRequest            -> MapOffer (the grid, zlib-compressed)
 //   commander -> spare     PlacementRequest      -> PlacementReply
 //   commander -> dispatcher TeamJobList (the team's whole list so far; re-sent until reported)
 //   dispatcher -> commander DispatcherReport every second (jobs known, completed ids)
@@ -34,7 +34,8 @@ struct MapOffer {
   double origin_y_m = 0.0;
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> png;  ///< cells as a PNG: 0 occupied, 254 free, 205 unknown
+  /// Cell values + 1 (0 unknown, 1..101 for 0..100), row-major from cell (0, 0), deflated.
+  std::vector<std::uint8_t> cells_z;
   bool final = false;             ///< mapping is over (or the map was known)
 };
 /// Encodes/decodes the grid (lossless for the trinary values).
