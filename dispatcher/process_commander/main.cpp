@@ -310,24 +310,15 @@ int main(int argc, char** argv) {
   spec.read_config = [&](const YAML::Node& root, ConfigErrors& errors) { mission = twin::read_mission_config(root, errors); };
   spec.run = [&](ProcessContext& ctx, int, ServiceRegistry& registry) {
     BaseRadios radios(ctx, radio::kCommanderAddress, /*with_radio=*/true);
-    auto map = twin::fetch_map(radios.wired(), [&] { radios.pump(); }, ctx.stop_flag());
+    auto map = twin::fetch_mission_map(radios.wired(), [&] { radios.pump(); }, ctx.stop_flag(), mission);
     if (!map) {
       if (ctx.stop_requested()) return 0;
-      ctx.log().error("map: {}", map.error());
+      ctx.log().error("{}", map.error());
       return 1;
     }
-    const auto cc = twin::mission_command_center(mission, map->first);
-    if (!cc) {
-      ctx.log().error("{}", cc.error());
-      return 2;
-    }
-    auto tg = spare::Planner::create(map->first, spare::SpareConfig{}, Eigen::Vector2d(cc->x_m, cc->y_m));
-    if (!tg) {
-      ctx.log().error("map v{}: no topological graph for travel costs", map->second.version);
-      return 1;
-    }
-    ctx.log().info("command center at ({:.2f}, {:.2f}); {} team dispatchers", cc->x_m, cc->y_m, mission.dispatchers);
-    CommandCenter center(ctx, mission, radios, registry, std::make_shared<twin::TgTravelCost>(*tg), *cc);
+    const auto cc = map->command_center_m;
+    ctx.log().info("command center at ({:.2f}, {:.2f}); {} team dispatchers", cc.x_m, cc.y_m, mission.dispatchers);
+    CommandCenter center(ctx, mission, radios, registry, std::make_shared<twin::TgTravelCost>(*map->tg), cc);
     return center.run();
   };
   return run_base_service(argc, argv, spec);

@@ -40,25 +40,16 @@ int main(int argc, char** argv) {
   spec.run = [&](ProcessContext& ctx, int team, ServiceRegistry&) {
     const int address = radio::kDispatcherBase + team;
     BaseRadios radios(ctx, address, /*with_radio=*/true);
-    auto map = twin::fetch_map(radios.wired(), [&] { radios.pump(); }, ctx.stop_flag());
+    auto map = twin::fetch_mission_map(radios.wired(), [&] { radios.pump(); }, ctx.stop_flag(), mission);
     if (!map) {
       if (ctx.stop_requested()) return 0;
-      ctx.log().error("map: {}", map.error());
+      ctx.log().error("{}", map.error());
       return 1;
     }
-    const auto cc = twin::mission_command_center(mission, map->first);
-    if (!cc) {
-      ctx.log().error("{}", cc.error());
-      return 2;
-    }
-    auto tg = spare::Planner::create(map->first, spare::SpareConfig{}, Eigen::Vector2d(cc->x_m, cc->y_m));
-    if (!tg) {
-      ctx.log().error("map v{}: no topological graph for travel costs", map->second.version);
-      return 1;
-    }
+    const auto& tg = map->tg;
     auto cost = std::make_shared<twin::TgTravelCost>(*tg);
     config.team = static_cast<dispatch::TeamId>(team);
-    config.start_m = *cc;
+    config.start_m = map->command_center_m;
     config.protect.enabled = mission.protect;
     dispatch::Dispatcher dispatcher(config, cost);
     ctx.log().info("team {} dispatcher: {} mode, {} strategy, TG of {} vertices", team,

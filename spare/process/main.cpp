@@ -41,25 +41,17 @@ int main(int argc, char** argv) {
   };
   spec.run = [&](ProcessContext& ctx, int, ServiceRegistry&) {
     BaseRadios radios(ctx, radio::kSpareAddress, /*with_radio=*/false);
-    auto map = twin::fetch_map(radios.wired(), [&] { radios.pump(); }, ctx.stop_flag());
+    const auto t0 = std::chrono::steady_clock::now();
+    auto map = twin::fetch_mission_map(radios.wired(), [&] { radios.pump(); }, ctx.stop_flag(), mission, spare_config);
     if (!map) {
       if (ctx.stop_requested()) return 0;
-      ctx.log().error("map: {}", map.error());
+      ctx.log().error("{}", map.error());
       return 1;
     }
-    const OccupancyGrid& grid = map->first;
-    const auto cc = twin::mission_command_center(mission, grid);
-    if (!cc) {
-      ctx.log().error("{}", cc.error());
-      return 2;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    auto planner = spare::Planner::create(grid, spare_config, Eigen::Vector2d(cc->x_m, cc->y_m));
-    if (!planner) {
-      ctx.log().error("map v{}: no topological graph ({})", map->second.version, planner.error().message);
-      return 1;
-    }
-    ctx.log().info("map v{}: TG of {} vertices in {:.0f} ms", map->second.version, planner->graph().vertices().size(),
+    const auto* cc = &map->command_center_m;
+    const auto& planner = map->tg;
+    ctx.log().info("map v{}: TG of {} vertices ({:.0f} ms from the first map request)", map->version,
+                   planner->graph().vertices().size(),
                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     twin::SparePlacements placements(*planner, {cc->x_m, cc->y_m}, ctx.master_seed());
     std::map<RequestKey, twin::PlacementReply> answered;

@@ -45,7 +45,7 @@ class LaunchedRun {
     const std::string build_dir = std::filesystem::path(kBin).parent_path().string();
     std::string cmd = kSource + "/scripts/launch --robots " + std::to_string(robots) + " --dispatchers " +
                       std::to_string(dispatchers) + " --run-dir " + dir_ + " --build-dir " + build_dir +
-                      " --ds-port " + std::to_string(ds_port) + " --domain " + std::to_string(domain_ + port_offset) +
+                      " --ds-port " + std::to_string(ds_port) + " --domain " + std::to_string(domain_) +
                       " --seed 5 --config " + kSource + "/config/missions/default.yaml" +
                       " --set mission.wait_for_robots=" + std::to_string(robots) +
                       " --set mission.dispatchers=" + std::to_string(dispatchers) +

@@ -29,3 +29,24 @@ Expected<std::pair<OccupancyGrid, MapOffer>, std::string> fetch_map(
 }
 
 }  // namespace centibots::twin
+
+namespace centibots::twin {
+
+Expected<MissionMap, std::string> fetch_mission_map(radio::Radio& wired, const std::function<void()>& pump,
+                                                    const std::atomic<bool>& stop, const MissionConfig& mission,
+                                                    const spare::SpareConfig& spare_config) {
+  auto map = fetch_map(wired, pump, stop);
+  if (!map) return unexpected("map: " + map.error());
+  MissionMap m;
+  m.version = map->second.version;
+  m.grid = std::move(map->first);
+  const auto cc = mission_command_center(mission, m.grid);
+  if (!cc) return unexpected(cc.error());
+  m.command_center_m = *cc;
+  auto tg = spare::Planner::create(m.grid, spare_config, Eigen::Vector2d(cc->x_m, cc->y_m));
+  if (!tg) return unexpected("map v" + std::to_string(m.version) + ": no topological graph (" + tg.error().message + ")");
+  m.tg = std::make_unique<spare::Planner>(std::move(*tg));
+  return m;
+}
+
+}  // namespace centibots::twin
