@@ -3,6 +3,7 @@
 // wired network to the other base services, and optionally the radio to the robots (through
 // the base station that sim_world relays). Both queue what they receive until pump(), so the
 // service's logic runs on one thread.
+#include <algorithm>
 #include <memory>
 
 #include "centibots/common/radio.hpp"
@@ -21,7 +22,7 @@ class BaseRadios {
     if (!with_radio) return;
     radio_transport_ = std::make_unique<SimRadioTransport>(ctx.participant(), address);
     radio_queue_ = std::make_unique<radio::QueuedTransport>(*radio_transport_);
-    radio_ = std::make_unique<radio::Radio>(*radio_queue_, ctx.services_config().radio, clock_of(ctx), log_of(ctx));
+    radio_ = std::make_unique<radio::Radio>(*radio_queue_, base_station_limits(ctx), clock_of(ctx), log_of(ctx));
   }
   radio::Radio& wired() { return wired_; }
   /// Only with with_radio.
@@ -34,6 +35,16 @@ class BaseRadios {
   }
 
  private:
+  /// A base service answers every robot, so its send cap grows with the team (a robot's cap
+  /// is per robot). Measured: at 100 robots the robots' 200 frames/s starved the replies of
+  /// the one dispatcher, and no job was handed out in 300 s.
+  static radio::RadioLimits base_station_limits(ProcessContext& ctx) {
+    auto limits = ctx.services_config().radio;
+    const double robots = std::max(1, ctx.services_config().dds.max_robots);
+    limits.max_frames_per_s = std::max(limits.max_frames_per_s, 10.0 * robots);
+    limits.burst_frames = std::max(limits.burst_frames, 2.0 * robots);
+    return limits;
+  }
   static radio::Radio::Clock clock_of(ProcessContext& ctx) {
     return [&ctx] { return ctx.clock().now_s(); };
   }
