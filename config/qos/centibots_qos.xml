@@ -43,6 +43,23 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
 
+    <!-- Pause / resume / factor requests to sim_world: reliable so that none is lost,
+         volatile so that a sim_world started later does not replay an old pause. -->
+    <data_writer profile_name="sim_control_writer">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="sim_control_reader">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+    </data_reader>
+
     <!-- Radio frames: the radio is lossy in the model (sim_world decides what is lost);
          the DDS hop underneath must not add its own losses, so it is reliable. -->
     <data_writer profile_name="radio_writer">

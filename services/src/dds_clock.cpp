@@ -117,12 +117,10 @@ std::uint64_t SimClockWatcher::samples_received() const {
 }
 
 // ---- SimControlSender / SimControlReceiver
-// QoS: the body-command profiles (reliable, keep last 8): a control request must not be lost,
-// and a late joiner must not replay an old pause.
-// TODO(lead): give the control topic its own sim_control_writer/reader profiles in
-// config/qos/centibots_qos.xml (outside this change's files).
-constexpr const char* kControlWriterProfile = "body_command_writer";
-constexpr const char* kControlReaderProfile = "body_command_reader";
+// QoS in centibots_qos.xml: a control request must not be lost, and a late joiner must not
+// replay an old pause.
+constexpr const char* kControlWriterProfile = "sim_control_writer";
+constexpr const char* kControlReaderProfile = "sim_control_reader";
 
 SimControlSender::SimControlSender(Participant& participant) : participant_(participant) {
   auto* topic = participant_.topic<msg::SimControlPubSubType>(topics::kSimControl);

@@ -21,13 +21,13 @@ class BodyServer::Listener final : public dds::DataReaderListener {
   BodyServer& s_;
 };
 
-BodyServer::BodyServer(Participant& participant) : participant_(participant), writers_(participant) {
+BodyServer::BodyServer(Participant& participant) : participant_(participant) {
   listener_ = std::make_unique<Listener>(*this);
   commands_ = participant_.make_reader(participant_.topic<msg::BodyCommandPubSubType>(topics::kBodyCommand),
                                        "body_command_reader", listener_.get());
-  state_ = writers_.make(participant_.topic<msg::BodyStatePubSubType>(topics::kBodyState), "body_state_writer");
-  laser_ = writers_.make(participant_.topic<msg::LaserScanMsgPubSubType>(topics::kBodyLaser), "body_state_writer");
-  camera_ = writers_.make(participant_.topic<msg::CameraMsgPubSubType>(topics::kBodyCamera), "body_state_writer");
+  state_ = participant_.make_writer(participant_.topic<msg::BodyStatePubSubType>(topics::kBodyState), "body_state_writer");
+  laser_ = participant_.make_writer(participant_.topic<msg::LaserScanMsgPubSubType>(topics::kBodyLaser), "body_state_writer");
+  camera_ = participant_.make_writer(participant_.topic<msg::CameraMsgPubSubType>(topics::kBodyCamera), "body_state_writer");
   truth_ = participant_.make_writer(participant_.topic<msg::GroundTruthMsgPubSubType>(topics::kGroundTruth),
                                     "ground_truth_writer");
 }
@@ -37,7 +37,10 @@ BodyServer::~BodyServer() {
     commands_->set_listener(nullptr);
     participant_.delete_reader(commands_);
   }
-  participant_.delete_writer(truth_);  // the filtered writers go with writers_
+  participant_.delete_writer(truth_);
+  participant_.delete_writer(state_);
+  participant_.delete_writer(laser_);
+  participant_.delete_writer(camera_);
 }
 
 void BodyServer::on_data() {

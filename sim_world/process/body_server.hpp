@@ -11,7 +11,6 @@
 
 #include "centibots/services/participant.hpp"
 #include "centibots/world/world.hpp"
-#include "filtered_writer.hpp"
 
 namespace centibots {
 
@@ -47,7 +46,6 @@ class BodyServer {
   void on_data();
 
   Participant& participant_;
-  FilteredWriters writers_;
   std::unique_ptr<Listener> listener_;
   dds::DataReader* commands_ = nullptr;
   dds::DataWriter* state_ = nullptr;

@@ -70,11 +70,11 @@ struct RadioRelay::Outgoing {
 };
 
 RadioRelay::RadioRelay(Participant& participant, world::NodeId base_station_node)
-    : participant_(participant), base_node_(base_station_node), writers_(participant) {
+    : participant_(participant), base_node_(base_station_node) {
   listener_ = std::make_unique<Listener>(*this);
   uplink_ = participant_.make_reader(participant_.topic<msg::RadioFramePubSubType>(topics::kRadioUplink),
                                      "radio_uplink_reader", listener_.get(), 1);
-  downlink_ = writers_.make(participant_.topic<msg::RadioDeliveryPubSubType>(topics::kRadioDownlink), "radio_writer");
+  downlink_ = participant_.make_writer(participant_.topic<msg::RadioDeliveryPubSubType>(topics::kRadioDownlink), "radio_writer");
   writer_thread_ = std::thread([this] { write_loop(); });
 }
 
@@ -103,6 +103,7 @@ RadioRelay::~RadioRelay() {
     uplink_->set_listener(nullptr);
     participant_.delete_reader(uplink_);
   }
+  participant_.delete_writer(downlink_);  // after the writer thread: nobody writes any more
 }
 
 void RadioRelay::on_data() {

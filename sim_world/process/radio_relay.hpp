@@ -13,7 +13,6 @@
 #include "centibots/common/radio.hpp"
 #include "centibots/services/participant.hpp"
 #include "centibots/world/world.hpp"
-#include "filtered_writer.hpp"
 
 namespace centibots {
 
@@ -48,7 +47,6 @@ class RadioRelay {
 
   Participant& participant_;
   world::NodeId base_node_;
-  FilteredWriters writers_;
   std::unique_ptr<Listener> listener_;
   dds::DataReader* uplink_ = nullptr;
   dds::DataWriter* downlink_ = nullptr;

@@ -32,24 +32,7 @@ using testing_support::slurp;
 
 const std::string kBin = CENTIBOTS_BIN_DIR;
 
-struct Spawned {
-  int domain = 0;
-  std::vector<pid_t> pids;
-  ~Spawned() {
-    for (pid_t p : pids) kill(p, SIGTERM);
-    for (pid_t p : pids) waitpid(p, nullptr, 0);
-    testing_support::clean_domain_shm(domain);
-  }
-  pid_t spawn(const std::string& cmd, const std::string& log) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-      execl("/bin/sh", "sh", "-c", ("exec " + cmd + " > " + log + " 2>&1").c_str(), nullptr);
-      _exit(127);
-    }
-    pids.push_back(pid);
-    return pid;
-  }
-};
+using testing_support::Spawned;
 
 std::size_t count(const std::string& text, const std::string& needle) {
   std::size_t n = 0;

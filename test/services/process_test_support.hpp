@@ -1,12 +1,15 @@
 #pragma once
 // Running real executables from tests: exit status, stdout and stderr captured in files.
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace centibots::testing_support {
 
@@ -66,5 +69,26 @@ inline std::size_t line_count(const std::string& s) {
   for (char c : s) n += c == '\n';
   return n + (!s.empty() && s.back() != '\n');
 }
+
+/// Processes a test started (stdout and stderr to a log each): SIGTERMed, reaped, and their
+/// domain's shared memory cleaned when the test ends, whatever its outcome.
+struct Spawned {
+  int domain = 0;
+  std::vector<pid_t> pids;
+  ~Spawned() {
+    for (pid_t p : pids) kill(p, SIGTERM);
+    for (pid_t p : pids) waitpid(p, nullptr, 0);
+    clean_domain_shm(domain);
+  }
+  pid_t spawn(const std::string& cmd, const std::string& log) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execl("/bin/sh", "sh", "-c", ("exec " + cmd + " > " + log + " 2>&1").c_str(), nullptr);
+      _exit(127);
+    }
+    pids.push_back(pid);
+    return pid;
+  }
+};
 
 }  // namespace centibots::testing_support

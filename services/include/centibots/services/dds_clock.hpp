@@ -9,15 +9,9 @@
 
 #include "centibots/common/clock.hpp"
 #include "centibots/services/participant.hpp"
+#include "centibots/services/topic_names.hpp"
 
 namespace centibots {
-
-namespace topics {
-/// Pause, resume and real-time factor requests to sim_world's clock (written by
-/// centibots_sim_control, tests and scripts; read by sim_world only).
-// TODO(lead): move next to kSimClock in topic_names.hpp (outside this change's files).
-inline constexpr const char* kSimControl = "centibots/sim/control";
-}  // namespace topics
 
 enum class ClockSource { kAuto, kWall, kSim };
 

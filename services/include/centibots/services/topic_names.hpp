@@ -9,6 +9,9 @@ namespace centibots::topics {
 inline constexpr const char* kServiceAnnouncements = "centibots/registry/announcements";
 /// The sim clock, written by sim_world.
 inline constexpr const char* kSimClock = "centibots/sim/clock";
+/// Pause, resume and real-time factor requests to sim_world's clock (written by
+/// centibots_sim_control, tests and scripts; read by sim_world only).
+inline constexpr const char* kSimControl = "centibots/sim/control";
 /// Radio frames on a real network: every radio writes and reads (filtered by destination).
 inline constexpr const char* kRadioDirect = "centibots/radio/direct";
 /// The command center's wired network among base-station services (WiredFrame).
