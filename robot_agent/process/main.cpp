@@ -47,6 +47,9 @@ void run_script(ProcessContext& ctx, int id, const RobotScript& script, BodyLink
 
 }  // namespace
 
+/// How often (wall s) a robot still without a body says so at info level.
+constexpr double kBodyWaitReportPeriodS = 10.0;
+
 int main(int argc, char** argv) {
   int id = -1;
   std::string role = "explorer";
@@ -81,10 +84,17 @@ int main(int argc, char** argv) {
       body = std::make_unique<LinkedBody>(ctx.participant(), id, role == "mapper");
       const std::string type = config.robot_type.value_or(role == "mapper" ? "pioneer2" : "amigobot");
       WallClock wall;
+      const double started_s = wall.now_s();
+      double next_report_s = started_s + kBodyWaitReportPeriodS;
       while (!ctx.stop_requested() && !body->latest()) {
         body->link().hello(type);
         ctx.log().debug("hello to sim_world ({} matched)", body->link().matched_sim_worlds());
         wall.sleep_for(config.hello_period_s, ctx.stop_flag());
+        if (wall.now_s() >= next_report_s) {  // a robot stuck here says so, with what it sees
+          ctx.log().info("still waiting for a body from sim_world after {:.0f} s ({} sim_world matched)",
+                         wall.now_s() - started_s, body->link().matched_sim_worlds());
+          next_report_s += kBodyWaitReportPeriodS;
+        }
       }
       if (const auto s = body->latest()) {
         ctx.log().info("robot {} up as {}: body {} at ({:.2f}, {:.2f})", id, role, type, s->x_m, s->y_m);

@@ -41,7 +41,7 @@ class LaunchedRun {
   LaunchedRun(const std::string& name, int robots, int dispatchers, bool protect, int port_offset)
       : dir_(testing_support::temp_path("mission_" + name)), domain_(testing_support::private_domain()) {
     std::filesystem::remove_all(dir_);
-    const int ds_port = 21000 + port_offset * 1000 + static_cast<int>(::getpid() % 1000);
+    const int ds_port = testing_support::private_ds_port(21000 + port_offset * 1000);
     const std::string build_dir = std::filesystem::path(kBin).parent_path().string();
     std::string cmd = kSource + "/scripts/launch --robots " + std::to_string(robots) + " --dispatchers " +
                       std::to_string(dispatchers) + " --run-dir " + dir_ + " --build-dir " + build_dir +

@@ -82,7 +82,9 @@ TEST(SimWorldRadioScenario, ChainRelaysOutOfRangeDropsAndAKilledRobotBreaksTheCh
   const auto log = [&](int i) { return slurp(dir + "/robot-" + std::to_string(i) + ".log"); };
 
   // Relay over the chain: robot 9 hears robot 0 across 9 hops.
-  ASSERT_TRUE(eventually([&] { return count(log(9), " from 0 received") >= 3; }, 120.0)) << log(9);
+  ASSERT_TRUE(eventually([&] { return count(log(9), " from 0 received") >= 3; }, 120.0))
+      << log(9) << "\n--- robot 0 ---\n" << log(0) << "\n--- sim_world, last lines ---\n"
+      << testing_support::last_lines(slurp(dir + "/sim_world.log"), 40);
   // Out of range: the group's pings to robot 0 find no route.
   ASSERT_TRUE(eventually([&] {
     const auto sw = slurp(dir + "/sim_world.log");

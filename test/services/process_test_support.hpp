@@ -70,6 +70,15 @@ inline std::size_t line_count(const std::string& s) {
   return n + (!s.empty() && s.back() != '\n');
 }
 
+/// The last `n` lines of `s`, for failure messages that would otherwise print a whole log.
+inline std::string last_lines(const std::string& s, std::size_t n) {
+  std::size_t pos = s.size();
+  for (std::size_t seen = 0; pos > 0; --pos) {
+    if (s[pos - 1] == '\n' && pos != s.size() && ++seen == n) break;
+  }
+  return s.substr(pos);
+}
+
 /// Processes a test started (stdout and stderr to a log each): SIGTERMed, reaped, and their
 /// domain's shared memory cleaned when the test ends, whatever its outcome.
 struct Spawned {

@@ -37,7 +37,7 @@ std::set<std::string> listed(const std::string& ds, int domain) {
 
 TEST(LaunchIntegration, TwentyProcessesFindEachOtherAndKilledOnesLeave) {
   const int domain = testing_support::private_domain();
-  const int ds_port = 20000 + static_cast<int>(::getpid() % 20000);
+  const int ds_port = testing_support::private_ds_port(20000);
   const std::string ds = "127.0.0.1:" + std::to_string(ds_port);
   const std::string run_dir = testing_support::temp_path("launch_run");
   std::filesystem::remove_all(run_dir);
