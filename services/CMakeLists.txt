@@ -21,3 +21,5 @@ centibots_add_executable(centibots_list SOURCES tools/list.cpp DEPS centibots::s
 centibots_add_executable(centibots_watch SOURCES tools/watch.cpp DEPS centibots::services)
 # Pause, resume or re-pace sim_world's clock.
 centibots_add_executable(centibots_sim_control SOURCES tools/sim_control.cpp DEPS centibots::services)
+# Record sim_world's ground truth to CSV (where is everyone; the run's animation).
+centibots_add_executable(centibots_truth SOURCES tools/truth.cpp DEPS centibots::services)

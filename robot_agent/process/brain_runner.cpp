@@ -74,6 +74,7 @@ int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, Lin
   bc.chooser = setup->chooser;
   bc.connectivity_wait_s = setup->mission.connectivity_wait_s;
   robot::RobotBrain brain(bc, planner, cost, body, body, radio);
+  brain.set_event_log([&ctx](const std::string& what) { ctx.log().info("{}", what); });
   ctx.log().info("robot {} brain up: {} mode, preferred team {} of {}", robot_id,
                  dispatch::to_string(bc.mode), bc.preferred_team, bc.teams.size());
 

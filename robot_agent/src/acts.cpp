@@ -22,6 +22,18 @@ std::string_view GoTo::phase() const {
   return "?";
 }
 
+ActStatus GoTo::give_up(double distance_m, Drive& drive, std::string_view why) {
+  drive.stop();
+  // Close enough counts as reached: the camera sweep from here covers the node.
+  if (distance_m <= params_.near_enough_m) {
+    phase_ = Phase::kArrived;
+    return ActStatus::kSucceeded;
+  }
+  phase_ = Phase::kFailed;
+  failure_ = why;
+  return ActStatus::kFailed;
+}
+
 ActStatus GoTo::step(const ActInput& in, Drive& drive) {
   const Eigen::Vector2d p = in.body.odometry_pose.position();
   const double d = (p - goal_m_).norm();
@@ -35,9 +47,7 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
   if (phase_ == Phase::kPlanning) {
     auto path = planner_.plan(p, goal_m_);
     if (!path) {
-      drive.stop();
-      phase_ = d <= params_.near_enough_m ? Phase::kArrived : Phase::kFailed;
-      return phase_ == Phase::kArrived ? ActStatus::kSucceeded : ActStatus::kFailed;
+      return give_up(d, drive, "no path to the goal");
     }
     drive.follow(path->waypoints_m);
     if (!deadline_s_)
@@ -58,9 +68,7 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
     if (in.now_s - *bumped_since_s_ > params_.evade_after_bumped_s) {
       bumped_since_s_.reset();
       if (evasions_ >= 2 * params_.max_replans) {  // a jam that does not clear: as if stuck
-        drive.stop();
-        phase_ = d <= params_.near_enough_m ? Phase::kArrived : Phase::kFailed;
-        return phase_ == Phase::kArrived ? ActStatus::kSucceeded : ActStatus::kFailed;
+        return give_up(d, drive, "jammed: evasions did not clear the way");
       }
       ++evasions_;
       drive.velocity(-0.15, (evasions_ % 2 == 0 ? 1.0 : -1.0) * 0.8);
@@ -78,9 +86,7 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
     return ActStatus::kSucceeded;
   }
   if (deadline_s_ && in.now_s > *deadline_s_) {
-    drive.stop();
-    phase_ = d <= params_.near_enough_m ? Phase::kArrived : Phase::kFailed;
-    return phase_ == Phase::kArrived ? ActStatus::kSucceeded : ActStatus::kFailed;
+    return give_up(d, drive, "time budget spent");
   }
   if ((p - progress_at_m_).norm() > 0.3) {
     progress_at_m_ = p;
@@ -88,9 +94,7 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
   } else if (in.now_s - progress_s_ > params_.stuck_after_s) {
     // Stuck in a crowd or on a corner: replan from here; give up near the goal.
     if (d <= params_.near_enough_m || replans_ >= params_.max_replans) {
-      drive.stop();
-      phase_ = d <= params_.near_enough_m ? Phase::kArrived : Phase::kFailed;
-      return phase_ == Phase::kArrived ? ActStatus::kSucceeded : ActStatus::kFailed;
+      return give_up(d, drive, "stuck: replans did not get it moving");
     }
     ++replans_;
     phase_ = Phase::kPlanning;

@@ -1,5 +1,7 @@
 #include "centibots/robot/brain.hpp"
 
+#include <cmath>
+
 #include "centibots/common/radio_addresses.hpp"
 #include "centibots/dispatch/strategy.hpp"
 
@@ -167,6 +169,12 @@ void RobotBrain::finish_job(bool succeeded) {
   const Job job = *job_;
   const int to = radio::kDispatcherBase + static_cast<int>(job.team);
   if (!succeeded) {
+    if (event_log_) {
+      const auto p = position();
+      const double d = std::hypot(p.x_m - job.position_m.x_m, p.y_m - job.position_m.y_m);
+      event_log_("job " + std::to_string(job.id) + " given back " + std::to_string(std::lround(d)) +
+                 " m from its node: " + std::string(act_ ? act_->failure() : std::string_view("no act")));
+    }
     radio_.send(to, JobAbandonedMsg({config_.robot, job.id}));
     drop_job();
     return;

@@ -2,14 +2,21 @@
 
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <algorithm>
 
 namespace centibots::robot {
 
 PathPlanner::PathPlanner(OccupancyGrid inflated, double snap_radius_m)
     : grid_(std::move(inflated)),
-      snap_cells_(static_cast<int>(std::ceil(snap_radius_m / grid_.resolution_m()))) {}
+      snap_cells_(static_cast<int>(std::ceil(snap_radius_m / grid_.resolution_m()))),
+      stride_(grid_.width() + 2),
+      free_(static_cast<std::size_t>(stride_) * static_cast<std::size_t>(grid_.height() + 2), 0) {
+  // A* looks up every neighbour of every expanded cell: a flat mask with a blocked border
+  // replaces the bounds check and value test of OccupancyGrid::is_free (the twin spends most
+  // of its time here, issue 5's >= 50x real time).
+  for (int y = 0; y < grid_.height(); ++y)
+    for (int x = 0; x < grid_.width(); ++x) free_[padded({x, y})] = grid_.is_free({x, y}) ? 1 : 0;
+}
 
 std::optional<CellIndex> PathPlanner::snap(CellIndex c) const {
   if (grid_.is_free(c)) return c;
@@ -37,7 +44,7 @@ bool PathPlanner::line_of_sight(CellIndex a, CellIndex b) const {
     const double t = steps == 0 ? 0.0 : static_cast<double>(i) / steps;
     const CellIndex c{static_cast<int>(std::floor(a.x + 0.5 + t * dx)),
                       static_cast<int>(std::floor(a.y + 0.5 + t * dy))};
-    if (!grid_.is_free(c)) return false;
+    if (!grid_.in_bounds(c) || free_[padded(c)] == 0) return false;
   }
   return true;
 }
@@ -59,9 +66,9 @@ Expected<PlannedPath, PlanError> PathPlanner::search(const Eigen::Vector2d& star
   const auto g = snap(grid_.cell_at(goal_m));
   if (!g) return unexpected(PlanError{PlanErrorCode::kGoalBlocked, "goal cell blocked"});
   // Scratch reused across plans, valid where stamp == generation (no clearing per plan).
-  const auto n = grid_.cell_count();
+  const auto n = free_.size();
   if (cost_.size() != n) {
-    cost_.assign(n, 0.0F);
+    cost_.assign(n, 0);
     parent_.assign(n, -1);
     stamp_.assign(n, 0);
   }
@@ -70,28 +77,59 @@ Expected<PlannedPath, PlanError> PathPlanner::search(const Eigen::Vector2d& star
   const std::uint32_t closed_stamp = 2 * generation_ + 1;
   auto& cost = cost_;
   auto& parent = parent_;
-  const auto seen = [&](std::size_t i) { return stamp_[i] >= open_stamp; };
+  const std::uint8_t* free = free_.data();
+  // Integer octile costs (a straight step 10, a diagonal 14: sqrt(2) within 1 %) so the open
+  // list can be a bucket queue (Dial's algorithm): O(1) per push and pop where a binary heap
+  // paid a cache-missing log n. The twin spends most of its time here (issue 5: >= 50x).
+  constexpr std::int32_t kStraight = 10, kDiagonal = 14;
   const auto h = [&](CellIndex c) {
-    const double ax = std::abs(c.x - g->x);
-    const double ay = std::abs(c.y - g->y);
-    // A hair above octile breaks ties toward the goal (far fewer expansions in open rooms).
-    return (std::max(ax, ay) + (M_SQRT2 - 1.0) * std::min(ax, ay)) * (1.0 + 1e-3);
+    const std::int32_t ax = std::abs(c.x - g->x);
+    const std::int32_t ay = std::abs(c.y - g->y);
+    return kStraight * std::max(ax, ay) + (kDiagonal - kStraight) * std::min(ax, ay);
   };
-  using Entry = std::pair<double, std::int32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  const auto si = static_cast<std::int32_t>(grid_.index(*s));
-  const auto gi = static_cast<std::int32_t>(grid_.index(*g));
-  cost[static_cast<std::size_t>(si)] = 0.0F;
+  // Neighbour offsets in the padded mask; diagonals need both side cells free (no corner
+  // cutting): side_a / side_b are the two orthogonal offsets of each diagonal.
+  const auto w = static_cast<std::ptrdiff_t>(stride_);
+  struct Step {
+    std::ptrdiff_t offset, side_a, side_b;
+    std::int32_t length;
+    int dx, dy;
+  };
+  const Step steps[8] = {{1, 0, 0, kStraight, 1, 0},        {-1, 0, 0, kStraight, -1, 0},
+                         {w, 0, 0, kStraight, 0, 1},        {-w, 0, 0, kStraight, 0, -1},
+                         {w + 1, 1, w, kDiagonal, 1, 1},    {w - 1, -1, w, kDiagonal, -1, 1},
+                         {-w + 1, 1, -w, kDiagonal, 1, -1}, {-w - 1, -1, -w, kDiagonal, -1, -1}};
+  // The heuristic is consistent, so f never decreases along a pop sequence and a child's f
+  // exceeds its parent's by at most 2 * kDiagonal: a ring of that many buckets holds every
+  // open f. Within a bucket, last in first out: among equal f, the newest (deepest) cell
+  // goes first, which breaks ties toward the goal.
+  constexpr std::size_t kRing = 2 * kDiagonal + 1;
+  auto& ring = buckets_;
+  if (ring.size() != kRing) ring.assign(kRing, {});
+  for (auto& b : ring) b.clear();
+  const auto si = static_cast<std::int32_t>(padded(*s));
+  const auto gi = static_cast<std::int32_t>(padded(*g));
+  cost[static_cast<std::size_t>(si)] = 0;
   parent[static_cast<std::size_t>(si)] = -1;
   stamp_[static_cast<std::size_t>(si)] = open_stamp;
-  open.emplace(h(*s), si);
+  std::int32_t f_now = h(*s);
+  ring[static_cast<std::size_t>(f_now) % kRing].push_back(si);
+  std::size_t open_count = 1;
   std::size_t expanded = 0;
   bool found = false;
-  while (!open.empty()) {
-    const auto i = open.top().second;
-    open.pop();
+  while (open_count > 0) {
+    auto& bucket = ring[static_cast<std::size_t>(f_now) % kRing];
+    if (bucket.empty()) {
+      ++f_now;
+      continue;
+    }
+    const auto i = bucket.back();
+    bucket.pop_back();
+    --open_count;
     const auto ui = static_cast<std::size_t>(i);
     if (stamp_[ui] == closed_stamp) continue;
+    const CellIndex c = unpadded(ui);
+    if (cost[ui] + h(c) != f_now) continue;  // a stale entry: the cell was re-pushed cheaper
     stamp_[ui] = closed_stamp;
     if (i == gi) {
       found = true;
@@ -103,41 +141,36 @@ Expected<PlannedPath, PlanError> PathPlanner::search(const Eigen::Vector2d& star
       if (stop.deadline && std::chrono::steady_clock::now() > *stop.deadline)
         return unexpected(PlanError{PlanErrorCode::kDeadline, "planning deadline passed"});
     }
-    const CellIndex c = grid_.cell_of_index(ui);
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const CellIndex nb{c.x + dx, c.y + dy};
-        if (!grid_.is_free(nb)) continue;
-        // No corner cutting: a diagonal step needs both side cells free.
-        if (dx != 0 && dy != 0 &&
-            (!grid_.is_free({c.x + dx, c.y}) || !grid_.is_free({c.x, c.y + dy})))
-          continue;
-        const auto ni = grid_.index(nb);
-        const float step = (dx != 0 && dy != 0) ? static_cast<float>(M_SQRT2) : 1.0F;
-        const float nc = cost[ui] + step;
-        if (stamp_[ni] == closed_stamp) continue;
-        if (!seen(ni) || nc < cost[ni]) {
-          stamp_[ni] = open_stamp;
-          cost[ni] = nc;
-          parent[ni] = i;
-          open.emplace(nc + h(nb), static_cast<std::int32_t>(ni));
-        }
+    for (const Step& st : steps) {
+      const auto ni = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(ui) + st.offset);
+      if (free[ni] == 0) continue;
+      if (st.side_a != 0 && (free[ui + static_cast<std::size_t>(st.side_a)] == 0 ||
+                             free[ui + static_cast<std::size_t>(st.side_b)] == 0))
+        continue;
+      if (stamp_[ni] == closed_stamp) continue;
+      const std::int32_t nc = cost[ui] + st.length;
+      if (stamp_[ni] != open_stamp || nc < cost[ni]) {
+        stamp_[ni] = open_stamp;
+        cost[ni] = nc;
+        parent[ni] = i;
+        const std::int32_t f = nc + h({c.x + st.dx, c.y + st.dy});
+        ring[static_cast<std::size_t>(f) % kRing].push_back(static_cast<std::int32_t>(ni));
+        ++open_count;
       }
     }
   }
   if (!found) return unexpected(PlanError{PlanErrorCode::kNoPath, "goal not reachable"});
   std::vector<CellIndex> cells;
   for (std::int32_t i = gi; i != -1; i = parent[static_cast<std::size_t>(i)])
-    cells.push_back(grid_.cell_of_index(static_cast<std::size_t>(i)));
+    cells.push_back(unpadded(static_cast<std::size_t>(i)));
   std::reverse(cells.begin(), cells.end());
   PlannedPath out;
-  out.length_m = cost[static_cast<std::size_t>(gi)] * grid_.resolution_m();
+  out.length_m = cost[static_cast<std::size_t>(gi)] / static_cast<double>(kStraight) * grid_.resolution_m();
   for (const auto& c : cells) out.cells_m.push_back(grid_.cell_center(c));
   // String pulling: from each anchor, jump to the farthest cell still in line of sight.
   std::size_t anchor = 0;
   while (anchor + 1 < cells.size()) {
-    // Forward greedy: extend while the anchor still sees the next cell (linear in length).
+    // Forward greedy: extend while the anchor still sees the next cell.
     std::size_t next = anchor + 1;
     while (next + 1 < cells.size() && line_of_sight(cells[anchor], cells[next + 1])) ++next;
     out.waypoints_m.push_back(grid_.cell_center(cells[next]));

@@ -47,6 +47,8 @@ class Act {
   [[nodiscard]] virtual std::string_view name() const = 0;
   /// The current state of the machine (tests and status messages).
   [[nodiscard]] virtual std::string_view phase() const = 0;
+  /// Why the act failed, once it has (for the robot's log); empty otherwise.
+  [[nodiscard]] virtual std::string_view failure() const { return {}; }
 };
 
 /// Plan, drive, replan when stuck (congestion), give up near the goal or after max_replans.
@@ -60,8 +62,12 @@ class GoTo final : public Act {
   [[nodiscard]] Phase state() const { return phase_; }
   [[nodiscard]] int replans() const { return replans_; }
   [[nodiscard]] const Eigen::Vector2d& goal() const { return goal_m_; }
+  [[nodiscard]] std::string_view failure() const override { return failure_; }
 
  private:
+  /// Stops; counts the goal reached when near enough, else fails for `why`.
+  ActStatus give_up(double distance_m, Drive& drive, std::string_view why);
+
   const PathPlanner& planner_;
   Eigen::Vector2d goal_m_;
   ActParams params_;
@@ -73,6 +79,7 @@ class GoTo final : public Act {
   std::optional<double> deadline_s_;
   double evade_until_s_ = 0.0;
   int evasions_ = 0;
+  std::string_view failure_;  ///< a string literal
 };
 
 /// rotate(angle): turn in place by angle (sign = direction), measured on odometry.
@@ -105,6 +112,7 @@ class SearchForAct final : public Act {
   [[nodiscard]] Phase state() const { return phase_; }
   /// Where the OOI was seen during this act, if it was.
   [[nodiscard]] const std::optional<Eigen::Vector2d>& ooi_seen_m() const { return ooi_m_; }
+  [[nodiscard]] std::string_view failure() const override { return go_.failure(); }
 
  private:
   GoTo go_;
@@ -129,6 +137,7 @@ class GuardAct final : public Act {
   [[nodiscard]] Phase state() const { return phase_; }
   [[nodiscard]] bool reached() const { return phase_ == Phase::kOnPost; }
   [[nodiscard]] std::optional<std::uint32_t> relieves() const { return relieves_; }
+  [[nodiscard]] std::string_view failure() const override { return go_.failure(); }
 
  private:
   GoTo go_;

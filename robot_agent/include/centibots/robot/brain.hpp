@@ -6,9 +6,11 @@
 // toward the start while asking, and take nearby jobs meanwhile. Low battery: give the job
 // back (guards wait for their replacement) and head home.
 // Driven by step(now_s) from one thread; the radio's handlers must run on the same thread.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -48,6 +50,8 @@ class RobotBrain {
              std::shared_ptr<const dispatch::TravelCost> cost, Drive& drive, const Body& body,
              radio::Radio& radio);
   void step(double now_s);
+  /// Where the brain tells why it gave a job back (a process logs it; the twin ignores it).
+  void set_event_log(std::function<void(const std::string&)> log) { event_log_ = std::move(log); }
 
   [[nodiscard]] Mode mode() const { return mode_; }
   [[nodiscard]] std::string_view mode_name() const;
@@ -100,6 +104,7 @@ class RobotBrain {
   double ooi_seen_s_ = 0.0;
   double next_ooi_s_ = 0.0;
   bool ooi_acked_ = false;
+  std::function<void(const std::string&)> event_log_;
 };
 
 }  // namespace centibots::robot

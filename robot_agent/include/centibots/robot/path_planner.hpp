@@ -56,13 +56,24 @@ class PathPlanner {
 
  private:
   [[nodiscard]] std::optional<CellIndex> snap(CellIndex c) const;
+  /// Index into the padded free mask (a one-cell blocked border: no bounds checks in A*).
+  [[nodiscard]] std::size_t padded(CellIndex c) const {
+    return static_cast<std::size_t>(c.y + 1) * static_cast<std::size_t>(stride_) + static_cast<std::size_t>(c.x + 1);
+  }
+  [[nodiscard]] CellIndex unpadded(std::size_t i) const {
+    return {static_cast<int>(i % static_cast<std::size_t>(stride_)) - 1,
+            static_cast<int>(i / static_cast<std::size_t>(stride_)) - 1};
+  }
   [[nodiscard]] Expected<PlannedPath, PlanError> search(const Eigen::Vector2d& start_m,
                                                         const Eigen::Vector2d& goal_m,
                                                         const PlanStop& stop) const;
   OccupancyGrid grid_;
   int snap_cells_;
+  int stride_;                  ///< padded row length: width + 2
+  std::vector<std::uint8_t> free_;  ///< 1 where free, padded by a blocked border
   mutable std::size_t plans_ = 0;
-  mutable std::vector<float> cost_;
+  mutable std::vector<std::int32_t> cost_;  ///< g in tenths of a cell
+  mutable std::vector<std::vector<std::int32_t>> buckets_;  ///< the open list's ring
   mutable std::vector<std::int32_t> parent_;
   mutable std::vector<std::uint32_t> stamp_;
   mutable std::uint32_t generation_ = 0;
