@@ -34,8 +34,12 @@ ProcessClock::ProcessClock(Participant& participant, ClockSource source) : parti
     clock_ = std::make_unique<WallClock>();
     return;
   }
+  // sim_world publishes the clock every 0.5 wall s (its clock_period_wall_s): extrapolating
+  // for up to two periods rides over one late or lost sample without stalling sleepers.
+  constexpr double kMaxExtrapolationWallS = 1.0;
   auto follower = std::make_unique<SimClockFollower>(
-      source == ClockSource::kSim ? SimClockFollower::Mode::kSimOnly : SimClockFollower::Mode::kAuto);
+      source == ClockSource::kSim ? SimClockFollower::Mode::kSimOnly : SimClockFollower::Mode::kAuto,
+      kMaxExtrapolationWallS);
   follower_ = follower.get();
   clock_ = std::move(follower);
   listener_ = std::make_unique<Listener>(*follower_);

@@ -1,6 +1,7 @@
 #include "sim_loop.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -168,10 +169,17 @@ void SimLoop::publish_bodies(bool force_all) {
     const bool periodic_due = now >= book.next_state_s &&
                               std::chrono::duration<double>(wall - book.last_publish_wall).count() >=
                                   config_.state_min_wall_period_s;
+    // A body that has not moved since its last state (most of a crowd waiting at the start,
+    // every idle robot of the discovery benchmark) is repeated only every state_still_period_s:
+    // its state says nothing new, and 200 of them a second were a steady CPU cost (issue 2).
+    const auto& op = state->odometry_pose;
+    const bool still = std::abs(op.x_m - book.last_pose.x_m) < 1e-3 && std::abs(op.y_m - book.last_pose.y_m) < 1e-3 &&
+                       std::abs(op.yaw_rad - book.last_pose.yaw_rad) < 1e-3;
     if (force_all || event || periodic_due) {
       states_.post(*state, now, book.last_command);
       phases_.count_state();
-      book.next_state_s = now + config_.state_period_s;
+      book.next_state_s = now + (still && !event ? config_.state_still_period_s : config_.state_period_s);
+      book.last_pose = op;
       book.last_done = state->waypoints_done;
       book.last_alive = state->alive;
       book.last_bumped = state->bumped;

@@ -42,6 +42,7 @@ class SimLoop {
     bool last_done = true;
     bool last_alive = true;
     bool last_bumped = false;
+    world::Pose2d last_pose{};  ///< odometry pose of the last state sent
     std::chrono::steady_clock::time_point last_publish_wall{};
   };
   using Steady = std::chrono::steady_clock;

@@ -36,6 +36,7 @@ SimWorldConfig read_sim_world_config(const YAML::Node& root, ConfigErrors& error
   r.get("as_fast_as_possible", c.as_fast_as_possible);
   r.get("state_period_s", c.state_period_s);
   r.get("state_min_wall_period_s", c.state_min_wall_period_s);
+  r.get("state_still_period_s", c.state_still_period_s);
   r.get("clock_period_wall_s", c.clock_period_wall_s);
   r.get("ground_truth_period_s", c.ground_truth_period_s);
   r.get("ground_truth_min_wall_period_s", c.ground_truth_min_wall_period_s);
@@ -60,6 +61,7 @@ SimWorldConfig read_sim_world_config(const YAML::Node& root, ConfigErrors& error
   r.require(c.real_time_factor > 0, "real_time_factor", "must be > 0, got " + std::to_string(c.real_time_factor));
   r.require(c.state_period_s > 0, "state_period_s", "must be > 0");
   r.require(c.state_min_wall_period_s >= 0, "state_min_wall_period_s", "must be >= 0");
+  r.require(c.state_still_period_s >= c.state_period_s, "state_still_period_s", "must be >= state_period_s");
   r.require(c.clock_period_wall_s > 0, "clock_period_wall_s", "must be > 0");
   r.require(c.ground_truth_period_s > 0, "ground_truth_period_s", "must be > 0");
   r.require(c.ground_truth_min_wall_period_s >= 0, "ground_truth_min_wall_period_s", "must be >= 0");

@@ -32,9 +32,14 @@ struct SimWorldConfig {
   double state_period_s = 1.0;
   /// ... but a periodic state goes out no more often than this, in wall seconds per robot.
   double state_min_wall_period_s = 0.1;
+  /// A body that has not moved since its last state is repeated only this often (sim s);
+  /// events and commands still answer at once. Its battery drifts meanwhile (idle drain):
+  /// 5 s of staleness is far below any battery threshold's margin.
+  double state_still_period_s = 5.0;
   /// The clock topic is published this often, in wall seconds. Every process reads it, so
-  /// at 200 robots each sample costs 200 deliveries; followers extrapolate in between.
-  double clock_period_wall_s = 0.25;
+  /// at 200 robots each sample costs 200 deliveries; followers extrapolate in between (for
+  /// up to 1 wall s, services/dds_clock.cpp, so this must stay well below that).
+  double clock_period_wall_s = 0.5;
   /// Ground truth (poses, batteries, links), sim seconds...
   double ground_truth_period_s = 1.0;
   /// ... and no more often than this in wall seconds: at 300x, one per sim second would be
