@@ -128,7 +128,10 @@ PreferenceInput Dispatcher::overheard_preference(RobotId robot, double now_s) {
   if (config_.strategy == StrategyKind::partition && plan_.built()) {
     // Owners are located where they are now (not at their target): an owner still stuck in
     // the crowd at the start must not keep its region from robots already nearby.
+    // A guard holds its post for good (protect stage): it will work no other job of its
+    // region, so it owns none of them and they are free for all.
     auto now_at = [this](RobotId other) -> std::optional<Point2> {
+      if (roster_.is_guarding(other)) return std::nullopt;
       const RobotRecord* r = robots_.find(other);
       if (r != nullptr && r->has_position && !r->lost) return r->position_m;
       return std::nullopt;

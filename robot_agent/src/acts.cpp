@@ -45,7 +45,11 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
     return ActStatus::kSucceeded;
   }
   if (phase_ == Phase::kPlanning) {
-    auto path = planner_.plan(p, goal_m_);
+    std::erase_if(bumped_into_, [&](const Bumped& b) { return b.until_s <= in.now_s; });
+    std::vector<PlanObstacle> avoid;
+    for (const auto& b : bumped_into_) avoid.push_back(b.obstacle);
+    auto path = planner_.plan(p, goal_m_, avoid);
+    if (!path && !avoid.empty()) path = planner_.plan(p, goal_m_);  // boxed in: the map's way
     if (!path) {
       return give_up(d, drive, "no path to the goal");
     }
@@ -71,6 +75,10 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
         return give_up(d, drive, "jammed: evasions did not clear the way");
       }
       ++evasions_;
+      const double yaw = in.body.odometry_pose.yaw_rad;
+      const Eigen::Vector2d ahead(std::cos(yaw), std::sin(yaw));
+      bumped_into_.push_back({{p + params_.bump_obstacle_ahead_m * ahead, params_.bump_obstacle_radius_m},
+                              in.now_s + params_.bump_memory_s});
       drive.velocity(-0.15, (evasions_ % 2 == 0 ? 1.0 : -1.0) * 0.8);
       evade_until_s_ = in.now_s + params_.evade_s;
       phase_ = Phase::kEvading;

@@ -35,7 +35,9 @@ std::optional<CellIndex> PathPlanner::snap(CellIndex c) const {
   return best;
 }
 
-bool PathPlanner::line_of_sight(CellIndex a, CellIndex b) const {
+bool PathPlanner::line_of_sight(CellIndex a, CellIndex b) const { return sight(a, b, false); }
+
+bool PathPlanner::sight(CellIndex a, CellIndex b, bool with_obstacles) const {
   // Supercover-ish walk: sample the segment at quarter-cell steps.
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
@@ -44,7 +46,9 @@ bool PathPlanner::line_of_sight(CellIndex a, CellIndex b) const {
     const double t = steps == 0 ? 0.0 : static_cast<double>(i) / steps;
     const CellIndex c{static_cast<int>(std::floor(a.x + 0.5 + t * dx)),
                       static_cast<int>(std::floor(a.y + 0.5 + t * dy))};
-    if (!grid_.in_bounds(c) || free_[padded(c)] == 0) return false;
+    if (!grid_.in_bounds(c)) return false;
+    const auto k = padded(c);
+    if (free_[k] == 0 || (with_obstacles && blocked_[k] == generation_)) return false;
   }
   return true;
 }
@@ -52,14 +56,22 @@ bool PathPlanner::line_of_sight(CellIndex a, CellIndex b) const {
 Expected<PlannedPath, PlanError> PathPlanner::plan(const Eigen::Vector2d& start_m,
                                                    const Eigen::Vector2d& goal_m,
                                                    const PlanStop& stop) const {
+  return plan(start_m, goal_m, {}, stop);
+}
+
+Expected<PlannedPath, PlanError> PathPlanner::plan(const Eigen::Vector2d& start_m,
+                                                   const Eigen::Vector2d& goal_m,
+                                                   const std::vector<PlanObstacle>& avoid,
+                                                   const PlanStop& stop) const {
   ++plans_;
-  auto r = search(start_m, goal_m, stop);
+  auto r = search(start_m, goal_m, avoid, stop);
   if (!r) ++failures_;
   return r;
 }
 
 Expected<PlannedPath, PlanError> PathPlanner::search(const Eigen::Vector2d& start_m,
                                                      const Eigen::Vector2d& goal_m,
+                                                     const std::vector<PlanObstacle>& avoid,
                                                      const PlanStop& stop) const {
   const auto s = snap(grid_.cell_at(start_m));
   if (!s) return unexpected(PlanError{PlanErrorCode::kStartBlocked, "start cell blocked"});
@@ -71,13 +83,27 @@ Expected<PlannedPath, PlanError> PathPlanner::search(const Eigen::Vector2d& star
     cost_.assign(n, 0);
     parent_.assign(n, -1);
     stamp_.assign(n, 0);
+    blocked_.assign(n, 0);
   }
   ++generation_;
+  // This plan's obstacles: cells under each disc are impassable for this search only.
+  for (const auto& o : avoid) {
+    if ((o.center_m - start_m).norm() <= o.radius_m || (o.center_m - goal_m).norm() <= o.radius_m) continue;
+    const CellIndex c = grid_.cell_at(o.center_m);
+    const int r = static_cast<int>(std::ceil(o.radius_m / grid_.resolution_m()));
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const CellIndex k{c.x + dx, c.y + dy};
+        if (dx * dx + dy * dy > r * r || !grid_.in_bounds(k)) continue;
+        blocked_[padded(k)] = generation_;
+      }
+  }
   const std::uint32_t open_stamp = 2 * generation_;
   const std::uint32_t closed_stamp = 2 * generation_ + 1;
   auto& cost = cost_;
   auto& parent = parent_;
   const std::uint8_t* free = free_.data();
+  const bool any_blocked = !avoid.empty();
   // Integer octile costs (a straight step 10, a diagonal 14: sqrt(2) within 1 %) so the open
   // list can be a bucket queue (Dial's algorithm): O(1) per push and pop where a binary heap
   // paid a cache-missing log n. The twin spends most of its time here (issue 5: >= 50x).
@@ -143,7 +169,7 @@ Expected<PlannedPath, PlanError> PathPlanner::search(const Eigen::Vector2d& star
     }
     for (const Step& st : steps) {
       const auto ni = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(ui) + st.offset);
-      if (free[ni] == 0) continue;
+      if (free[ni] == 0 || (any_blocked && blocked_[ni] == generation_)) continue;
       if (st.side_a != 0 && (free[ui + static_cast<std::size_t>(st.side_a)] == 0 ||
                              free[ui + static_cast<std::size_t>(st.side_b)] == 0))
         continue;
@@ -172,7 +198,7 @@ Expected<PlannedPath, PlanError> PathPlanner::search(const Eigen::Vector2d& star
   while (anchor + 1 < cells.size()) {
     // Forward greedy: extend while the anchor still sees the next cell.
     std::size_t next = anchor + 1;
-    while (next + 1 < cells.size() && line_of_sight(cells[anchor], cells[next + 1])) ++next;
+    while (next + 1 < cells.size() && sight(cells[anchor], cells[next + 1], any_blocked)) ++next;
     out.waypoints_m.push_back(grid_.cell_center(cells[next]));
     anchor = next;
   }

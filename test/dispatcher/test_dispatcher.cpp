@@ -198,6 +198,26 @@ TEST(Partition, AHeldJobOfAStuckRobotGoesToAMuchCloserOne) {
   EXPECT_EQ(d.stats().reassigned_jobs, 1U);
 }
 
+TEST(Partition, AGuardOwnsNoJobOfItsRegion) {
+  // Regions {1, 2}, {5}, {8}. Robot 1 guards post 1, a metre from post 2 of its own region;
+  // robot 3 has finished its region and is far from post 2. A guard never leaves its post,
+  // so post 2 must go to robot 3 rather than wait for its owner.
+  DispatcherConfig c = managed(StrategyKind::partition);
+  c.partition.regions = 3;
+  c.protect.enabled = true;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(1, 30, 0, JobKind::guard), job_at(2, 31, 0, JobKind::guard), job_at(5, -30, 0, JobKind::guard),
+              job_at(8, 0, 20)});
+  EXPECT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 1U);
+  EXPECT_EQ(assigned(d.handle(request(2, 0, 0), 0.0)), 5U);
+  EXPECT_EQ(assigned(d.handle(request(3, 0, 0), 0.0)), 8U);
+  d.handle(JobDone{1, 1}, 60.0);
+  d.handle(status(1, 30, 0, 1.0, TaskStatus::working), 60.0);
+  ASSERT_TRUE(d.guards().is_guarding(1));
+  d.handle(JobDone{3, 8}, 61.0);
+  EXPECT_EQ(assigned(d.handle(request(3, 0, 20), 61.0)), 2U);
+}
+
 TEST(HandOver, ReleaseGivesEveryUnfinishedJobAndAddIgnoresKnownIds) {
   Dispatcher d = with_line_jobs(managed());
   d.handle(request(1, 0, 0), 0.0);

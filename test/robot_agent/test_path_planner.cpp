@@ -62,5 +62,32 @@ TEST(PathPlanner, RandomPairsAgreeWithConnectivity) {
   }
 }
 
+TEST(PathPlanner, KeepsClearOfObstaclesItWasToldAboutAndOnlyForThatPlan) {
+  const PathPlanner p(inflate_obstacles(test::room(true), 0.2));
+  const Eigen::Vector2d a(1.0, 1.0), b(4.0, 5.0);
+  // A body squarely on the straight line: the plan bends around it, every cell outside it.
+  const PlanObstacle body{{2.5, 3.0}, 0.6};
+  const auto around = p.plan(a, b, {body});
+  ASSERT_TRUE(around.has_value());
+  for (const auto& c : around->cells_m) EXPECT_GT((c - body.center_m).norm(), body.radius_m - 0.1);
+  Eigen::Vector2d prev = around->cells_m.front();
+  for (const auto& w : around->waypoints_m) {  // waypoint segments keep clear too
+    for (double t = 0.0; t <= 1.0; t += 0.02)
+      EXPECT_GT((prev + t * (w - prev) - body.center_m).norm(), body.radius_m - 0.15);
+    prev = w;
+  }
+  const auto straight = p.plan(a, b);  // the next plan without it goes straight again
+  ASSERT_TRUE(straight.has_value());
+  EXPECT_GT(around->length_m, straight->length_m);
+  EXPECT_EQ(straight->waypoints_m.size(), 1U);
+}
+
+TEST(PathPlanner, AnObstacleOverTheGoalIsIgnored) {
+  const PathPlanner p(inflate_obstacles(test::room(true), 0.2));
+  const auto r = p.plan({1.0, 1.0}, {4.0, 5.0}, {PlanObstacle{{4.0, 5.0}, 0.6}});
+  ASSERT_TRUE(r.has_value());
+  EXPECT_LT((r->waypoints_m.back() - Eigen::Vector2d(4.0, 5.0)).norm(), 0.2);
+}
+
 }  // namespace
 }  // namespace centibots::robot

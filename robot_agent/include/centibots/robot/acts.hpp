@@ -30,6 +30,13 @@ struct ActParams {
   int max_replans = 6;
   double evade_after_bumped_s = 1.0;  ///< pressed against a robot this long: back off
   double evade_s = 1.5;
+  /// Where a robot backed off from a body it bumped into, its next plans keep clear of a disc
+  /// this far ahead of where it was, of this radius (the other body's plus its own), for this
+  /// long: a guard holding its post in a corridor is passed around, a jammed door avoided
+  /// for another while it clears. Bumpers are all an explorer has to know of other robots.
+  double bump_obstacle_ahead_m = 0.5;
+  double bump_obstacle_radius_m = 0.55;
+  double bump_memory_s = 30.0;
   /// A drive may take this many times its planned length at nominal speed (plus 30 s);
   /// then it ends as if stuck (the body's follower may orbit a waypoint it cannot settle on).
   double time_budget_factor = 3.0;
@@ -80,6 +87,11 @@ class GoTo final : public Act {
   double evade_until_s_ = 0.0;
   int evasions_ = 0;
   std::string_view failure_;  ///< a string literal
+  struct Bumped {
+    PlanObstacle obstacle;
+    double until_s;
+  };
+  std::vector<Bumped> bumped_into_;
 };
 
 /// rotate(angle): turn in place by angle (sign = direction), measured on odometry.

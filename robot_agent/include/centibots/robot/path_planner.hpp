@@ -32,6 +32,14 @@ struct PlanStop {
   std::function<bool()> cancel;
 };
 
+/// Something the map does not show that a plan should keep clear of: in practice another
+/// robot the bumper ran into (a guard holding its post in a corridor, a jam in a doorway).
+/// `radius_m` already includes this robot's own radius, as the inflated grid does for walls.
+struct PlanObstacle {
+  Eigen::Vector2d center_m;
+  double radius_m = 0.5;
+};
+
 struct PlannedPath {
   std::vector<Eigen::Vector2d> cells_m;    ///< every cell centre, start to goal
   std::vector<Eigen::Vector2d> waypoints_m;  ///< simplified; the last one is the goal
@@ -46,6 +54,12 @@ class PathPlanner {
   /// snap_radius_m (robots graze walls; SPARE vertices may sit close to one).
   [[nodiscard]] Expected<PlannedPath, PlanError> plan(const Eigen::Vector2d& start_m,
                                                       const Eigen::Vector2d& goal_m,
+                                                      const PlanStop& stop = {}) const;
+  /// The same, keeping clear of `avoid` (an obstacle over the start or the goal is ignored:
+  /// the robot cannot leave the one and must still reach the other).
+  [[nodiscard]] Expected<PlannedPath, PlanError> plan(const Eigen::Vector2d& start_m,
+                                                      const Eigen::Vector2d& goal_m,
+                                                      const std::vector<PlanObstacle>& avoid,
                                                       const PlanStop& stop = {}) const;
   /// True when the straight segment crosses only free cells.
   [[nodiscard]] bool line_of_sight(CellIndex a, CellIndex b) const;
@@ -66,7 +80,10 @@ class PathPlanner {
   }
   [[nodiscard]] Expected<PlannedPath, PlanError> search(const Eigen::Vector2d& start_m,
                                                         const Eigen::Vector2d& goal_m,
+                                                        const std::vector<PlanObstacle>& avoid,
                                                         const PlanStop& stop) const;
+  /// line_of_sight, also refusing cells under this plan's obstacles when asked.
+  [[nodiscard]] bool sight(CellIndex a, CellIndex b, bool with_obstacles) const;
   OccupancyGrid grid_;
   int snap_cells_;
   int stride_;                  ///< padded row length: width + 2
@@ -76,6 +93,7 @@ class PathPlanner {
   mutable std::vector<std::vector<std::int32_t>> buckets_;  ///< the open list's ring
   mutable std::vector<std::int32_t> parent_;
   mutable std::vector<std::uint32_t> stamp_;
+  mutable std::vector<std::uint32_t> blocked_;  ///< == generation_: under an obstacle this plan
   mutable std::uint32_t generation_ = 0;
   mutable std::size_t failures_ = 0;
 };
