@@ -102,11 +102,9 @@ class LaunchedRun {
 
 constexpr double kMissionTimeoutS = 900.0;
 
-// Disabled until the protect stage holds every post over the relayed radio: in the 20- and
-// 30-robot runs of 2026-12-14 the search completes and the OOI is found, but 4 of 16 posts
-// stay empty (far guards out of radio range are taken for dead and replaced; issue 5).
-// Run it with --gtest_also_run_disabled_tests.
-TEST(MissionScenario, DISABLED_SearchFindsTheOoiAndProtectOccupiesEveryPost) {
+// (a) The search finds the OOI and the protect stage ends with every guard post occupied
+// and held for mission.protect_hold_s.
+TEST(MissionScenario, SearchFindsTheOoiAndProtectOccupiesEveryPost) {
   const int robots = scenario_robots();
   LaunchedRun run("protect", robots, 1, /*protect=*/true, 0);
   ASSERT_TRUE(run.launched()) << run.launch_error();
