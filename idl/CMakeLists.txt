@@ -2,7 +2,7 @@
 # -typeobject: content-filtered topics (a robot reads only its own body state and radio
 # deliveries) need the types' TypeObjects.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
-set(CENTIBOTS_IDL_FILES Registry Clock Radio Body Wired)
+set(CENTIBOTS_IDL_FILES Registry Clock Radio Body Wired Map)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${gen_dir}/centibots_idl)
 set(gen_sources "")

@@ -6,12 +6,14 @@ centibots_add_library(mapping
   SOURCES
     src/assignment.cpp
     src/frontier.cpp
+    src/fusion_core.cpp
     src/log_odds_map.cpp
     src/map_quality.cpp
     src/map_state.cpp
     src/mapper.cpp
     src/planner.cpp
     src/scan_forwarder.cpp
+    src/scan_uplink.cpp
   DEPS centibots::common Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # centibots::mapping_sim — the in-process exploration run against the world model.

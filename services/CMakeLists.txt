@@ -23,3 +23,5 @@ centibots_add_executable(centibots_watch SOURCES tools/watch.cpp DEPS centibots:
 centibots_add_executable(centibots_sim_control SOURCES tools/sim_control.cpp DEPS centibots::services)
 # Record sim_world's ground truth to CSV (where is everyone; the run's animation).
 centibots_add_executable(centibots_truth SOURCES tools/truth.cpp DEPS centibots::services)
+# Failure injection for multi-process runs: mission.failures at their sim times (issue 7).
+centibots_add_executable(centibots_inject SOURCES tools/inject.cpp DEPS centibots::services centibots::twin)

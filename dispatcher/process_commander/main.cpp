@@ -21,6 +21,7 @@
 #include "centibots/twin/map_fetch.hpp"
 #include "centibots/twin/mission_config.hpp"
 #include "centibots/twin/tg_travel_cost.hpp"
+#include "mapping_stage.hpp"
 #include "service_placements.hpp"
 
 namespace {
@@ -310,6 +311,9 @@ int main(int argc, char** argv) {
   spec.read_config = [&](const YAML::Node& root, ConfigErrors& errors) { mission = twin::read_mission_config(root, errors); };
   spec.run = [&](ProcessContext& ctx, int, ServiceRegistry& registry) {
     BaseRadios radios(ctx, radio::kCommanderAddress, /*with_radio=*/true);
+    if (mission.mapping && !MappingStage(ctx, radios).wait_until_final(mission.max_sim_s)) {
+      return ctx.stop_requested() ? 0 : 1;
+    }
     auto map = twin::fetch_mission_map(radios.wired(), [&] { radios.pump(); }, ctx.stop_flag(), mission);
     if (!map) {
       if (ctx.stop_requested()) return 0;

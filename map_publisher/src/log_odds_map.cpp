@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "centibots/mapping/ray_trace.hpp"
 
@@ -85,6 +86,22 @@ OccupancyGrid LogOddsMap::to_grid() const {
     data[i] = l > params_.occupied_threshold  ? OccupancyGrid::kOccupied
               : l < params_.free_threshold    ? OccupancyGrid::kFree
                                               : OccupancyGrid::kUnknown;
+  }
+  return out;
+}
+
+std::size_t LogOddsMap::fused_count_of(std::uint32_t robot) const {
+  const auto lo = fused_.lower_bound(ScanId{robot, 0});
+  const auto hi = robot == UINT32_MAX ? fused_.end() : fused_.lower_bound(ScanId{robot + 1, 0});
+  return static_cast<std::size_t>(std::distance(lo, hi));
+}
+
+std::vector<std::uint32_t> LogOddsMap::fused_robots() const {
+  std::vector<std::uint32_t> out;
+  for (auto it = fused_.begin(); it != fused_.end();) {
+    out.push_back(it->robot);
+    if (it->robot == UINT32_MAX) break;
+    it = fused_.lower_bound(ScanId{it->robot + 1, 0});
   }
   return out;
 }

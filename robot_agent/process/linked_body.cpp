@@ -7,6 +7,7 @@ namespace centibots {
 LinkedBody::LinkedBody(Participant& participant, int robot_id, bool want_laser) {
   BodyLink::Handlers h;
   h.on_camera = [this](const CameraSample& c) { on_camera(c); };
+  if (want_laser) h.on_laser = [this](const LaserSample& l) { on_laser(l); };
   link_ = std::make_unique<BodyLink>(participant, robot_id, std::move(h), want_laser);
 }
 
@@ -59,6 +60,16 @@ std::vector<robot::Sighting> LinkedBody::camera() const {
                    Eigen::Vector2d(p.x_m + d.range_m * std::cos(a), p.y_m + d.range_m * std::sin(a))});
   }
   return out;
+}
+
+std::optional<LaserSample> LinkedBody::latest_laser() const {
+  std::lock_guard lock(mutex_);
+  return laser_;
+}
+
+void LinkedBody::on_laser(const LaserSample& scan) {
+  std::lock_guard lock(mutex_);
+  laser_ = scan;
 }
 
 void LinkedBody::on_camera(const CameraSample& frame) {

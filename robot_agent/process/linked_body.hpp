@@ -22,14 +22,18 @@ class LinkedBody final : public robot::Drive, public robot::Body {
 
   BodyLink& link() { return *link_; }
   [[nodiscard]] std::optional<BodyStateSample> latest() const { return link_->latest_state(); }
+  /// The latest laser scan (mappers, want_laser), nullopt before the first.
+  [[nodiscard]] std::optional<LaserSample> latest_laser() const;
 
  private:
   void on_camera(const CameraSample& frame);
+  void on_laser(const LaserSample& scan);
   static constexpr double kFreshCameraS = 2.0;
 
   std::unique_ptr<BodyLink> link_;
   mutable std::mutex mutex_;
   std::optional<CameraSample> camera_;
+  std::optional<LaserSample> laser_;
   std::optional<BodyStateSample> camera_pose_;  ///< where the robot was when the frame came
   std::uint32_t last_command_ = 0;
 };

@@ -7,6 +7,7 @@
 #include "centibots/common/radio_ping.hpp"
 #include "brain_runner.hpp"
 #include "linked_body.hpp"
+#include "mapper_runner.hpp"
 #include "centibots/services/direct_radio.hpp"
 #include "centibots/services/process.hpp"
 #include "centibots/services/sim_radio.hpp"
@@ -103,6 +104,7 @@ int main(int argc, char** argv) {
       ctx.log().info("robot {} up as {} (no body)", id, role);
     }
     if (!config.script && config.behaviour == RobotBehaviour::kMission && body && !ctx.stop_requested()) {
+      if (role == "mapper") return run_mapper(ctx, brain_setup.mission, id, *body, *transport);
       return run_brain(ctx, brain_setup, id, *body, *transport);
     }
     // Idle or scripted: the radio answers nothing but logs the probes it hears.

@@ -4,6 +4,7 @@ centibots_add_library(twin
     src/commander.cpp
     src/map_fetch.cpp
     src/mission_config.cpp
+    src/failure_spec.cpp
     src/mission_record.cpp
     src/tg_travel_cost.cpp
     src/twin.cpp

@@ -8,6 +8,8 @@ centibots_add_test(mapping_tests
     assignment_test.cpp
     forwarder_test.cpp
     exploration_test.cpp
+    uplink_test.cpp
+    fusion_core_test.cpp
   DEPS centibots::mapping centibots::mapping_sim
   LABELS mapping
   TIMEOUT 120)

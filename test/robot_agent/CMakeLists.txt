@@ -4,3 +4,10 @@ centibots_add_test(robot_agent_unit_tests
 centibots_add_test(robot_agent_twin_tests
   SOURCES test_twin.cpp
   DEPS centibots::twin LABELS robot_agent TIMEOUT 180)
+centibots_add_test(robot_agent_failure_spec_tests
+  SOURCES test_failure_spec.cpp
+  DEPS centibots::twin LABELS robot_agent TIMEOUT 60)
+centibots_add_test(robot_agent_twin_record_tests
+  SOURCES test_twin_record.cpp
+  DEPS centibots::twin LABELS robot_agent TIMEOUT 180)
+add_dependencies(robot_agent_twin_record_tests centibots_twin_app)

@@ -11,3 +11,11 @@ centibots_add_test(test_scenario_mission SOURCES test_mission_processes.cpp
   DEPS centibots::services nlohmann_json::nlohmann_json LABELS process TIMEOUT 1200)
 target_include_directories(test_scenario_mission PRIVATE ${PROJECT_SOURCE_DIR}/test/services)
 add_dependencies(test_scenario_mission sim_world robot_agent dispatcher commander spare map_publisher)
+centibots_add_test(test_scenario_inject SOURCES test_inject_processes.cpp
+  DEPS centibots::services LABELS process TIMEOUT 300)
+target_include_directories(test_scenario_inject PRIVATE ${PROJECT_SOURCE_DIR}/test/services)
+add_dependencies(test_scenario_inject sim_world robot_agent dispatcher commander spare map_publisher centibots_inject)
+centibots_add_test(test_scenario_mapping SOURCES test_mapping_processes.cpp
+  DEPS centibots::services centibots::mapping centibots::world centibots::idl LABELS process TIMEOUT 300)
+target_include_directories(test_scenario_mapping PRIVATE ${PROJECT_SOURCE_DIR}/test/services)
+add_dependencies(test_scenario_mapping sim_world robot_agent dispatcher commander spare map_publisher)

@@ -34,6 +34,8 @@ MissionConfig read_mission_config(const YAML::Node& root, ConfigErrors& errors) 
   r.get("connectivity_wait_s", c.connectivity_wait_s);
   r.require(c.connectivity_wait_s > 0, "connectivity_wait_s", "must be > 0");
   r.get("record_dir", c.record_dir);
+  r.get("mapping", c.mapping);
+  c.failures = read_failures(r.raw("failures"), r.path_of("failures"), errors);
   return c;
 }
 

@@ -38,6 +38,15 @@ struct TeamSlot {
   std::unique_ptr<dispatch::Dispatcher> dispatcher;
   std::unique_ptr<radio::Transport> transport;
   std::unique_ptr<radio::Radio> radio;
+  bool alive = true;
+  std::optional<double> died_s;  ///< killed at; the commander hears of it a lease later
+  bool death_handled = false;
+};
+
+/// A radio blackout in effect: robots inside the disc have dead radios until until_s.
+struct Blackout {
+  RadioBlackoutSpec area;
+  double until_s = 0.0;
 };
 
 class Mission {
@@ -60,6 +69,14 @@ class Mission {
   void add_jobs(const std::vector<dispatch::TeamJobs>& split);
   std::size_t occupied_posts() const;
   void check_deaths();
+  void fire_due_failures(double t);
+  void fire(const FailureSpec& f, std::size_t entry, double t);
+  void kill_dispatcher(dispatch::TeamId team, double t);
+  void handle_dead_dispatchers(double t);
+  void update_blackouts(double t);
+  void drain_batteries();
+  void record_radio_load(double t);
+  RobotSlot* robot_slot(int id);
 
   TwinConfig c_;
   world::RobotTypeConfig robot_type_;
@@ -78,7 +95,139 @@ class Mission {
   std::set<dispatch::JobId> completed_;
   std::map<dispatch::RobotId, dispatch::JobId> last_assigned_;
   std::size_t killed_ = 0;
+  std::size_t dispatchers_killed_ = 0;
+  std::size_t drained_ = 0;
+  std::vector<FailureSpec> failures_;
+  std::vector<bool> fired_;
+  std::vector<std::string> not_honoured_;
+  std::vector<Blackout> blackouts_;
+  std::set<world::RobotId> blacked_out_;
+  world::RadioStats last_radio_;
+  std::uint64_t last_delivered_ = 0;
 };
+
+RobotSlot* Mission::robot_slot(int id) {
+  for (auto& r : robots_)
+    if (static_cast<int>(r.id) == id) return &r;
+  return nullptr;
+}
+
+void Mission::fire_due_failures(double t) {
+  for (std::size_t i = 0; i < failures_.size(); ++i) {
+    if (fired_[i] || t < failures_[i].at_s) continue;
+    fired_[i] = true;
+    fire(failures_[i], i, t);
+  }
+}
+
+void Mission::fire(const FailureSpec& f, std::size_t entry, double t) {
+  std::vector<int> robot_ids;
+  for (const auto& r : robots_) robot_ids.push_back(static_cast<int>(r.id));
+  std::string detail = describe(f);
+  if (f.kill && f.kill->role == "robot_agent") {
+    const auto victims = choose_victims(f.kill->victims, robot_ids, c_.seed, entry);
+    detail += ":";
+    for (int id : victims) {
+      if (world_->kill(static_cast<world::RobotId>(id))) ++killed_;
+      detail += " " + std::to_string(id);
+    }
+  } else if (f.kill && f.kill->role == "dispatcher") {
+    std::vector<int> team_ids;
+    for (const auto& tm : teams_) team_ids.push_back(static_cast<int>(tm.team));
+    const auto victims = choose_victims(f.kill->victims, team_ids, c_.seed, entry);
+    detail += ":";
+    for (int id : victims) {
+      kill_dispatcher(static_cast<dispatch::TeamId>(id), t);
+      detail += " " + std::to_string(id);
+    }
+  } else if (f.kill) {
+    not_honoured_.push_back(detail + " (the twin has no " + f.kill->role + " to kill)");
+    detail += " (not honoured by the twin)";
+  } else if (f.drain_battery) {
+    const auto victims = choose_victims(f.drain_battery->victims, robot_ids, c_.seed, entry);
+    detail += ":";
+    for (int id : victims) {
+      auto* r = robot_slot(id);
+      if (r == nullptr || !r->alive) continue;
+      r->body->drain_to(f.drain_battery->to);
+      ++drained_;
+      detail += " " + std::to_string(id);
+    }
+    drain_batteries();
+  } else if (f.radio_blackout) {
+    blackouts_.push_back({*f.radio_blackout, t + f.radio_blackout->for_s});
+    update_blackouts(t);
+  }
+  record_.add({t, EventKind::kFailure, {}, {}, {}, detail});
+}
+
+void Mission::kill_dispatcher(dispatch::TeamId team, double t) {
+  for (auto& tm : teams_) {
+    if (tm.team != team || !tm.alive) continue;
+    tm.alive = false;
+    tm.died_s = t;
+    // Its radio goes with it: frames to its address are dropped from now on.
+    tm.radio.reset();
+    tm.transport.reset();
+    ++dispatchers_killed_;
+  }
+}
+
+void Mission::handle_dead_dispatchers(double t) {
+  for (auto& tm : teams_) {
+    if (tm.alive || tm.death_handled || !tm.died_s || t - *tm.died_s < c_.dispatcher_lease_s) continue;
+    tm.death_handled = true;
+    auto moved = commander_->dispatcher_died(tm.team);
+    std::size_t n = 0;
+    for (const auto& tj : moved) n += tj.jobs.size();
+    record_.add({t, EventKind::kJobRequeued, {}, {}, tm.team,
+                 "dispatcher died: " + std::to_string(n) + " jobs moved"});
+    add_jobs(moved);
+  }
+}
+
+/// Robots inside an active blackout disc get dead radios (no send, receive or relay); those
+/// that leave it, or outlive it, get theirs back. A robot killed meanwhile stays dead.
+void Mission::update_blackouts(double t) {
+  std::erase_if(blackouts_, [t](const Blackout& b) { return t >= b.until_s; });
+  std::set<world::RobotId> inside;
+  for (const auto& r : robots_) {
+    if (!r.alive) continue;
+    const auto s = world_->robot(r.id);
+    if (!s || !s->alive) continue;
+    for (const auto& b : blackouts_)
+      if (std::hypot(s->pose.x_m - b.area.x_m, s->pose.y_m - b.area.y_m) <= b.area.radius_m) inside.insert(r.id);
+  }
+  auto& medium = world_->radio();
+  for (auto id : blacked_out_) {
+    if (inside.count(id) != 0) continue;
+    const auto s = world_->robot(id);
+    if (const auto ix = medium.index_of(id); ix && s && s->alive) medium.set_alive(*ix, true);
+  }
+  for (auto id : inside)
+    if (const auto ix = medium.index_of(id)) medium.set_alive(*ix, false);
+  blacked_out_ = std::move(inside);
+}
+
+/// A drained battery that reaches empty kills its robot, as an empty world battery would.
+void Mission::drain_batteries() {
+  for (auto& r : robots_)
+    if (r.alive && r.body->battery_level() <= 0.0) world_->kill(r.id);
+}
+
+void Mission::record_radio_load(double t) {
+  const auto total = world_->radio().total_stats();
+  const auto delivered = world_->radio().frames_delivered();
+  record_.add({t, EventKind::kRadioLoad, {}, {}, {},
+               "frames_sent=" + std::to_string(total.frames_sent - last_radio_.frames_sent) +
+                   " bytes_sent=" + std::to_string(total.bytes_sent - last_radio_.bytes_sent) +
+                   " frames_relayed=" + std::to_string(total.frames_relayed - last_radio_.frames_relayed) +
+                   " bytes_relayed=" + std::to_string(total.bytes_relayed - last_radio_.bytes_relayed) +
+                   " delivered=" + std::to_string(delivered - last_delivered_) +
+                   " dropped=" + std::to_string(total.dropped_total() - last_radio_.dropped_total())});
+  last_radio_ = total;
+  last_delivered_ = delivered;
+}
 
 Expected<bool, std::string> Mission::setup() {
   const Eigen::Vector2d cc = world_->command_center_m();
@@ -153,7 +302,7 @@ Expected<bool, std::string> Mission::setup() {
 void Mission::add_jobs(const std::vector<dispatch::TeamJobs>& split) {
   for (const auto& tj : split)
     for (auto& t : teams_)
-      if (t.team == tj.team) t.dispatcher->add_jobs(tj.jobs);
+      if (t.team == tj.team && t.alive) t.dispatcher->add_jobs(tj.jobs);
 }
 
 void Mission::on_incoming(TeamSlot& t, const dispatch::Incoming& in) {
@@ -190,7 +339,8 @@ void Mission::emit(TeamSlot& t, const std::vector<dispatch::Outgoing>& outs) {
 
 std::size_t Mission::occupied_posts() const {
   std::size_t n = 0;
-  for (const auto& t : teams_) n += t.dispatcher->guards().occupied_posts();
+  for (const auto& t : teams_)
+    if (t.alive) n += t.dispatcher->guards().occupied_posts();
   return n;
 }
 
@@ -206,31 +356,31 @@ void Mission::check_deaths() {
 
 Expected<TwinResult, std::string> Mission::run() {
   if (auto s = setup(); !s) return unexpected(s.error());
+  if (c_.record_dir)
+    if (auto st = record_.stream_to(*c_.record_dir); !st) return unexpected(st.error());
+  failures_ = c_.failures;
+  if (c_.kill_fraction) failures_.push_back(kill_fraction_at(*c_.kill_fraction, c_.kill_at_s));
+  fired_.assign(failures_.size(), false);
   TwinResult result;
   const auto wall0 = std::chrono::steady_clock::now();
-  bool killed = !c_.kill_fraction.has_value();
   std::optional<double> posts_full_s;
   double next_second_s = 0.0;
   while (now() < c_.max_sim_s) {
     world_->step();
     const double t = now();
     hub_.pump();
-    if (!killed && t >= c_.kill_at_s) {
-      killed = true;
-      std::vector<world::RobotId> ids;
-      for (const auto& r : robots_) ids.push_back(r.id);
-      auto rng = make_rng(c_.seed, "twin.kill");
-      std::shuffle(ids.begin(), ids.end(), rng);
-      const auto n = static_cast<std::size_t>(std::lround(*c_.kill_fraction * static_cast<double>(ids.size())));
-      for (std::size_t i = 0; i < n && i < ids.size(); ++i) world_->kill(ids[i]);
-      killed_ = n;
-    }
+    fire_due_failures(t);
     for (auto& r : robots_)
       if (r.alive) r.brain->step(t);
-    for (auto& team : teams_) emit(team, team.dispatcher->tick(t));
+    for (auto& team : teams_)
+      if (team.alive) emit(team, team.dispatcher->tick(t));
     if (t < next_second_s) continue;
     next_second_s = t + 1.0;
+    if (!blackouts_.empty() || !blacked_out_.empty()) update_blackouts(t);
+    if (drained_ > 0) drain_batteries();
     check_deaths();
+    handle_dead_dispatchers(t);
+    if (c_.radio_load_events) record_radio_load(t);
     int live = 0;
     for (const auto& r : robots_) live += r.alive ? 1 : 0;
     auto guards = commander_->tick(t, live);
@@ -253,6 +403,9 @@ Expected<TwinResult, std::string> Mission::run() {
   result.guard_posts = commander_->guard_jobs().size();
   result.guard_posts_occupied = occupied_posts();
   result.robots_killed = killed_;
+  result.dispatchers_killed = dispatchers_killed_;
+  result.batteries_drained = drained_;
+  result.failures_not_honoured = not_honoured_;
   for (const auto& e : record_.events())
     if (e.kind == EventKind::kOoiFound && !result.ooi_found_s) result.ooi_found_s = e.time_s;
   result.robot_speed_mps = robot_type_.max_speed_mps;
@@ -282,6 +435,9 @@ Expected<TwinResult, std::string> Mission::run() {
 Expected<TwinResult, std::string> run_twin(const TwinConfig& config, const OccupancyGrid& grid) {
   if (config.robots < 1) return unexpected(std::string("twin.robots: must be >= 1"));
   if (config.dispatchers < 1) return unexpected(std::string("twin.dispatchers: must be >= 1"));
+  ConfigErrors errors;
+  validate_failures(config.failures, "mission.failures", errors);
+  if (!errors.empty()) return unexpected(errors.to_string());
   world::World::Params params;
   params.grid = grid;
   params.config.congestion = config.congestion;

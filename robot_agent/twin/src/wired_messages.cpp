@@ -116,4 +116,26 @@ void from_json(const json& j, DispatcherReport& m) {
   m.duplicate_completions = j.at("dup").get<std::uint64_t>();
 }
 
+void to_json(json& j, const MappingStatusRequest& m) { j = json{{"r", m.request}}; }
+void from_json(const json& j, MappingStatusRequest& m) { m.request = j.at("r").get<std::uint32_t>(); }
+
+void to_json(json& j, const MappingStatus& m) {
+  j = json{{"r", m.request},          {"fusing", m.fusing},          {"final", m.final},
+           {"v", m.version},          {"scans", m.scans_fused},      {"heard", m.mappers_heard},
+           {"done", m.mappers_done},  {"known", m.known_fraction},   {"t", m.mapping_s},
+           {"why", m.end_reason}};
+}
+void from_json(const json& j, MappingStatus& m) {
+  m.request = j.at("r").get<std::uint32_t>();
+  m.fusing = j.at("fusing").get<bool>();
+  m.final = j.at("final").get<bool>();
+  m.version = j.at("v").get<std::uint32_t>();
+  m.scans_fused = j.at("scans").get<std::uint64_t>();
+  m.mappers_heard = j.at("heard").get<std::uint32_t>();
+  m.mappers_done = j.at("done").get<std::uint32_t>();
+  m.known_fraction = j.at("known").get<double>();
+  m.mapping_s = j.at("t").get<double>();
+  m.end_reason = j.at("why").get<std::string>();
+}
+
 }  // namespace centibots::twin

@@ -66,6 +66,10 @@ class LogOddsMap {
   [[nodiscard]] const OccupancyGrid& geometry() const { return geometry_; }
   [[nodiscard]] std::size_t fused_count() const { return fused_.size(); }
   [[nodiscard]] bool has_fused(ScanId id) const { return fused_.count(id) != 0; }
+  /// Scans of one robot fused so far.
+  [[nodiscard]] std::size_t fused_count_of(std::uint32_t robot) const;
+  /// Robots with at least one fused scan, ascending.
+  [[nodiscard]] std::vector<std::uint32_t> fused_robots() const;
   [[nodiscard]] const LogOddsParams& params() const { return params_; }
 
   /// Writes the fusion state (grid geometry, log-odds, fused scan ids) atomically: to

@@ -10,6 +10,7 @@
 #include "centibots/common/expected.hpp"
 #include "centibots/common/occupancy_grid.hpp"
 #include "centibots/dispatch/job.hpp"
+#include "centibots/twin/failure_spec.hpp"
 
 namespace centibots::twin {
 
@@ -37,8 +38,14 @@ struct MissionConfig {
   double max_sim_s = 3600.0;
   /// Robots: connectivity loss wait before driving home (paper 4.2: 2 min).
   double connectivity_wait_s = 120.0;
+  /// Stage 1, mapping (issue 6): the building is unknown; the commander waits until
+  /// map_publisher (map_publisher.mode: fuse) says the fused map is final, then places the
+  /// search on it. False: the known map (mission.map) from the start.
+  bool mapping = false;
   /// Where the commander writes the run record (events.csv, summary.json); unset: nowhere.
   std::optional<std::string> record_dir;
+  /// Failures to inject, in the order given (failure_spec.hpp).
+  std::vector<FailureSpec> failures;
 };
 
 MissionConfig read_mission_config(const YAML::Node& root, ConfigErrors& errors);

@@ -9,6 +9,7 @@
 #include "centibots/common/expected.hpp"
 #include "centibots/common/occupancy_grid.hpp"
 #include "centibots/dispatch/dispatcher_config.hpp"
+#include "centibots/twin/failure_spec.hpp"
 #include "centibots/twin/mission_record.hpp"
 
 namespace centibots::twin {
@@ -21,9 +22,19 @@ struct TwinConfig {
   dispatch::StrategyKind strategy = dispatch::StrategyKind::clustering;
   bool congestion = true;
   std::uint64_t seed = 1;
-  /// Failure injection: this fraction of the robots is killed at kill_at_s.
+  /// Failure injection (failure_spec.hpp). The twin honours kill of robot_agent and
+  /// dispatcher, drain_battery and radio_blackout; kills of other roles are listed in
+  /// TwinResult::failures_not_honoured.
+  std::vector<FailureSpec> failures;
+  /// Shorthand for one more failure: this fraction of the robots is killed at kill_at_s.
   std::optional<double> kill_fraction;
   double kill_at_s = 60.0;
+  /// A dead dispatcher is noticed this long after it dies (the registry lease, in processes).
+  double dispatcher_lease_s = 5.0;
+  /// Stream the record to this folder while the run goes (events.csv, events.jsonl).
+  std::optional<std::string> record_dir;
+  /// Record the radio load of every sim second (EventKind::kRadioLoad).
+  bool radio_load_events = true;
   /// Run the protect stage after the search (else stop when the search is complete).
   bool protect = true;
   /// The protect stage ends this long after every post is occupied.
@@ -47,6 +58,9 @@ struct TwinResult {
   std::size_t guard_posts = 0;
   std::size_t guard_posts_occupied = 0;
   std::size_t robots_killed = 0;
+  std::size_t dispatchers_killed = 0;
+  std::size_t batteries_drained = 0;
+  std::vector<std::string> failures_not_honoured;
   double sim_time_s = 0.0;
   double wall_s = 0.0;
   double lower_bound_s = 0.0;  ///< dispatch::mission_lower_bound on the TG metric

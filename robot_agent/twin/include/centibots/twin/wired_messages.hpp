@@ -6,6 +6,7 @@
 //   commander -> spare     PlacementRequest      -> PlacementReply
 //   commander -> dispatcher TeamJobList (the team's whole list so far; re-sent until reported)
 //   dispatcher -> commander DispatcherReport every second (jobs known, completed ids)
+//   any -> map_publisher   MappingStatusRequest  -> MappingStatus (is the map final yet?)
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -80,6 +81,40 @@ struct DispatcherReport {
   std::uint64_t duplicate_completions = 0;
 };
 
+/// Kinds after the catalogue's 401..406 (radio_kinds.hpp), kept here until it lists them.
+inline constexpr std::uint16_t kMappingStatusRequestKind = radio::kinds::kDispatcherReport + 1;
+inline constexpr std::uint16_t kMappingStatusKind = radio::kinds::kDispatcherReport + 2;
+
+/// Asks map_publisher how mapping goes (the commander waits on it when mission.mapping).
+struct MappingStatusRequest {
+  static constexpr std::uint16_t kKind = kMappingStatusRequestKind;
+  static constexpr const char* kName = "MappingStatusRequest";
+  std::uint32_t request = 0;
+};
+
+/// map_publisher's answer. In fuse mode MapRequests are answered only once `final`, so a
+/// service that fetches the map at start (spare, commander) gets the finished map.
+struct MappingStatus {
+  static constexpr std::uint16_t kKind = kMappingStatusKind;
+  static constexpr const char* kName = "MappingStatus";
+  std::uint32_t request = 0;
+  bool fusing = false;  ///< false: a known map is offered (final from the start)
+  bool final = false;   ///< mapping is over; MapRequests are answered
+  std::uint32_t version = 0;
+  std::uint64_t scans_fused = 0;
+  std::uint32_t mappers_heard = 0;
+  std::uint32_t mappers_done = 0;
+  /// known (free or occupied) cells / all cells of the grid
+  double known_fraction = 0.0;
+  /// sim seconds since the first scan
+  double mapping_s = 0.0;
+  std::string end_reason;
+};
+
+void to_json(nlohmann::json& j, const MappingStatusRequest& m);
+void from_json(const nlohmann::json& j, MappingStatusRequest& m);
+void to_json(nlohmann::json& j, const MappingStatus& m);
+void from_json(const nlohmann::json& j, MappingStatus& m);
 void to_json(nlohmann::json& j, const MapRequest& m);
 void from_json(const nlohmann::json& j, MapRequest& m);
 void to_json(nlohmann::json& j, const MapOffer& m);

@@ -1,6 +1,8 @@
 #pragma once
 // A robot's devices (robot::Drive, robot::Body) on a world::World body: the simulated
 // implementation of the brain's device interfaces.
+#include <algorithm>
+
 #include "centibots/robot/devices.hpp"
 #include "centibots/world/world.hpp"
 
@@ -18,12 +20,20 @@ class WorldBody final : public robot::Drive, public robot::Body {
     robot::BodyState s;
     if (const auto r = world_.robot(id_)) {
       s.odometry_pose = {r->odometry_pose.x_m, r->odometry_pose.y_m, r->odometry_pose.yaw_rad};
-      s.battery_level = r->battery_level;
+      s.battery_level = battery_level();
       s.bumped = r->bumped;
       s.waypoints_done = r->waypoints_done;
     }
     return s;
   }
+  /// The world's charge less what drain_to took (failure injection: the world's battery
+  /// cannot be set, so the loss is kept here and the twin kills the robot when it reaches 0).
+  [[nodiscard]] double battery_level() const {
+    const auto r = world_.robot(id_);
+    return r ? std::max(0.0, r->battery_level - drained_) : 0.0;
+  }
+  /// drain_battery: the charge drops to `level` (charge in [0, 1]) now.
+  void drain_to(double level) { drained_ = std::max(drained_, drained_ + battery_level() - level); }
   [[nodiscard]] std::vector<robot::Sighting> camera() const override {
     std::vector<robot::Sighting> out;
     if (const auto* f = world_.latest_camera(id_)) {
@@ -39,6 +49,7 @@ class WorldBody final : public robot::Drive, public robot::Body {
   world::World& world_;
   world::RobotId id_;
   mutable double last_stamp_s_ = -1.0;
+  double drained_ = 0.0;
 };
 
 }  // namespace centibots::twin

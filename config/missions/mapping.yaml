@@ -1,0 +1,44 @@
+# The full mission from an unknown building (issue 6): mapper robots (scripts/launch
+# --mappers N: robots 0..N-1) explore the shipped office and send their scans to
+# map_publisher, which fuses them; when every mapper is done the commander has spare place
+# the search on the fused map, then search and protect as in default.yaml. The building's
+# extent comes from mission.map (the office's outline), none of its cells.
+clock: sim
+mission:
+  mapping: true
+  dispatchers: 1
+  wait_for_robots: 100
+  start_timeout_s: 60.0
+  protect: true
+  protect_after_search: true
+  guard_fraction: 0.8
+  protect_hold_s: 20.0
+  max_sim_s: 7200.0
+  connectivity_wait_s: 120.0
+map_publisher:
+  mode: fuse
+  # state_dir: where the fusion state and map.yaml go; required unless mission.record_dir is
+  # set (then <record_dir>/map_publisher). Per run: a restarted map_publisher resumes from it.
+  # scripts/launch --config config/missions/mapping.yaml --set mission.record_dir=runs/x/record
+  persist_period_s: 5.0
+  publish_period_s: 5.0
+  save_map_period_s: 30.0
+  min_mappers: 1
+  max_mapping_s: 1800.0
+mapper:
+  done_after_s: 20.0
+  battery_reserve: 0.2
+  return_home: true
+dispatcher:
+  mode: managed
+  strategy: partition
+  requeue_after_s: 30.0
+  protect:
+    replace_below_battery: 0.25
+    guard_silent_after_s: 60.0
+chooser:
+  answer_timeout_s: 3.0
+  retry_unreachable_after_s: 20.0
+  retry_empty_after_s: 10.0
+sim_world:
+  real_time_factor: 1.0

@@ -1,0 +1,43 @@
+#include "map_publisher_config.hpp"
+
+namespace centibots {
+
+MapPublisherConfig read_map_publisher_config(const YAML::Node& root, const twin::MissionConfig& mission,
+                                             ConfigErrors& errors) {
+  MapPublisherConfig c;
+  ConfigReader r(root["map_publisher"], "map_publisher", errors);
+  r.get_enum("mode", c.mode, {{"known", MapPublisherMode::kKnown}, {"fuse", MapPublisherMode::kFuse}});
+  r.get("state_dir", c.state_dir);
+  r.get("persist_period_s", c.persist_period_s);
+  r.require(c.persist_period_s > 0, "persist_period_s", "must be > 0");
+  r.get("publish_period_s", c.publish_period_s);
+  r.require(c.publish_period_s > 0, "publish_period_s", "must be > 0");
+  r.get("save_map_period_s", c.save_map_period_s);
+  r.require(c.save_map_period_s > 0, "save_map_period_s", "must be > 0");
+  r.get("min_mappers", c.min_mappers);
+  r.require(c.min_mappers >= 1, "min_mappers", "must be >= 1");
+  if (const auto n = r.raw("max_mapping_s"); n) {
+    if (n.IsNull()) {
+      c.max_mapping_s.reset();
+    } else {
+      double v = 0.0;
+      try {
+        v = n.as<double>();
+        r.require(v > 0, "max_mapping_s", "must be > 0 (or null for no limit)");
+        c.max_mapping_s = v;
+      } catch (const YAML::Exception&) {
+        errors.add("map_publisher.max_mapping_s", "expected a number or null");
+      }
+    }
+  }
+  r.get("relay", c.relay);
+  r.get("progress_period_s", c.progress_period_s);
+  r.require(c.progress_period_s > 0, "progress_period_s", "must be > 0");
+  if (c.mode == MapPublisherMode::kFuse && !c.state_dir) {
+    if (mission.record_dir) c.state_dir = *mission.record_dir + "/map_publisher";
+    else r.require(false, "state_dir", "required in fuse mode when mission.record_dir is not set");
+  }
+  return c;
+}
+
+}  // namespace centibots

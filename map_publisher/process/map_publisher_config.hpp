@@ -1,0 +1,43 @@
+#pragma once
+// The `map_publisher` config section: a known map offered as it is (the search-only
+// mission), or the mappers' scans fused into a growing map (issue 6).
+#include <optional>
+#include <string>
+
+#include "centibots/common/config.hpp"
+#include "centibots/twin/mission_config.hpp"
+
+namespace centibots {
+
+enum class MapPublisherMode { kKnown, kFuse };
+
+struct MapPublisherConfig {
+  MapPublisherMode mode = MapPublisherMode::kKnown;
+  /// fuse: where the fusion state and the saved maps go; unset: <mission.record_dir>/map_publisher
+  std::optional<std::string> state_dir;
+  /// fuse: the fusion state is persisted this often while it changes (sim seconds), and at
+  /// the end of mapping and at stop
+  double persist_period_s = 5.0;
+  /// fuse: the OccupancyGrid topic is written this often while the map changes (sim seconds)
+  double publish_period_s = 5.0;
+  /// fuse: map_server YAML + PGM (state_dir/map.yaml) this often while it changes (sim s)
+  double save_map_period_s = 30.0;
+  /// fuse: mapping ends when this many mappers are done with all their scans in, and every
+  /// mapper in the registry is
+  int min_mappers = 1;
+  /// fuse: mapping ends this long (sim seconds) after the first scan whatever the mappers
+  /// say; null: no limit
+  std::optional<double> max_mapping_s = 1800.0;
+  /// fuse: scans and frontier claims of one mapper are relayed to the others (their
+  /// coordination goes through the command center)
+  bool relay = true;
+  /// progress line period, wall seconds
+  double progress_period_s = 10.0;
+};
+
+/// Reads and validates the section (every error with its key path). `mission` gives the
+/// default state_dir.
+MapPublisherConfig read_map_publisher_config(const YAML::Node& root, const twin::MissionConfig& mission,
+                                             ConfigErrors& errors);
+
+}  // namespace centibots
