@@ -175,9 +175,27 @@ bool Dispatcher::resend_held(RobotId robot, Out& out) {
   return true;
 }
 
+void Dispatcher::reclaim_disowned(const RobotStatus& m, double now_s, Out& out) {
+  for (JobId job : book_.held_by(m.robot)) {
+    if (m.current_job == job) {
+      disowned_since_s_.erase(job);
+      continue;
+    }
+    // The status may predate the assignment still in flight: only a lasting omission counts.
+    const double since = disowned_since_s_.try_emplace(job, now_s).first->second;
+    if (now_s - since < config_.reclaim_unclaimed_after_s) continue;
+    disowned_since_s_.erase(job);
+    if (book_.reopen(job)) {
+      ++stats_.reclaimed_jobs;
+      out.emplace_back(JobRevoked{m.robot, job});
+    }
+  }
+}
+
 void Dispatcher::on_status(const RobotStatus& m, double now_s, Out& out) {
   const bool was_lost = robots_.find(m.robot) != nullptr && robots_.find(m.robot)->lost;
   robots_.update(m, now_s);
+  if (!was_lost) reclaim_disowned(m, now_s, out);
   if (!was_lost || !m.current_job) return;
   const bool busy = m.task_status == TaskStatus::travelling || m.task_status == TaskStatus::working;
   if (!busy) return;

@@ -49,6 +49,7 @@ DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::strin
       start.get("y_m", c.start_m.y_m);
     }
     r.get("requeue_after_s", c.requeue_after_s);
+    r.get("reclaim_unclaimed_after_s", c.reclaim_unclaimed_after_s);
     r.get("full_charge_range_m", c.full_charge_range_m);
     {
       auto a = r.child("auction");
@@ -83,6 +84,7 @@ void validate(const DispatcherConfig& c, const std::string& path, ConfigErrors& 
     if (!(v > 0.0)) errors.add(join(path, key), "must be > 0, got " + num(v));
   };
   positive(c.requeue_after_s, "requeue_after_s");
+  positive(c.reclaim_unclaimed_after_s, "reclaim_unclaimed_after_s");
   if (c.full_charge_range_m) positive(*c.full_charge_range_m, "full_charge_range_m");
   positive(c.auction.timeout_s, "auction.timeout_s");
   if (c.auction.max_bid_jobs && *c.auction.max_bid_jobs < 1) {

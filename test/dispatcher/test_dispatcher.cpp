@@ -198,6 +198,30 @@ TEST(Partition, AHeldJobOfAStuckRobotGoesToAMuchCloserOne) {
   EXPECT_EQ(d.stats().reassigned_jobs, 1U);
 }
 
+TEST(Reclaim, AHeldJobItsHeardHolderNoLongerNamesGoesBackInTheQueue) {
+  Dispatcher d = with_line_jobs(managed());
+  const auto held = assigned(d.handle(request(1, 0, 0), 0.0));
+  ASSERT_TRUE(held.has_value());
+  const JobId job = *held;
+  // The holder says it is on the job: nothing happens however long that lasts.
+  for (double t = 1.0; t < 60.0; t += 1.0) {
+    RobotStatus on = status(1, 0, 0, 1.0, TaskStatus::travelling);
+    on.current_job = job;
+    EXPECT_TRUE(of_type<JobRevoked>(d.handle(on, t)).empty());
+  }
+  EXPECT_EQ(d.jobs().holder(job), 1U);
+  // Then it is heard idle, naming no job (its JobAbandoned was lost): reopened after the
+  // configured while, not at the first such status (that one may predate the assignment).
+  const double wait = managed().reclaim_unclaimed_after_s;
+  EXPECT_TRUE(of_type<JobRevoked>(d.handle(status(1, 0, 0), 60.0)).empty());
+  EXPECT_TRUE(of_type<JobRevoked>(d.handle(status(1, 0, 0), 60.0 + wait / 2)).empty());
+  const auto revoked = of_type<JobRevoked>(d.handle(status(1, 0, 0), 60.0 + wait));
+  ASSERT_EQ(revoked.size(), 1U);
+  EXPECT_EQ(revoked[0].job, job);
+  EXPECT_EQ(d.jobs().state(job), JobState::open);
+  EXPECT_EQ(d.stats().reclaimed_jobs, 1U);
+}
+
 TEST(Partition, AGuardOwnsNoJobOfItsRegion) {
   // Regions {1, 2}, {5}, {8}. Robot 1 guards post 1, a metre from post 2 of its own region;
   // robot 3 has finished its region and is far from post 2. A guard never leaves its post,

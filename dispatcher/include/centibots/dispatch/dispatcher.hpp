@@ -9,6 +9,7 @@
 //   it (the reply may have been lost on the radio), so a robot reports JobDone first;
 // - a guard job is done when the robot reaches its post; it then keeps guarding;
 // - JobDone may arrive more than once or for a re-queued job: the first report is recorded.
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -30,6 +31,7 @@ struct DispatchStats {
   std::size_t duplicate_completions = 0;  ///< reports of a job already done (not re-recorded)
   std::size_t unknown_completions = 0;    ///< reports of a job this dispatcher never had
   std::size_t requeued_jobs = 0;          ///< taken back from silent robots
+  std::size_t reclaimed_jobs = 0;         ///< taken back from robots whose status disowned them
   std::size_t abandoned_jobs = 0;
   std::size_t rounds_opened = 0;
   std::size_t rounds_closed_all_answered = 0;
@@ -84,6 +86,8 @@ class Dispatcher {
   std::vector<Job> overtakeable(RobotId robot, const Point2& from_m) const;
   void close_round(bool timed_out, Out& out);
   void requeue_silent(double now_s, Out& out);
+  /// Held jobs of `m.robot` its status does not name: reopened once that lasts long enough.
+  void reclaim_disowned(const RobotStatus& m, double now_s, Out& out);
   void replace_guards(double now_s, Out& out);
   /// Re-sends the held job, if any; true when it did.
   bool resend_held(RobotId robot, Out& out);
@@ -105,6 +109,7 @@ class Dispatcher {
   std::optional<AuctionRound> round_;
   RoundId last_round_ = 0;  ///< ids start at 1
   DispatchStats stats_;
+  std::map<JobId, double> disowned_since_s_;  ///< held jobs their holder's status omits
 };
 
 }  // namespace centibots::dispatch

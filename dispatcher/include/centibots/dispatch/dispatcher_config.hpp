@@ -60,6 +60,10 @@ struct DispatcherConfig {
   Point2 start_m;
   /// Jobs of a robot not heard from for this long go back in the queue (paper 4.2).
   double requeue_after_s = 30.0;
+  /// A held job that its holder's own status has not named for this long goes back in the
+  /// queue too: the robot is heard, but dropped the job without a word reaching us (a lost
+  /// JobAbandoned, an assignment it never acted on).
+  double reclaim_unclaimed_after_s = 15.0;
   /// Distance a full charge drives; unset: battery does not limit the ranking.
   std::optional<double> full_charge_range_m;
   AuctionConfig auction;
