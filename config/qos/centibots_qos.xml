@@ -85,6 +85,25 @@
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
+    <!-- The fused map: the newest grid, kept for late joiners; payload memory taken as
+         needed (a map is up to MAP_MAX_CELL_BYTES). -->
+    <data_writer profile_name="map_grid_writer">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="map_grid_reader">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_reader>
+
     <!-- sim_world's end of the uplink: every robot's frames into one reader; deep enough
          that a flood is queued and dropped by the radio model, not by DDS. -->
     <data_reader profile_name="radio_uplink_reader">

@@ -8,8 +8,10 @@
 #include "centibots/common/radio_addresses.hpp"
 #include "centibots/mapping/fusion_core.hpp"
 #include "centibots/services/base_radios.hpp"
+#include "centibots/services/topic_names.hpp"
 #include "centibots/twin/wired_messages.hpp"
 #include "grid_topic.hpp"
+#include "centibots/services/topic_names.hpp"
 
 namespace centibots {
 namespace {
@@ -39,7 +41,7 @@ class FusePublisher {
                 mapping::FusionCore core)
       : ctx_(ctx), registry_(registry), config_(config), dir_(*config.state_dir), core_(std::move(core)),
         radios_(ctx, radio::kMapPublisherAddress, /*with_radio=*/true), topic_(ctx.participant()) {
-    if (!topic_.ok()) ctx_.log().warn("no writer for {}: the map goes out on the wired network only", kMapTopic);
+    if (!topic_.ok()) ctx_.log().warn("no writer for {}: the map goes out on the wired network only", topics::kOccupancyGrid);
     auto& rad = radios_.radio();
     rad.on<mapping::ScanMessage>([this](const radio::Envelope& e, const mapping::ScanMessage& s) { on_scan(e, s); });
     rad.on<mapping::FrontierClaim>([this](const radio::Envelope& e, const mapping::FrontierClaim& c) {
@@ -186,7 +188,7 @@ class FusePublisher {
     if (!offer) return;
     published_changes_ = offer_changes_;
     if (topic_.ok() && !topic_.publish(*offer, t, core_.map().fused_count()))
-      ctx_.log().warn("writing map v{} to {} failed", offer->version, kMapTopic);
+      ctx_.log().warn("writing map v{} to {} failed", offer->version, topics::kOccupancyGrid);
   }
 
   void persist() {

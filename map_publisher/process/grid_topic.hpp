@@ -2,16 +2,13 @@
 // The fused map on the infrastructure plane (issue 6: "publishes the OccupancyGrid ... with
 // durability so a late joiner gets it"): one writer of msg::OccupancyGridMsg, RELIABLE,
 // TRANSIENT_LOCAL, KEEP_LAST 1, so a viewer or service that joins later is sent the latest
-// map at once. Its own publisher, because the QoS differs from every shared profile.
+// map at once (profiles map_grid_writer / map_grid_reader, topic topics::kOccupancyGrid).
 #include <centibots_idl/Map.h>
 
 #include "centibots/services/participant.hpp"
 #include "centibots/twin/wired_messages.hpp"
 
 namespace centibots {
-
-/// The topic's name (beside topic_names.hpp's until that lists it).
-inline constexpr const char* kMapTopic = "centibots/map/occupancy_grid";
 
 class GridTopic {
  public:
@@ -26,11 +23,7 @@ class GridTopic {
 
  private:
   Participant& participant_;
-  dds::Publisher* publisher_ = nullptr;
   dds::DataWriter* writer_ = nullptr;
 };
-
-/// The reader side's QoS (tests and viewers): what matches the writer and gets the latest.
-dds::DataReaderQos map_reader_qos();
 
 }  // namespace centibots

@@ -18,6 +18,7 @@
 #include "centibots/common/map_io.hpp"
 #include "centibots/mapping/map_quality.hpp"
 #include "centibots/services/participant.hpp"
+#include "centibots/services/topic_names.hpp"
 #include "centibots/world/command_center.hpp"
 #include "dds_test_support.hpp"
 #include "process_test_support.hpp"
@@ -98,16 +99,8 @@ std::optional<msg::OccupancyGridMsg> late_joiner_map(int ds_port) {
   auto p = Participant::create(c, "test_map_viewer");
   if (!p) return std::nullopt;
   Participant& part = **p;
-  auto* topic = part.topic<msg::OccupancyGridMsgPubSubType>("centibots/map/occupancy_grid");
-  auto* sub = part.get().create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
-  qos.data_sharing().off();
-  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
-  auto* reader = sub->create_datareader(topic, qos);
+  auto* topic = part.topic<msg::OccupancyGridMsgPubSubType>(topics::kOccupancyGrid);
+  auto* reader = part.make_reader(topic, "map_grid_reader", nullptr, 1);
   std::optional<msg::OccupancyGridMsg> got;
   eventually([&] {
     msg::OccupancyGridMsg m;
@@ -116,8 +109,7 @@ std::optional<msg::OccupancyGridMsg> late_joiner_map(int ds_port) {
       if (info.valid_data) got = m;
     return got && got->final();
   }, 30.0);
-  sub->delete_datareader(reader);
-  part.get().delete_subscriber(sub);
+  part.delete_reader(reader);
   return got;
 }
 

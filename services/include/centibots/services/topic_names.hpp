@@ -16,6 +16,8 @@ inline constexpr const char* kSimControl = "centibots/sim/control";
 inline constexpr const char* kRadioDirect = "centibots/radio/direct";
 /// The command center's wired network among base-station services (WiredFrame).
 inline constexpr const char* kWired = "centibots/wired";
+/// The fused occupancy grid, durable for late joiners (map_publisher fuse mode, issue 6).
+inline constexpr const char* kOccupancyGrid = "centibots/map/occupancy_grid";
 /// Radio frames from robots to sim_world's radio medium.
 inline constexpr const char* kRadioUplink = "centibots/radio/uplink";
 /// Radio frames from sim_world's radio medium to each receiver (filtered by receiver).
