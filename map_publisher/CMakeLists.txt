@@ -13,6 +13,7 @@ centibots_add_library(mapping
     src/mapper.cpp
     src/planner.cpp
     src/scan_forwarder.cpp
+    src/scan_sync.cpp
     src/scan_uplink.cpp
   DEPS centibots::common Eigen3::Eigen nlohmann_json::nlohmann_json)
 

@@ -29,6 +29,14 @@ mapper:
   done_after_s: 20.0
   battery_reserve: 0.2
   return_home: true
+  # when the map is final each mapper becomes an explorer and searches with the others
+  explore_after: true
+  # scans shared among the mappers and map_publisher by digest exchange (scan_sync.hpp)
+  sync_period_s: 2.0
+  sync_max_scans: 120
+  # own scans in flight to map_publisher at once: a mapper back in range after a long
+  # absence uploads its backlog at ~60 scans per sim second instead of ~16
+  uplink_window: 32
 dispatcher:
   mode: managed
   strategy: partition
@@ -42,3 +50,8 @@ chooser:
   retry_empty_after_s: 10.0
 sim_world:
   real_time_factor: 1.0
+  robot_types:
+    # The mappers search after mapping (explore_after): their Pioneers carry a camera too.
+    pioneer2:
+      camera:
+        enabled: true

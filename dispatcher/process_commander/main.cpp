@@ -3,10 +3,8 @@
 // dispatchers and keeps each dispatcher's list until that dispatcher reports it; it hears
 // completions from the dispatchers' reports, the OOI report over the radio, starts the
 // protect stage, hands a dead dispatcher's unfinished jobs to the others, prints a progress
-// line, and writes the run record when the mission ends.
+// line, and streams the run record (record_files.hpp) as the mission goes.
 #include <chrono>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 
@@ -22,6 +20,7 @@
 #include "centibots/twin/mission_config.hpp"
 #include "centibots/twin/tg_travel_cost.hpp"
 #include "mapping_stage.hpp"
+#include "record_files.hpp"
 #include "service_placements.hpp"
 
 namespace {
@@ -43,9 +42,10 @@ class CommandCenter {
  public:
   CommandCenter(ProcessContext& ctx, const twin::MissionConfig& mission, BaseRadios& radios,
                 ServiceRegistry& registry, std::shared_ptr<const dispatch::TravelCost> cost,
-                dispatch::Point2 cc)
+                dispatch::Point2 cc, twin::MissionRecord& record)
       : ctx_(ctx), mission_(mission), radios_(radios), registry_(registry), cost_(std::move(cost)),
-        placements_(radios.wired(), [&ctx] { return ctx.clock().now_s(); }) {
+        placements_(radios.wired(), [&ctx] { return ctx.clock().now_s(); }), record_(record),
+        files_(mission.record_dir) {
     twin::CommanderConfig c;
     for (int t = 0; t < mission.dispatchers; ++t) c.teams.push_back(static_cast<dispatch::TeamId>(t));
     c.start_m = cc;
@@ -92,6 +92,9 @@ class CommandCenter {
     if (!search_started_ && !try_start_search(t)) return true;
     if (auto guards = commander_->tick(t, static_cast<int>(live_robots_)); guards) {
       add_jobs(*guards);
+      if (!guards->empty())
+        if (auto e = files_.write_json("guard_posts.json", RecordFiles::jobs_json(commander_->guard_jobs())))
+          ctx_.log().error("{}", *e);
     } else if (!ServicePlacements::is_pending(guards.error())) {
       ctx_.log().error("protect stage: {}", guards.error());
     }
@@ -134,6 +137,8 @@ class CommandCenter {
     ctx_.log().info("search stage at {:.1f} s: {} jobs for {} robots ({} registered) among {} teams", t,
                     commander_->search_jobs().size(), robots, live_robots_, teams_.size());
     add_jobs(*split);
+    if (auto e = files_.write_json("search_jobs.json", RecordFiles::jobs_json(commander_->search_jobs())))
+      ctx_.log().error("{}", *e);
     return true;
   }
 
@@ -260,18 +265,9 @@ class CommandCenter {
       if (team.report) dup += team.report->duplicate_completions;
     s["duplicate_completions"] = dup;
     ctx_.log().info("mission over ({}): {}", why, s.dump());
-    if (!mission_.record_dir) return;
-    std::error_code ec;
-    std::filesystem::create_directories(*mission_.record_dir, ec);
-    const std::string dir = *mission_.record_dir;
-    if (auto w = record_.write_csv(dir + "/events.csv"); !w) ctx_.log().error("{}", w.error());
-    const std::string tmp = dir + "/summary.json.tmp";
-    {
-      std::ofstream out(tmp);
-      out << s.dump(2) << "\n";
-    }
-    std::filesystem::rename(tmp, dir + "/summary.json", ec);  // appears whole or not at all
-    if (ec) ctx_.log().error("{}/summary.json: {}", dir, ec.message());
+    // The events are already in events.csv / events.jsonl (streamed); the summary says the
+    // mission is over, so it comes last and appears whole or not at all.
+    if (auto e = files_.write_json("summary.json", s)) ctx_.log().error("{}", *e);
   }
 
   ProcessContext& ctx_;
@@ -280,7 +276,8 @@ class CommandCenter {
   ServiceRegistry& registry_;
   std::shared_ptr<const dispatch::TravelCost> cost_;
   ServicePlacements placements_;
-  twin::MissionRecord record_;
+  twin::MissionRecord& record_;
+  RecordFiles files_;
   std::unique_ptr<twin::Commander> commander_;
   std::map<dispatch::TeamId, TeamState> teams_;
   std::set<dispatch::JobId> completed_;
@@ -311,8 +308,29 @@ int main(int argc, char** argv) {
   spec.read_config = [&](const YAML::Node& root, ConfigErrors& errors) { mission = twin::read_mission_config(root, errors); };
   spec.run = [&](ProcessContext& ctx, int, ServiceRegistry& registry) {
     BaseRadios radios(ctx, radio::kCommanderAddress, /*with_radio=*/true);
-    if (mission.mapping && !MappingStage(ctx, radios).wait_until_final(mission.max_sim_s)) {
-      return ctx.stop_requested() ? 0 : 1;
+    // The record streams from the start (issue 7: a killed run keeps what it recorded).
+    twin::MissionRecord record;
+    const RecordFiles files(mission.record_dir);
+    if (mission.record_dir)
+      if (auto st = record.stream_to(*mission.record_dir); !st) ctx.log().error("run record: {}", st.error());
+    if (mission.mapping) {
+      record.add({ctx.clock().now_s(), twin::EventKind::kStageChange, {}, {}, {}, "mapping"});
+      MappingStage stage(ctx, radios);
+      const bool map_final = stage.wait_until_final(mission.max_sim_s);
+      nlohmann::json m{{"end_s", ctx.clock().now_s()}, {"final", map_final}};
+      if (const auto& st = stage.last())
+        m["status"] = {{"known_fraction", st->known_fraction}, {"scans_fused", st->scans_fused},
+                       {"mappers_heard", st->mappers_heard}, {"mappers_done", st->mappers_done},
+                       {"mapping_s", st->mapping_s}, {"version", st->version}, {"end_reason", st->end_reason}};
+      if (auto e = files.write_json("mapping.json", m)) ctx.log().error("{}", *e);
+      if (!map_final) {
+        if (ctx.stop_requested()) return 0;
+        // The mission ends here: say so where a run script waits for it.
+        nlohmann::json s{{"reason", "max_sim_s reached while mapping"}, {"end_s", ctx.clock().now_s()},
+                         {"seed", ctx.master_seed()}};
+        if (auto e = files.write_json("summary.json", s)) ctx.log().error("{}", *e);
+        return 1;
+      }
     }
     auto map = twin::fetch_mission_map(radios.wired(), [&] { radios.pump(); }, ctx.stop_flag(), mission);
     if (!map) {
@@ -320,9 +338,11 @@ int main(int argc, char** argv) {
       ctx.log().error("{}", map.error());
       return 1;
     }
+    if (auto e = files.write_mission_map(*map)) ctx.log().error("run record: {}", *e);
     const auto cc = map->command_center_m;
     ctx.log().info("command center at ({:.2f}, {:.2f}); {} team dispatchers", cc.x_m, cc.y_m, mission.dispatchers);
-    CommandCenter center(ctx, mission, radios, registry, std::make_shared<twin::TgTravelCost>(*map->tg), cc);
+    CommandCenter center(ctx, mission, radios, registry, std::make_shared<twin::TgTravelCost>(*map->tg), cc,
+                         record);
     return center.run();
   };
   return run_base_service(argc, argv, spec);

@@ -7,16 +7,23 @@
 #include "centibots/common/map_io.hpp"
 #include "centibots/common/radio_addresses.hpp"
 #include "centibots/mapping/fusion_core.hpp"
+#include "centibots/mapping/scan_sync.hpp"
 #include "centibots/services/base_radios.hpp"
 #include "centibots/services/topic_names.hpp"
 #include "centibots/twin/wired_messages.hpp"
 #include "grid_topic.hpp"
-#include "centibots/services/topic_names.hpp"
 
 namespace centibots {
 namespace {
 
 constexpr double kTickWallS = 0.05;
+/// The digest of the scans held goes to every mapper this often (sim seconds); it carries
+/// `final` once mapping is over, which tells the mappers to stop and start searching.
+constexpr double kSyncPeriodS = 2.0;
+/// Scans sent at most in answer to one mapper's digest.
+constexpr std::size_t kSyncMaxScans = 120;
+/// How long after the end the periodic digests (saying `final`) go on, sim seconds.
+constexpr double kFinalAnnounceS = 20.0;
 
 /// Robot ids of the mappers in the registry now (robot_agent with capability role:mapper).
 std::set<std::uint32_t> live_mappers(const ServiceRegistry& registry) {
@@ -44,6 +51,19 @@ class FusePublisher {
     if (!topic_.ok()) ctx_.log().warn("no writer for {}: the map goes out on the wired network only", topics::kOccupancyGrid);
     auto& rad = radios_.radio();
     rad.on<mapping::ScanMessage>([this](const radio::Envelope& e, const mapping::ScanMessage& s) { on_scan(e, s); });
+    rad.on<mapping::ScanBatch>([this](const radio::Envelope& e, const mapping::ScanBatch& b) {
+      for (const auto& s : b.scans) on_carried_scan(e, s);
+    });
+    rad.on<mapping::ScanDigest>([this](const radio::Envelope& e, const mapping::ScanDigest& d) {
+      if (core_.mapping_over()) {
+        // A mapper still mapping (it was out of range when the map became final): tell it.
+        mapping::ScanDigest over;
+        over.final = true;
+        radios_.radio().send(e.source, over);
+      } else if (config_.relay) {
+        answer_digest(e.source, d);
+      }
+    });
     rad.on<mapping::FrontierClaim>([this](const radio::Envelope& e, const mapping::FrontierClaim& c) {
       heard_[c.robot] = e.source;
       if (config_.relay) relay(e.source, c);
@@ -107,11 +127,39 @@ class FusePublisher {
     }
     acks_[e.source].robot = s.robot;
     acks_[e.source].sequences.push_back(s.sequence);
-    if (*r == mapping::FuseResult::kDuplicate) {
-      ++duplicates_;
+    if (*r == mapping::FuseResult::kDuplicate) ++duplicates_;
+    store_.add(s);
+  }
+
+  /// A scan another mapper carried here (digest exchange): fused and kept, not acked (its
+  /// own mapper's uplink still sends it and gets the ack).
+  void on_carried_scan(const radio::Envelope& e, const mapping::ScanMessage& s) {
+    if (store_.has(s.id())) return;
+    auto r = core_.on_scan(s, now());
+    if (!r) {
+      ctx_.log().warn("carried scan {}/{} from {} refused: {}", s.robot, s.sequence, e.source, r.error().to_string());
       return;
     }
-    if (config_.relay) relay(e.source, s);
+    ++carried_;
+    store_.add(s);
+  }
+
+  /// The scans of the other mappers the sender of `d` lacks (a relay that is made up for
+  /// when a mapper comes back in range, where a fire-and-forget relay was lost).
+  void answer_digest(int from, const mapping::ScanDigest& d) {
+    auto scans = store_.missing(d, kSyncMaxScans);
+    relayed_ += scans.size();
+    for (const auto& b : mapping::pack_batches(std::move(scans), ctx_.services_config().radio.max_body_bytes))
+      radios_.radio().send(from, b);
+  }
+
+  void send_digests() {
+    mapping::ScanDigest d = store_.digest();
+    d.final = core_.mapping_over();
+    std::set<int> to;
+    for (const auto& [robot, address] : heard_) to.insert(address);
+    for (std::uint32_t id : registry_mappers_) to.insert(static_cast<int>(id));
+    for (int address : to) radios_.radio().send(address, d);
   }
 
   template <class M>
@@ -168,6 +216,13 @@ class FusePublisher {
       next_registry_s_ = t + 1.0;
       registry_mappers_ = live_mappers(registry_);
     }
+    // After the end, `final` goes out a while longer (then only in answer to a digest: a
+    // mapper turned explorer has no use for it).
+    const bool announcing = !final_since_s_ || t - *final_since_s_ <= kFinalAnnounceS;
+    if (t >= next_sync_s_ && announcing) {
+      next_sync_s_ = t + kSyncPeriodS;
+      send_digests();
+    }
     const std::uint64_t changes = core_.changes();
     if (changes != published_changes_ && t >= next_publish_s_) {
       next_publish_s_ = t + config_.publish_period_s;
@@ -210,6 +265,7 @@ class FusePublisher {
   }
 
   void announce_final() {
+    final_since_s_ = now();
     save_map();
     persist();
     publish(now());
@@ -222,8 +278,8 @@ class FusePublisher {
   void progress() {
     last_known_fraction_ = known_fraction(core_.map().to_grid());
     const auto st = radios_.radio().stats();
-    ctx_.log().info("progress: {} scans fused ({} duplicates) from {} mappers, {} done | {:.1f} % known | relayed {} | radio refused {} | {}",
-                    core_.map().fused_count(), duplicates_, core_.mappers().size(), core_.complete_mappers(),
+    ctx_.log().info("progress: {} scans fused ({} duplicates, {} carried by others) from {} mappers, {} done | {:.1f} % known | relayed {} | radio refused {} | {}",
+                    core_.map().fused_count(), duplicates_, carried_, core_.mappers().size(), core_.complete_mappers(),
                     100.0 * last_known_fraction_, relayed_, st.refused_oversize + st.refused_rate + st.refused_transport,
                     core_.mapping_over() ? "final" : "mapping");
   }
@@ -249,6 +305,10 @@ class FusePublisher {
   double next_persist_s_ = 0.0;
   double next_save_s_ = 0.0;
   double next_registry_s_ = 0.0;
+  double next_sync_s_ = 0.0;
+  std::optional<double> final_since_s_;
+  mapping::ScanStore store_;
+  std::uint64_t carried_ = 0;
   double last_known_fraction_ = 0.0;
   std::uint64_t duplicates_ = 0;
   std::uint64_t relayed_ = 0;

@@ -28,8 +28,8 @@ struct MapPublisherConfig {
   /// fuse: mapping ends this long (sim seconds) after the first scan whatever the mappers
   /// say; null: no limit
   std::optional<double> max_mapping_s = 1800.0;
-  /// fuse: scans and frontier claims of one mapper are relayed to the others (their
-  /// coordination goes through the command center)
+  /// fuse: frontier claims of one mapper are relayed to the others, and a mapper's scan
+  /// digest is answered with the others' scans it lacks (mapping/scan_sync.hpp)
   bool relay = true;
   /// progress line period, wall seconds
   double progress_period_s = 10.0;

@@ -28,7 +28,7 @@ BrainSetup read_brain_setup(const YAML::Node& root, ConfigErrors& errors) {
 }
 
 int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, LinkedBody& body,
-              radio::Transport& transport) {
+              radio::Transport& transport, std::optional<Eigen::Vector2d> home_m) {
   const BrainSetup* setup = &setup_in;
   const std::string map_file = twin::mission_map_file(setup->mission);
   auto grid = load_map_server(map_file);
@@ -66,6 +66,7 @@ int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, Lin
   bc.robot = static_cast<std::uint32_t>(robot_id);
   // Home is where the robot started: the command center's room (paper: all start together).
   if (start) bc.start_m = {start->x_m, start->y_m};
+  if (home_m) bc.start_m = *home_m;
   bc.teams.clear();
   for (int t = 0; t < setup->mission.dispatchers; ++t) bc.teams.push_back(static_cast<dispatch::TeamId>(t));
   bc.preferred_team = bc.teams[static_cast<std::size_t>(robot_id) % bc.teams.size()];

@@ -2,6 +2,9 @@
 // The mission behaviour of a robot process: the RobotBrain library on the body link and the
 // radio, stepped on the sim clock. Everything it needs comes from the config document the
 // whole run shares (mission, dispatcher, chooser sections) and the shipped or named map.
+#include <Eigen/Core>
+#include <optional>
+
 #include "centibots/common/radio.hpp"
 #include "centibots/dispatch/dispatcher_config.hpp"
 #include "centibots/twin/mission_config.hpp"
@@ -18,8 +21,9 @@ struct BrainSetup {
 };
 BrainSetup read_brain_setup(const YAML::Node& root, ConfigErrors& errors);
 
-/// Runs until stop; returns the exit status (2 for a map error, logged).
+/// Runs until stop; returns the exit status (2 for a map error, logged). `home_m`: where
+/// the robot started, when it is not where it is now (a mapper turned explorer).
 int run_brain(ProcessContext& ctx, const BrainSetup& setup, int robot_id, LinkedBody& body,
-              radio::Transport& transport);
+              radio::Transport& transport, std::optional<Eigen::Vector2d> home_m = std::nullopt);
 
 }  // namespace centibots

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     info.capabilities = {"role:" + role, role == "mapper" ? "laser" : "camera"};
     info.radio_location = RadioLocation::kRobot;
     info.radio_id = id;
-    ctx.announce(info);
+    ServiceAnnouncer& announcer = ctx.announce(info);
 
     std::unique_ptr<radio::Transport> transport;
     if (config.radio == RadioTransportKind::kSim) transport = std::make_unique<SimRadioTransport>(ctx.participant(), id);
@@ -104,8 +104,14 @@ int main(int argc, char** argv) {
       ctx.log().info("robot {} up as {} (no body)", id, role);
     }
     if (!config.script && config.behaviour == RobotBehaviour::kMission && body && !ctx.stop_requested()) {
-      if (role == "mapper") return run_mapper(ctx, brain_setup.mission, id, *body, *transport);
-      return run_brain(ctx, brain_setup, id, *body, *transport);
+      if (role != "mapper") return run_brain(ctx, brain_setup, id, *body, *transport);
+      const MapperExit mapped = run_mapper(ctx, brain_setup.mission, id, *body, *transport);
+      if (!mapped.explore_next || ctx.stop_requested()) return mapped.status;
+      // Mapping is over: the same robot searches (paper: agent roles change with the stage),
+      // so a 100-robot mission searches with all 100; the registry says so from now on.
+      announcer.update([](ServiceInfo& i) { i.capabilities = {"role:explorer", "laser", "camera"}; });
+      ctx.log().info("robot {} switches from mapper to explorer", id);
+      return run_brain(ctx, brain_setup, id, *body, *transport, mapped.home_m);
     }
     // Idle or scripted: the radio answers nothing but logs the probes it hears.
     auto logger = ctx.logger();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "centibots/common/map_io.hpp"
 #include "centibots/common/radio_addresses.hpp"
@@ -9,6 +10,7 @@
 #include "centibots/mapping/log_odds_map.hpp"
 #include "centibots/mapping/mapping_messages.hpp"
 #include "centibots/mapping/planner.hpp"
+#include "centibots/mapping/scan_sync.hpp"
 
 namespace centibots {
 
@@ -28,6 +30,7 @@ MapperRunnerConfig read_mapper_runner_config(const YAML::Node& root, ConfigError
   r.get("done_repeat_s", c.done_repeat_s);
   r.require(c.done_repeat_s > 0, "done_repeat_s", "must be > 0");
   r.get("return_home", c.return_home);
+  r.get("explore_after", c.explore_after);
   int window = static_cast<int>(c.uplink.window);
   r.get("uplink_window", window);
   r.require(window >= 1 && window <= 256, "uplink_window", "must be in 1..256");
@@ -38,6 +41,12 @@ MapperRunnerConfig read_mapper_runner_config(const YAML::Node& root, ConfigError
   r.require(c.behaviour.claim_ttl_s > 0, "claim_ttl_s", "must be > 0");
   r.get("replan_period_s", c.behaviour.replan_period_s);
   r.require(c.behaviour.replan_period_s > 0, "replan_period_s", "must be > 0");
+  r.get("sync_period_s", c.sync_period_s);
+  r.require(c.sync_period_s > 0, "sync_period_s", "must be > 0");
+  int batch = static_cast<int>(c.sync_max_scans);
+  r.get("sync_max_scans", batch);
+  r.require(batch >= 1 && batch <= 1000, "sync_max_scans", "must be in 1..1000");
+  c.sync_max_scans = static_cast<std::size_t>(std::clamp(batch, 1, 1000));
   c.behaviour.time_budget_s = c.time_budget_s;
   return c;
 }
@@ -47,18 +56,21 @@ namespace {
 class MapperRunner {
  public:
   MapperRunner(ProcessContext& ctx, const MapperRunnerConfig& config, int robot_id, LinkedBody& body,
-               radio::Radio& radio, mapping::LogOddsMap map, double start_s)
+               radio::Radio& radio, const radio::RadioLimits& radio_limits, mapping::LogOddsMap map, double start_s)
       : ctx_(ctx), config_(config), id_(static_cast<std::uint32_t>(robot_id)), body_(body), radio_(radio),
-        map_(std::move(map)), behaviour_(id_, config.behaviour, start_s), uplink_(config.uplink) {
-    radio_.on<mapping::ScanMessage>([this](const radio::Envelope&, const mapping::ScanMessage& s) {
-      if (s.robot == id_) return;  // our own, relayed back by mistake: already fused
-      if (auto r = map_.fuse(s); r && *r == mapping::FuseResult::kFused) {
-        dirty_ = true;
-        ++relayed_fused_;
-      }
+        map_(std::move(map)), behaviour_(id_, config.behaviour, start_s), uplink_(config.uplink),
+        max_body_bytes_(radio_limits.max_body_bytes) {
+    radio_.on<mapping::ScanMessage>([this](const radio::Envelope&, const mapping::ScanMessage& s) { on_other_scan(s); });
+    radio_.on<mapping::ScanBatch>([this](const radio::Envelope& e, const mapping::ScanBatch& b) {
+      learn_peer(e.source);
+      for (const auto& s : b.scans) on_other_scan(s);
     });
-    radio_.on<mapping::FrontierClaim>([this](const radio::Envelope&, const mapping::FrontierClaim& c) {
-      if (c.robot != id_) claims_[c.robot] = c;
+    radio_.on<mapping::ScanDigest>([this](const radio::Envelope& e, const mapping::ScanDigest& d) { on_digest(e.source, d); });
+    radio_.on<mapping::FrontierClaim>([this](const radio::Envelope& e, const mapping::FrontierClaim& c) {
+      learn_peer(e.source);
+      if (c.robot == id_) return;
+      learn_peer(static_cast<int>(c.robot));
+      claims_[c.robot] = c;
     });
     radio_.on<mapping::ScanAck>([this](const radio::Envelope&, const mapping::ScanAck& a) {
       if (a.robot == id_) uplink_.on_ack(a.sequences);
@@ -67,8 +79,13 @@ class MapperRunner {
       if (a.robot != id_) return;
       if (a.complete && !done_acked_) ctx_.log().info("map_publisher has all {} scans: mapping over for this robot", scans_sent_);
       done_acked_ = done_acked_ || a.complete;
+      if (a.mapping_over) on_final();
     });
   }
+
+  /// The map_publisher said the map is final: mapping is over for the whole team.
+  [[nodiscard]] bool map_final() const { return map_final_; }
+  [[nodiscard]] const std::optional<Eigen::Vector2d>& home() const { return home_; }
 
   void step(double now_s) {
     const auto s = body_.latest();
@@ -78,14 +95,20 @@ class MapperRunner {
     const mapping::MapperPose pose{s->x_m, s->y_m, s->yaw_rad};
     take_scan();
     for (const auto& scan : uplink_.to_send(now_s)) radio_.send(radio::kMapPublisherAddress, scan);
+    if (now_s >= next_sync_s_) {
+      next_sync_s_ = now_s + config_.sync_period_s;
+      send_digests();
+    }
     if (!done_reason_) explore(now_s, pose, state);
     if (done_reason_) finish(now_s, pose);
   }
 
   void log_stats() {
     const auto u = uplink_.stats();
-    ctx_.log().info("mapper {}: {} scans taken, {} acked, {} retransmitted, {} queued; {} relayed scans fused; {}",
-                    id_, scans_sent_, u.acked, u.retransmitted, uplink_.queued() + uplink_.in_flight(), relayed_fused_,
+    ctx_.log().info("mapper {}: {} scans taken, {} acked, {} retransmitted, {} queued; {} scans of {} peers fused, "
+                    "{} held, {} handed on; {} goals, {} without frontier, {} back-offs; {}",
+                    id_, scans_sent_, u.acked, u.retransmitted, uplink_.queued() + uplink_.in_flight(), others_fused_,
+                    peers_.size(), store_.size(), handed_on_, goals_, no_frontier_decisions_, backoffs_,
                     done_reason_ ? "done: " + *done_reason_ : std::string("exploring"));
   }
 
@@ -104,7 +127,53 @@ class MapperRunner {
       ctx_.log().warn("own scan {} not fused: {}", msg.sequence, r.error().to_string());
     }
     dirty_ = true;
+    store_.add(msg);
     uplink_.push(std::move(msg));
+  }
+
+  /// A scan of another mapper (a batch from a peer or the map_publisher): kept to hand on,
+  /// fused into the own map, so this robot plans on what the team has seen.
+  void on_other_scan(const mapping::ScanMessage& s) {
+    if (s.robot == id_ || !store_.add(s)) return;
+    learn_peer(static_cast<int>(s.robot));
+    if (auto r = map_.fuse(s); r && *r == mapping::FuseResult::kFused) {
+      dirty_ = true;
+      ++others_fused_;
+    }
+  }
+
+  /// Robots that map (their claims, scans or digests were heard): the digest exchange and
+  /// the claims go to them directly, over whatever multi-hop route the mesh has.
+  void learn_peer(int address) {
+    if (address < 0 || address >= radio::kCommandCenterBase || address == static_cast<int>(id_)) return;
+    if (peers_.insert(address).second) ctx_.log().info("peer mapper {} heard", address);
+  }
+
+  void send_digests() {
+    const mapping::ScanDigest d = store_.digest();
+    radio_.send(radio::kMapPublisherAddress, d);
+    for (int p : peers_) radio_.send(p, d);
+  }
+
+  /// Answers a digest with the scans its sender lacks. The map_publisher gets the own scans
+  /// through the acknowledged uplink, so only the others' scans this robot carries go there.
+  void on_digest(int from, const mapping::ScanDigest& d) {
+    const bool publisher = from == radio::kMapPublisherAddress;
+    if (publisher && d.final) on_final();
+    learn_peer(from);
+    auto scans = store_.missing(d, config_.sync_max_scans, publisher ? std::optional<std::uint32_t>(id_) : std::nullopt);
+    handed_on_ += scans.size();
+    for (const auto& b : mapping::pack_batches(std::move(scans), max_body_bytes_)) radio_.send(from, b);
+  }
+
+  void on_final() {
+    if (map_final_) return;
+    map_final_ = true;
+    ctx_.log().info("map_publisher says the map is final");
+    if (!done_reason_) {
+      done_reason_ = "the map is final";
+      ctx_.log().info("mapping ends for this robot: {}", *done_reason_);
+    }
   }
 
   std::vector<mapping::FrontierClaim> heard_claims() const {
@@ -126,18 +195,34 @@ class MapperRunner {
       done_reason_ = "battery below reserve";
       return;
     }
-    if (!behaviour_.needs_goal(now_s, pose, state.waypoints_done, view_ ? &view_->coarse : nullptr)) return;
+    if (wedged(now_s, pose, behaviour_.status() == mapping::MapperStatus::kExploring && behaviour_.goal())) return;
+    if (!force_decision_ && !behaviour_.needs_goal(now_s, pose, state.waypoints_done, view_ ? &view_->coarse : nullptr))
+      return;
+    force_decision_ = false;
     if (!view_ || (dirty_ && now_s - view_time_s_ >= config_.view_period_s)) rebuild_view(now_s);
     const auto d = behaviour_.decide(*view_, pose, now_s, heard_claims());
     switch (d.status) {
       case mapping::MapperStatus::kExploring:
         no_frontier_since_s_.reset();
         body_.follow(d.waypoints_m);
-        if (d.claim) radio_.send(radio::kMapPublisherAddress, *d.claim);
-        ctx_.log().debug("goal ({:.2f}, {:.2f}), {} waypoints", d.goal_m.x(), d.goal_m.y(), d.waypoints_m.size());
+        ++goals_;
+        if (d.claim) {
+          radio_.send(radio::kMapPublisherAddress, *d.claim);
+          for (int p : peers_) radio_.send(p, *d.claim);
+        }
+        ctx_.log().debug("goal ({:.2f}, {:.2f}) from ({:.2f}, {:.2f}), {} waypoints; {} frontiers on a view of {:.0f} s",
+                         d.goal_m.x(), d.goal_m.y(), pose.x_m, pose.y_m, d.waypoints_m.size(), view_->frontiers.size(),
+                         view_time_s_);
         break;
       case mapping::MapperStatus::kNoFrontier:
-        body_.stop();
+        ++no_frontier_decisions_;
+        ctx_.log().debug("no reachable frontier from ({:.2f}, {:.2f}): {} frontiers on the view", pose.x_m, pose.y_m,
+                         view_->frontiers.size());
+        // Turn in place while waiting: the own laser sweeps round, and its misses clear what
+        // boxes the robot in on the map — mostly a teammate's laser seeing this robot's body
+        // (sim_world's laser sees robots), fused as a wall around where it stands. Stopped,
+        // it took one keyframe per 5 s and gave up first. Turning never collides (a disc).
+        body_.velocity(0.0, kSearchTurnRadps);
         if (!no_frontier_since_s_) {
           no_frontier_since_s_ = now_s;
           ctx_.log().info("no reachable frontier on the own map ({} frontiers); waiting {:.0f} s for the others' scans",
@@ -153,28 +238,82 @@ class MapperRunner {
     if (done_reason_) ctx_.log().info("mapping ends for this robot at {:.1f} s: {}", now_s, *done_reason_);
   }
 
+  /// A robot on its way (`driving`) that has not moved for kWedgedS is pressed against a wall
+  /// or a teammate (sim_world stalls the wheels; the follower only drives forward, so it
+  /// pushes on, and every periodic replan restarted the behaviour's stuck timer): back off a
+  /// little, then choose again (force_decision_). True while backing off.
+  bool wedged(double now_s, const mapping::MapperPose& pose, bool driving) {
+    const Eigen::Vector2d p(pose.x_m, pose.y_m);
+    if (backoff_until_s_) {
+      if (now_s < *backoff_until_s_) return true;
+      backoff_until_s_.reset();
+      force_decision_ = true;
+      moved_from_ = p;
+      moved_at_s_ = now_s;
+      return false;
+    }
+    if (!driving || (p - moved_from_).norm() >= kWedgedDistanceM) {
+      moved_from_ = p;
+      moved_at_s_ = now_s;
+      return false;
+    }
+    if (now_s - moved_at_s_ < kWedgedS) return false;
+    ++backoffs_;
+    ctx_.log().info("wedged at ({:.2f}, {:.2f}) for {:.0f} s: backing off", p.x(), p.y(), now_s - moved_at_s_);
+    body_.velocity(-kBackoffMps, 0.0);
+    backoff_until_s_ = now_s + kBackoffS;
+    return true;
+  }
+
   void finish(double now_s, const mapping::MapperPose& pose) {
     if (!headed_home_) {
       headed_home_ = true;
       body_.stop();
-      if (config_.return_home && home_) go_home(pose);
     }
-    if (done_acked_ || !uplink_.idle() || now_s - last_done_sent_s_ < config_.done_repeat_s) return;
+    // Home is in radio range of the base, where the scans still held get through. No path
+    // on the map yet (boxed in, as above): turn on the spot and try again. Wedged on the way
+    // (seen once in a test run, its 1500 scans kept out of range): back off, plan again.
+    if (home_path_set_ && home_ && !map_final_) {
+      const bool away = (Eigen::Vector2d(pose.x_m, pose.y_m) - *home_).norm() > kHomeReachedM;
+      if (wedged(now_s, pose, away)) return;
+      if (force_decision_) {
+        force_decision_ = false;
+        home_path_set_ = false;
+        next_home_try_s_ = now_s;
+      }
+    }
+    if (config_.return_home && home_ && !map_final_ && !home_path_set_ && now_s >= next_home_try_s_) {
+      next_home_try_s_ = now_s + kHomeRetryS;
+      home_path_set_ = go_home(pose);
+      if (!home_path_set_) body_.velocity(0.0, kSearchTurnRadps);
+    }
+    if (done_acked_ || map_final_ || !uplink_.idle() || now_s - last_done_sent_s_ < config_.done_repeat_s) return;
     last_done_sent_s_ = now_s;
     radio_.send(radio::kMapPublisherAddress, mapping::MapperDone{id_, scans_sent_, *done_reason_, now_s});
   }
 
-  void go_home(const mapping::MapperPose& pose) {
+  bool go_home(const mapping::MapperPose& pose) {
     rebuild_view(0.0);
     const auto& g = view_->inflated;
     auto path = mapping::astar(g, g.cell_at({pose.x_m, pose.y_m}), g.cell_at(*home_), 5);
     if (!path) {
-      ctx_.log().info("no path home on the own map: idling here");
-      return;
+      if (home_tries_++ == 0) ctx_.log().info("no path home on the own map: turning here and trying again every {:.0f} s", kHomeRetryS);
+      return false;
     }
     body_.follow(mapping::thin_path(*path, config_.behaviour.waypoint_stride_m));
     ctx_.log().info("driving home to ({:.2f}, {:.2f})", home_->x(), home_->y());
+    return true;
   }
+
+  /// Turn rate while no frontier or no path home is found (rad/s).
+  static constexpr double kSearchTurnRadps = 0.6;
+  /// How often a path home is looked for again (sim seconds).
+  static constexpr double kHomeRetryS = 10.0;
+  static constexpr double kWedgedDistanceM = 0.2;
+  static constexpr double kHomeReachedM = 1.0;
+  static constexpr double kWedgedS = 15.0;
+  static constexpr double kBackoffMps = 0.15;
+  static constexpr double kBackoffS = 2.0;
 
   ProcessContext& ctx_;
   const MapperRunnerConfig& config_;
@@ -184,30 +323,48 @@ class MapperRunner {
   mapping::LogOddsMap map_;
   mapping::MapperBehaviour behaviour_;
   mapping::ScanUplink uplink_;
+  std::size_t max_body_bytes_;
+  mapping::ScanStore store_;
+  std::set<int> peers_;
+  double next_sync_s_ = -1e18;
+  bool map_final_ = false;
+  std::uint64_t handed_on_ = 0;
+  std::uint64_t goals_ = 0;
+  std::uint64_t no_frontier_decisions_ = 0;
   std::map<std::uint32_t, mapping::FrontierClaim> claims_;
   std::optional<mapping::PlanningView> view_;
   double view_time_s_ = -1e18;
   bool dirty_ = true;
   double last_laser_s_ = -1e18;
   std::uint32_t scans_sent_ = 0;
-  std::uint64_t relayed_fused_ = 0;
+  std::uint64_t others_fused_ = 0;
   std::optional<double> no_frontier_since_s_;
   std::optional<std::string> done_reason_;
   std::optional<Eigen::Vector2d> home_;
   bool headed_home_ = false;
+  bool home_path_set_ = false;
+  double next_home_try_s_ = -1e18;
+  int home_tries_ = 0;
+  Eigen::Vector2d moved_from_ = Eigen::Vector2d::Zero();
+  double moved_at_s_ = 0.0;
+  std::optional<double> backoff_until_s_;
+  bool force_decision_ = false;
+  std::uint64_t backoffs_ = 0;
   bool done_acked_ = false;
   double last_done_sent_s_ = -1e18;
 };
 
 }  // namespace
 
-int run_mapper(ProcessContext& ctx, const twin::MissionConfig& mission, int robot_id, LinkedBody& body,
-               radio::Transport& transport) {
+MapperExit run_mapper(ProcessContext& ctx, const twin::MissionConfig& mission, int robot_id, LinkedBody& body,
+                      radio::Transport& transport) {
+  MapperExit exit;
   ConfigErrors errors;
   const MapperRunnerConfig config = read_mapper_runner_config(ctx.config_root(), errors);
   if (!errors.empty()) {
     ctx.log().error("config: {}", errors.to_string());
-    return 2;
+    exit.status = 2;
+    return exit;
   }
   // The building's extent is known (the site's outline), its content is not: the own map
   // takes the mission map's geometry and none of its cells, as the map_publisher does.
@@ -215,14 +372,16 @@ int run_mapper(ProcessContext& ctx, const twin::MissionConfig& mission, int robo
   auto site = load_map_server(file);
   if (!site) {
     ctx.log().error("{}: {}", file, site.error().message);
-    return 2;
+    exit.status = 2;
+    return exit;
   }
   mapping::LogOddsMap map(site->width(), site->height(), site->resolution_m(), site->origin_m());
   radio::QueuedTransport queued(transport);
   auto logger = ctx.logger();
   radio::Radio radio(queued, ctx.services_config().radio, [&ctx] { return ctx.clock().now_s(); },
                      [logger](const std::string& s) { logger->warn("{}", s); });
-  MapperRunner runner(ctx, config, robot_id, body, radio, std::move(map), ctx.clock().now_s());
+  MapperRunner runner(ctx, config, robot_id, body, radio, ctx.services_config().radio, std::move(map),
+                      ctx.clock().now_s());
   ctx.log().info("robot {} mapping: own {}x{} map at {} m, scans to map_publisher", robot_id, site->width(),
                  site->height(), site->resolution_m());
   PeriodicTimer timer(ctx.clock(), config.step_period_s);
@@ -237,6 +396,11 @@ int run_mapper(ProcessContext& ctx, const twin::MissionConfig& mission, int robo
       break;
     }
     runner.step(ctx.clock().now_s());
+    if (runner.map_final() && config.explore_after) {
+      exit.explore_next = true;
+      exit.home_m = runner.home();
+      break;
+    }
     if (wall.now_s() >= next_stats_wall) {
       next_stats_wall = wall.now_s() + 30.0;
       runner.log_stats();
@@ -247,7 +411,7 @@ int run_mapper(ProcessContext& ctx, const twin::MissionConfig& mission, int robo
   ctx.log().info("radio: sent {} received {} refused {} dropped {}", st.sent, st.received,
                  st.refused_oversize + st.refused_rate + st.refused_transport,
                  st.dropped_malformed + st.dropped_unknown_kind + st.dropped_oversize);
-  return 0;
+  return exit;
 }
 
 }  // namespace centibots

@@ -8,8 +8,12 @@
 // the map_publisher relays it to the other mappers. Mapping ends for the robot when no
 // reachable frontier is left (for `done_after_s`), or its time or battery budget is spent;
 // it then flushes its uplink, reports MapperDone until the map_publisher has every scan,
-// drives back to where it started and idles there (the room of the command center: out of
-// the explorers' way, and in radio range of the base).
+// drives back to where it started and waits there (the room of the command center: out of
+// the explorers' way, and in radio range of the base). The mappers share their scans with
+// each other and with the map_publisher by digest exchange (mapping/scan_sync.hpp), so each
+// plans on what the team has seen wherever a radio route exists. When the map_publisher says
+// the map is final, run_mapper returns and the robot becomes an explorer for the search
+// (explore_after), so every robot of the team searches.
 #include <optional>
 
 #include "centibots/common/config.hpp"
@@ -39,14 +43,29 @@ struct MapperRunnerConfig {
   double done_repeat_s = 2.0;
   /// after mapping: drive back to the start pose (true) or stop where it is
   bool return_home = true;
+  /// when the map is final the process switches to the explorer role (the search brain)
+  bool explore_after = true;
+  /// the scan digest goes to the map_publisher and every known peer mapper this often (sim s)
+  double sync_period_s = 2.0;
+  /// scans sent at most in answer to one digest
+  std::size_t sync_max_scans = 120;
   mapping::ScanUplinkParams uplink;
   mapping::MapperParams behaviour;
 };
 
 MapperRunnerConfig read_mapper_runner_config(const YAML::Node& root, ConfigErrors& errors);
 
-/// Runs until stop; returns the exit status (2 for a config or map error, logged).
-int run_mapper(ProcessContext& ctx, const twin::MissionConfig& mission, int robot_id, LinkedBody& body,
-               radio::Transport& transport);
+struct MapperExit {
+  /// exit status (2 for a config or map error, logged)
+  int status = 0;
+  /// the map is final and the robot goes on as an explorer
+  bool explore_next = false;
+  /// where the robot started (the command center's room)
+  std::optional<Eigen::Vector2d> home_m;
+};
+
+/// Runs until stop, or until the map is final when `mapper.explore_after`.
+MapperExit run_mapper(ProcessContext& ctx, const twin::MissionConfig& mission, int robot_id, LinkedBody& body,
+                      radio::Transport& transport);
 
 }  // namespace centibots

@@ -10,6 +10,7 @@ centibots_add_test(mapping_tests
     exploration_test.cpp
     uplink_test.cpp
     fusion_core_test.cpp
+    scan_sync_test.cpp
   DEPS centibots::mapping centibots::mapping_sim
   LABELS mapping
   TIMEOUT 120)

@@ -19,3 +19,7 @@ centibots_add_test(test_scenario_mapping SOURCES test_mapping_processes.cpp
   DEPS centibots::services centibots::mapping centibots::world centibots::idl LABELS process TIMEOUT 300)
 target_include_directories(test_scenario_mapping PRIVATE ${PROJECT_SOURCE_DIR}/test/services)
 add_dependencies(test_scenario_mapping sim_world robot_agent dispatcher commander spare map_publisher)
+centibots_add_test(test_scenario_commander_record SOURCES test_commander_record_processes.cpp
+  DEPS centibots::services centibots::twin LABELS process TIMEOUT 900)
+target_include_directories(test_scenario_commander_record PRIVATE ${PROJECT_SOURCE_DIR}/test/services)
+add_dependencies(test_scenario_commander_record sim_world robot_agent dispatcher commander spare map_publisher)

@@ -5,7 +5,8 @@
 // scans reach the map_publisher, mapping ends (every mapper done, or the mapping time limit
 // the test sets to bound its length), the fused map saved by map_publisher covers at least
 // kMinMappedFraction of the office's reachable free space with few wrong cells, spare builds
-// its TG on that map and places the search, and the commander starts the search stage.
+// its TG on that map and places the search, the commander starts the search stage with
+// every robot counted, and the mappers, turned explorers, search.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -36,18 +37,24 @@ const std::string kBin = CENTIBOTS_BIN_DIR;
 constexpr int kMappers = 4;
 /// Mappers only: an explorer idling near the command center during mapping is a wall on the
 /// mappers' lasers (sim_world's laser sees robots), which in the first runs boxed them in the
-/// start room. The search stage starts with the robots registered (the mappers, idle).
+/// start room. The search stage starts with the robots registered: the mappers, which turn
+/// explorers when the map is final.
 constexpr int kRobots = 4;
-/// Sim seconds of mapping at most (the test's bound; map_publisher.max_mapping_s), at a
-/// real-time factor of kRealTimeFactor: about two minutes of wall time.
-constexpr double kMaxMappingS = 900.0;
+/// The test's bound, in sim seconds: each mapper explores for kMapperBudgetS (its
+/// mapper.time_budget_s), then drives home into radio range and hands over every scan the
+/// team gave it; map_publisher.max_mapping_s is only a safety net (cutting mapping there
+/// while the mappers are out of range loses what they hold: 0.33 in one run). At a
+/// real-time factor of kRealTimeFactor: about two and a half minutes of wall time.
+constexpr double kMapperBudgetS = 1000.0;
+constexpr double kMaxMappingS = 1500.0;
 constexpr double kRealTimeFactor = 8.0;
 /// In-process, 4 mappers map 99.9 % of the office in ~1650 sim s (scripts/bench/mapping).
-/// As processes (2026-12-14, two runs): 0.22 and 0.33 of the reachable free space reached the
-/// map_publisher in 900 s — the mappers go out of radio range and keep their scans queued
-/// (store-and-forward works, they have not come back), and they stall after ~300 s. This
-/// floor checks that a real part of the office was mapped, not the issue's target.
-constexpr double kMinMappedFraction = 0.15;
+/// As processes, before the mappers shared their scans (2026-12-14): 0.22 and 0.33 in 900 s.
+/// With the digest exchange (mapping/scan_sync.hpp) and the wedge/boxed-in recoveries of
+/// the mapper role (2026-12-16): 0.972 with 4 mappers and a 1000 s budget; 6 mappers end on
+/// their own (every mapper done) at ~1200 s with 0.9985. The floor leaves room for the
+/// run-to-run spread of a multi-process run.
+constexpr double kMinMappedFraction = 0.85;
 constexpr double kMaxWrongFraction = 0.01;
 constexpr double kWallTimeoutS = 240.0;
 
@@ -67,6 +74,7 @@ class LaunchedMappingRun {
                       " --set mission.protect=false --set mission.record_dir=" + dir_ + "/record" +
                       " --set mission.max_sim_s=3000" +
                       " --set map_publisher.max_mapping_s=" + std::to_string(kMaxMappingS) +
+                      " --set mapper.time_budget_s=" + std::to_string(kMapperBudgetS) +
                       " --set sim_world.real_time_factor=" + std::to_string(kRealTimeFactor);
     const auto r = run_command(cmd);
     launched_ = r.status == 0;
@@ -138,6 +146,10 @@ TEST(MappingScenario, FourMappersMapTheOfficeAndTheSearchStartsOnTheFusedMap) {
   const std::string publisher_log = run.log("map_publisher-0");
   EXPECT_NE(publisher_log.find("from " + std::to_string(kMappers) + " mappers"), std::string::npos)
       << testing_support::last_lines(publisher_log, 10);
+  // Mapping ended because every mapper finished (its budget) with all its scans in, not
+  // because the safety limit cut it while the mappers were still out of range.
+  EXPECT_NE(publisher_log.find("mapping over (every mapper done)"), std::string::npos)
+      << testing_support::last_lines(publisher_log, 10);
   // The persisted state is there for a restart.
   EXPECT_TRUE(std::filesystem::exists(run.dir() + "/record/map_publisher/fusion.state"));
 
@@ -157,11 +169,21 @@ TEST(MappingScenario, FourMappersMapTheOfficeAndTheSearchStartsOnTheFusedMap) {
   EXPECT_NE(run.log("spare-0").find("TG of"), std::string::npos);
   ASSERT_TRUE(run.wait_for_log("commander-0", "search stage at", 60.0))
       << testing_support::last_lines(run.log("commander-0"), 10);
-  static const std::regex jobs(R"(search stage at [0-9.]+ s: (\d+) jobs)");
+  static const std::regex jobs(R"(search stage at [0-9.]+ s: (\d+) jobs for (\d+) robots)");
   std::smatch m;
   const std::string commander_log = run.log("commander-0");
   ASSERT_TRUE(std::regex_search(commander_log, m, jobs));
   EXPECT_GT(std::stoi(m[1]), 0);
+  EXPECT_EQ(std::stoi(m[2]), kRobots);  // every robot counted: the mappers search too
+
+  // When the map is final every mapper becomes an explorer (same process) and searches.
+  for (int id = 0; id < kMappers; ++id) {
+    const std::string name = "robot_agent-" + std::to_string(id);
+    EXPECT_TRUE(run.wait_for_log(name, "switches from mapper to explorer", 30.0))
+        << testing_support::last_lines(run.log(name), 10);
+  }
+  EXPECT_TRUE(run.wait_for_log("robot_agent-0", "mode working", 60.0))
+      << testing_support::last_lines(run.log("robot_agent-0"), 10);
 }
 
 }  // namespace

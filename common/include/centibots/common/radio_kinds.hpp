@@ -29,10 +29,15 @@ inline constexpr std::uint16_t kClaimAccepted = 214;
 inline constexpr std::uint16_t kClaimRejected = 215;
 inline constexpr std::uint16_t kJobRevoked = 216;
 inline constexpr std::uint16_t kRelieve = 217;
-// 300..399: mapping (mapper scans to map_publisher)
+// 300..399: mapping (mappers and map_publisher, map_publisher/include/centibots/mapping/)
 inline constexpr std::uint16_t kMappingBase = 300;
 inline constexpr std::uint16_t kMappingScan = 301;           // mapping::ScanMessage
 inline constexpr std::uint16_t kMappingFrontierClaim = 302;  // mapping::FrontierClaim
+inline constexpr std::uint16_t kMappingScanAck = 303;        // mapping::ScanAck
+inline constexpr std::uint16_t kMappingMapperDone = 304;     // mapping::MapperDone
+inline constexpr std::uint16_t kMappingMapperDoneAck = 305;  // mapping::MapperDoneAck
+inline constexpr std::uint16_t kMappingScanDigest = 306;     // mapping::ScanDigest
+inline constexpr std::uint16_t kMappingScanBatch = 307;      // mapping::ScanBatch
 
 // 400..499: the command center's wired network (twin/wired_messages.hpp)
 inline constexpr std::uint16_t kMapRequest = 401;
@@ -41,5 +46,7 @@ inline constexpr std::uint16_t kPlacementRequest = 403;
 inline constexpr std::uint16_t kPlacementReply = 404;
 inline constexpr std::uint16_t kTeamJobList = 405;
 inline constexpr std::uint16_t kDispatcherReport = 406;
+inline constexpr std::uint16_t kMappingStatusRequest = 407;  // twin::MappingStatusRequest
+inline constexpr std::uint16_t kMappingStatus = 408;         // twin::MappingStatus
 
 }  // namespace centibots::radio::kinds

@@ -14,17 +14,9 @@
 
 namespace centibots::mapping {
 
-/// Kinds of the mapping range (radio_kinds.hpp: 300..399) after the scan (301) and the claim
-/// (302). Kept here until the catalogue lists them.
-namespace kinds {
-inline constexpr std::uint16_t kScanAck = radio::kinds::kMappingBase + 3;
-inline constexpr std::uint16_t kMapperDone = radio::kinds::kMappingBase + 4;
-inline constexpr std::uint16_t kMapperDoneAck = radio::kinds::kMappingBase + 5;
-}  // namespace kinds
-
 /// map_publisher -> mapper: these scans of yours are fused (or were already).
 struct ScanAck {
-  static constexpr std::uint16_t kKind = kinds::kScanAck;
+  static constexpr std::uint16_t kKind = radio::kinds::kMappingScanAck;
   static constexpr const char* kName = "MappingScanAck";
   std::uint32_t robot = 0;
   std::vector<std::uint32_t> sequences;
@@ -34,7 +26,7 @@ struct ScanAck {
 /// mapper -> map_publisher, repeated until acknowledged: I have nothing left to explore (or
 /// my budget is spent) and sent scans 0..scans_sent-1.
 struct MapperDone {
-  static constexpr std::uint16_t kKind = kinds::kMapperDone;
+  static constexpr std::uint16_t kKind = radio::kinds::kMappingMapperDone;
   static constexpr const char* kName = "MappingMapperDone";
   std::uint32_t robot = 0;
   std::uint32_t scans_sent = 0;
@@ -46,7 +38,7 @@ struct MapperDone {
 /// map_publisher -> mapper: your end is recorded; `complete` once every scan you sent is
 /// fused (until then the mapper keeps forwarding and asking).
 struct MapperDoneAck {
-  static constexpr std::uint16_t kKind = kinds::kMapperDoneAck;
+  static constexpr std::uint16_t kKind = radio::kinds::kMappingMapperDoneAck;
   static constexpr const char* kName = "MappingMapperDoneAck";
   std::uint32_t robot = 0;
   bool complete = false;

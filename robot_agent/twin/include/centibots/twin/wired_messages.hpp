@@ -81,13 +81,9 @@ struct DispatcherReport {
   std::uint64_t duplicate_completions = 0;
 };
 
-/// Kinds after the catalogue's 401..406 (radio_kinds.hpp), kept here until it lists them.
-inline constexpr std::uint16_t kMappingStatusRequestKind = radio::kinds::kDispatcherReport + 1;
-inline constexpr std::uint16_t kMappingStatusKind = radio::kinds::kDispatcherReport + 2;
-
 /// Asks map_publisher how mapping goes (the commander waits on it when mission.mapping).
 struct MappingStatusRequest {
-  static constexpr std::uint16_t kKind = kMappingStatusRequestKind;
+  static constexpr std::uint16_t kKind = radio::kinds::kMappingStatusRequest;
   static constexpr const char* kName = "MappingStatusRequest";
   std::uint32_t request = 0;
 };
@@ -95,7 +91,7 @@ struct MappingStatusRequest {
 /// map_publisher's answer. In fuse mode MapRequests are answered only once `final`, so a
 /// service that fetches the map at start (spare, commander) gets the finished map.
 struct MappingStatus {
-  static constexpr std::uint16_t kKind = kMappingStatusKind;
+  static constexpr std::uint16_t kKind = radio::kinds::kMappingStatus;
   static constexpr const char* kName = "MappingStatus";
   std::uint32_t request = 0;
   bool fusing = false;  ///< false: a known map is offered (final from the start)
