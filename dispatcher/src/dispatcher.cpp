@@ -160,18 +160,36 @@ std::vector<Job> Dispatcher::nearby_of(const Job& job) const {
   return jobs;
 }
 
+std::vector<Job> Dispatcher::ahead_of(RobotId robot, const Job& job) {
+  const int limit = config_.partition.ahead_jobs;
+  if (config_.strategy != StrategyKind::partition || limit <= 0 || !plan_.built()) return {};
+  if (job.kind != JobKind::search_for) return {};
+  auto region = plan_.home_jobs(robot, [this](JobId id) { return book_.is_open(id); }, *cost_);
+  // Continue the tour from the assigned job (a stolen job is not in it: from the start then).
+  if (const auto at = std::find(region.begin(), region.end(), job.id); at != region.end()) {
+    std::rotate(region.begin(), at, region.end());
+  }
+  std::vector<Job> ahead;
+  for (JobId id : region) {
+    if (id == job.id) continue;
+    ahead.push_back(*book_.find(id));
+    if (ahead.size() >= static_cast<std::size_t>(limit)) break;
+  }
+  return ahead;
+}
+
 void Dispatcher::assign(RobotId robot, JobId job, Out& out) {
   if (!book_.assign(job, robot)) return;
   ++stats_.assignments;
   const Job& j = *book_.find(job);
-  out.emplace_back(JobAssignment{robot, j, nearby_of(j)});
+  out.emplace_back(JobAssignment{robot, j, nearby_of(j), ahead_of(robot, j)});
 }
 
 bool Dispatcher::resend_held(RobotId robot, Out& out) {
   const auto held = book_.held_by(robot);
   if (held.empty()) return false;
   const Job& j = *book_.find(held.front());
-  out.emplace_back(JobAssignment{robot, j, nearby_of(j)});
+  out.emplace_back(JobAssignment{robot, j, nearby_of(j), ahead_of(robot, j)});
   return true;
 }
 
@@ -196,16 +214,23 @@ void Dispatcher::on_status(const RobotStatus& m, double now_s, Out& out) {
   const bool was_lost = robots_.find(m.robot) != nullptr && robots_.find(m.robot)->lost;
   robots_.update(m, now_s);
   if (!was_lost) reclaim_disowned(m, now_s, out);
-  if (!was_lost || !m.current_job) return;
+  if (!m.current_job) return;
   const bool busy = m.task_status == TaskStatus::travelling || m.task_status == TaskStatus::working;
   if (!busy) return;
-  // A robot we gave up on is back and still on the job we re-queued: give it back to it if
-  // nobody took it meanwhile, otherwise tell it to stop (somebody else is on the way).
   const auto state = book_.state(*m.current_job);
-  if (state == JobState::open) {
-    if (book_.assign(*m.current_job, m.robot)) ++stats_.assignments;
-  } else if (state == JobState::assigned && book_.holder(*m.current_job) != m.robot) {
+  // The robot works on a job somebody else holds or has done: our JobRevoked was lost (it was
+  // out of range when the job was taken over). Tell it again, or two robots end up on one
+  // guard post and another post stays empty.
+  const bool someone_else = (state == JobState::assigned || state == JobState::done) &&
+                            book_.holder(*m.current_job) != m.robot;
+  if (someone_else) {
     out.emplace_back(JobRevoked{m.robot, *m.current_job});
+    return;
+  }
+  // A robot we gave up on is back and still on the job we re-queued: give it back to it if
+  // nobody took it meanwhile.
+  if (was_lost && state == JobState::open && book_.assign(*m.current_job, m.robot)) {
+    ++stats_.assignments;
   }
 }
 
@@ -273,7 +298,14 @@ void Dispatcher::on_done(const JobDone& m, double now_s, Out& out) {
   }
   const auto holder = book_.holder(m.job);
   if (!book_.complete(m.job, m.robot, now_s)) {
-    ++stats_.duplicate_completions;
+    if (holder == m.robot) {
+      // Our earlier answer did not reach it, or it has had none since (a guard never asks
+      // again): acknowledge, or it keeps re-sending the report forever.
+      ++stats_.repeated_reports;
+      out.emplace_back(ClaimAccepted{m.robot, m.job});
+    } else {
+      ++stats_.duplicate_completions;
+    }
     return;
   }
   if (RobotRecord* r = robots_.find(m.robot)) ++r->jobs_done;

@@ -67,6 +67,7 @@ DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::strin
       p.get("max_iterations", c.partition.max_iterations);
       p.get("regions", c.partition.regions);
       p.get("rebuild_interval_s", c.partition.rebuild_interval_s);
+      p.get("ahead_jobs", c.partition.ahead_jobs);
     }
     {
       auto p = r.child("protect");
@@ -110,6 +111,11 @@ void validate(const DispatcherConfig& c, const std::string& path, ConfigErrors& 
   if (c.partition.rebuild_interval_s < 0.0) {
     errors.add(join(path, "partition.rebuild_interval_s"),
                "must be >= 0, got " + num(c.partition.rebuild_interval_s));
+  }
+  if (c.partition.ahead_jobs < 0 || c.partition.ahead_jobs > 32) {
+    errors.add(join(path, "partition.ahead_jobs"),
+               "must be in [0, 32] (they ride in one radio frame), got " +
+                   std::to_string(c.partition.ahead_jobs));
   }
   const double b = c.protect.replace_below_battery;
   if (!(b >= 0.0 && b <= 1.0)) {

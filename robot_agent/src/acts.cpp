@@ -185,11 +185,12 @@ ActStatus SearchForAct::step(const ActInput& in, Drive& drive) {
 // ---- GuardAct
 GuardAct::GuardAct(const PathPlanner& planner, Eigen::Vector2d post_m, ActParams params,
                    std::optional<std::uint32_t> relieves)
-    : go_(planner, std::move(post_m), params), relieves_(relieves) {}
+    : planner_(planner), params_(params), go_(planner, std::move(post_m), params), relieves_(relieves) {}
 
 std::string_view GuardAct::phase() const {
   switch (phase_) {
     case Phase::kTravelling: return "travelling";
+    case Phase::kParking: return "parking";
     case Phase::kOnPost: return "on-post";
     case Phase::kFailed: return "failed";
   }
@@ -199,11 +200,26 @@ std::string_view GuardAct::phase() const {
 ActStatus GuardAct::step(const ActInput& in, Drive& drive) {
   if (phase_ == Phase::kTravelling) {
     const auto st = go_.step(in, drive);
-    if (st == ActStatus::kSucceeded) phase_ = Phase::kOnPost;
     if (st == ActStatus::kFailed) phase_ = Phase::kFailed;
+    if (st == ActStatus::kSucceeded) {
+      phase_ = Phase::kOnPost;
+      const Eigen::Vector2d here = in.body.odometry_pose.position();
+      if (params_.guard_park_shift_m > 0.0) {
+        if (const auto spot = planner_.wall_side_spot(here, params_.guard_park_shift_m);
+            spot && (*spot - here).norm() > params_.goal_tolerance_m) {
+          park_.emplace(planner_, *spot, params_);
+          phase_ = Phase::kParking;
+        }
+      }
+    }
+  }
+  // Parked or not, the guard is at its post: a blocked parking drive just stays where it is.
+  if (phase_ == Phase::kParking && park_->step(in, drive) != ActStatus::kRunning) {
+    drive.stop();
+    phase_ = Phase::kOnPost;
   }
   // On post the guard stays: arrival is reported as success, and the act keeps holding.
-  if (phase_ == Phase::kOnPost) return ActStatus::kSucceeded;
+  if (phase_ == Phase::kOnPost || phase_ == Phase::kParking) return ActStatus::kSucceeded;
   return phase_ == Phase::kFailed ? ActStatus::kFailed : ActStatus::kRunning;
 }
 

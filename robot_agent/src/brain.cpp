@@ -41,6 +41,12 @@ dispatch::Point2 RobotBrain::position() const {
 bool RobotBrain::heard_recently() const {
   return now_s_ - last_heard_s_ < config_.connectivity_wait_s;
 }
+bool RobotBrain::should_head_back() const {
+  if (!heard_recently()) return true;  // paper 4.2: the 2-minute wait is over
+  // Finished work nobody has heard of is worth nothing until it is reported.
+  return config_.report_carry_after_s > 0.0 && !unconfirmed_done_.empty() &&
+         now_s_ - last_heard_s_ >= config_.report_carry_after_s;
+}
 
 void RobotBrain::heard_from(const radio::Envelope& e) {
   last_heard_s_ = now_s_;
@@ -63,6 +69,7 @@ void RobotBrain::register_handlers() {
       return;
     chooser_.on_job(team_of(e), now_s_);
     nearby_known_ = m.nearby_open;
+    ahead_ = m.ahead;
     start_job(m.job);
   });
   radio_.on<NoJobMsg>([this](const radio::Envelope& e, const NoJobMsg& m) {
@@ -72,10 +79,15 @@ void RobotBrain::register_handlers() {
     if (const auto next = chooser_.on_no_jobs(team_of(e), now_s_)) return send_request(*next);
     mode_ = Mode::kIdle;
     next_request_s_ = now_s_ + config_.request_retry_s;
-    // Nothing to do anywhere: clear the corridors (an idle robot parked in a doorway blocks
-    // the others) and wait at the start, still asking.
-    if ((state_.odometry_pose.position() - config_.start_m).norm() > 3.0)
-      go(Mode::kHeadingHome, config_.start_m);
+    // Nothing to do anywhere: clear the corridor (an idle robot in the middle of one blocks
+    // the others) by parking against the nearest wall, and wait there, still asking. Not at
+    // the start: a hundred robots crowding there jam the doors when the protect stage sends
+    // them out again, and spread out they keep the radio network up and are near new jobs.
+    const Eigen::Vector2d here = state_.odometry_pose.position();
+    if (const auto spot = planner_.wall_side_spot(here, config_.acts.guard_park_shift_m);
+        spot && (*spot - here).norm() > config_.acts.goal_tolerance_m && !act_) {
+      act_ = std::make_unique<GoTo>(planner_, *spot, config_.acts);
+    }
   });
   radio_.on<OpenJobsOfferMsg>([this](const radio::Envelope& e, const OpenJobsOfferMsg& m) {
     heard_from(e);
@@ -98,6 +110,7 @@ void RobotBrain::register_handlers() {
       [this](const radio::Envelope& e, const ClaimAcceptedMsg&) { heard_from(e); });
   radio_.on<ClaimRejectedMsg>([this](const radio::Envelope& e, const ClaimRejectedMsg& m) {
     heard_from(e);
+    std::erase_if(ahead_, [&](const Job& j) { return j.id == m.job; });
     if (job_ && job_->id == m.job && mode_ == Mode::kWorking) drop_job();
   });
   radio_.on<JobRevokedMsg>([this](const radio::Envelope& e, const JobRevokedMsg& m) {
@@ -173,12 +186,15 @@ void RobotBrain::finish_job(bool succeeded) {
       const auto p = position();
       const double d = std::hypot(p.x_m - job.position_m.x_m, p.y_m - job.position_m.y_m);
       event_log_("job " + std::to_string(job.id) + " given back " + std::to_string(std::lround(d)) +
-                 " m from its node: " + std::string(act_ ? act_->failure() : std::string_view("no act")));
+                 " m from its node, at (" + std::to_string(std::lround(p.x_m)) + ", " +
+                 std::to_string(std::lround(p.y_m)) + "): " +
+                 std::string(act_ ? act_->failure() : std::string_view("no act")));
     }
     radio_.send(to, JobAbandonedMsg({config_.robot, job.id}));
     drop_job();
     return;
   }
+  if (job_done_hook_) job_done_hook_(job);
   radio_.send(to, JobDoneMsg({config_.robot, job.id}));
   done_.insert(job.id);
   unconfirmed_done_.push_back(job);
@@ -197,13 +213,25 @@ bool RobotBrain::try_nearby() {
   for (const auto& j : nearby_known_)
     if (done_.count(j.id) == 0) open.push_back(j);
   nearby_known_ = open;
-  const auto pick = dispatch::pick_nearby_job(position(), open, config_.nearby_radius_m, *cost_);
-  if (!pick) return false;
-  for (const auto& j : open) {
-    if (j.id != pick->job) continue;
+  const auto claim = [&](const Job& j) {
     radio_.send(radio::kDispatcherBase + static_cast<int>(j.team), JobClaimMsg({config_.robot, j.id}));
     std::erase_if(nearby_known_, [&](const Job& k) { return k.id == j.id; });
+    std::erase_if(ahead_, [&](const Job& k) { return k.id == j.id; });
     start_job(j);
+  };
+  if (const auto pick = dispatch::pick_nearby_job(position(), open, config_.nearby_radius_m, *cost_)) {
+    for (const auto& j : open) {
+      if (j.id != pick->job) continue;
+      claim(j);
+      return true;
+    }
+  }
+  // Then the next job of our region's tour (partition): no round trip, so out of radio range
+  // the robot keeps working its region. A claim the dispatcher rejects drops the job.
+  std::erase_if(ahead_, [&](const Job& j) { return done_.count(j.id) != 0; });
+  if (!ahead_.empty()) {
+    const Job next = ahead_.front();
+    claim(next);
     return true;
   }
   return false;
@@ -213,6 +241,7 @@ void RobotBrain::go(Mode mode, const Eigen::Vector2d& goal_m) {
   act_ = std::make_unique<GoTo>(planner_, goal_m, config_.acts);
   job_.reset();
   mode_ = mode;
+  if (mode == Mode::kReturning) returning_since_s_ = now_s_;
 }
 
 void RobotBrain::send_status() {
@@ -279,13 +308,17 @@ void RobotBrain::step(double now_s) {
   const ActInput in{now_s, state_, sightings_};
   switch (mode_) {
     case Mode::kIdle:
+      if (act_ && act_->step(in, drive_) != ActStatus::kRunning) {  // parking out of the way
+        act_.reset();
+        drive_.stop();
+      }
       ask_for_work();
-      if (!heard_recently()) go(Mode::kReturning, config_.start_m);
+      if (should_head_back()) go(Mode::kReturning, config_.start_m);
       break;
     case Mode::kWaiting:
       if (const auto next = chooser_.poll(now_s)) send_request(*next);
       else if (!chooser_.pending()) mode_ = Mode::kIdle;
-      if (!heard_recently()) go(Mode::kReturning, config_.start_m);
+      if (should_head_back()) go(Mode::kReturning, config_.start_m);
       break;
     case Mode::kWorking: {
       const auto st = act_->step(in, drive_);
@@ -295,7 +328,7 @@ void RobotBrain::step(double now_s) {
     case Mode::kGuarding: act_->step(in, drive_); break;
     case Mode::kReturning:
       // Back toward the start while checking connectivity; nearby jobs meanwhile.
-      if (heard_recently()) {
+      if (last_heard_s_ > returning_since_s_) {
         drop_job();
         break;
       }

@@ -35,6 +35,33 @@ std::optional<CellIndex> PathPlanner::snap(CellIndex c) const {
   return best;
 }
 
+std::optional<Eigen::Vector2d> PathPlanner::wall_side_spot(const Eigen::Vector2d& p_m,
+                                                           double max_shift_m) const {
+  const auto from = snap(grid_.cell_at(p_m));
+  if (!from) return std::nullopt;
+  const int r = static_cast<int>(std::ceil(max_shift_m / grid_.resolution_m()));
+  std::optional<CellIndex> best;
+  int best_d2 = std::numeric_limits<int>::max();
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const int d2 = dx * dx + dy * dy;
+      if (d2 > r * r || d2 >= best_d2) continue;
+      const CellIndex c{from->x + dx, from->y + dy};
+      if (c.x < 0 || c.y < 0 || c.x >= grid_.width() || c.y >= grid_.height()) continue;
+      const std::size_t i = padded(c);
+      if (free_[i] == 0) continue;
+      const bool at_wall = free_[i - 1] == 0 || free_[i + 1] == 0 ||
+                           free_[i - static_cast<std::size_t>(stride_)] == 0 ||
+                           free_[i + static_cast<std::size_t>(stride_)] == 0;
+      if (!at_wall || !line_of_sight(*from, c)) continue;
+      best = c;
+      best_d2 = d2;
+    }
+  }
+  if (!best) return std::nullopt;
+  return grid_.cell_center(*best);
+}
+
 bool PathPlanner::line_of_sight(CellIndex a, CellIndex b) const { return sight(a, b, false); }
 
 bool PathPlanner::sight(CellIndex a, CellIndex b, bool with_obstacles) const {

@@ -108,14 +108,18 @@ TEST(Completion, RecordedOnceAndDuplicatesCounted) {
   Dispatcher d = with_line_jobs(managed());
   d.handle(request(1, 0, 0), 0.0);
   d.handle(JobDone{1, 1}, 12.0);
-  d.handle(JobDone{1, 1}, 13.0);   // relayed twice
+  const auto ack = d.handle(JobDone{1, 1}, 13.0);  // reported again: acknowledged
+  ASSERT_EQ(ack.size(), 1U);
+  ASSERT_TRUE(std::holds_alternative<ClaimAccepted>(ack[0]));
+  EXPECT_EQ(std::get<ClaimAccepted>(ack[0]).robot, 1U);
   d.handle(JobDone{2, 1}, 14.0);   // another robot also did it
   d.handle(JobDone{2, 77}, 15.0);  // not ours
   ASSERT_EQ(d.jobs().completions().size(), 1U);
   EXPECT_EQ(d.jobs().completions()[0].job, 1U);
   EXPECT_EQ(d.jobs().completions()[0].robot, 1U);
   EXPECT_DOUBLE_EQ(d.jobs().completions()[0].time_s, 12.0);
-  EXPECT_EQ(d.stats().duplicate_completions, 2U);
+  EXPECT_EQ(d.stats().duplicate_completions, 1U);
+  EXPECT_EQ(d.stats().repeated_reports, 1U);
   EXPECT_EQ(d.stats().unknown_completions, 1U);
 }
 

@@ -135,7 +135,9 @@ TEST(RobotBrain, GuardJobEndsInGuardingAndRelieveSendsHome) {
   EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kHeadingHome);
   w.run(20.0);
   EXPECT_NE(w.brain->mode(), RobotBrain::Mode::kGuarding);
-  EXPECT_LT((w.bot.s.odometry_pose.position() - Eigen::Vector2d(1.0, 1.0)).norm(), 0.5);
+  // Home, where with nothing to do it parks against the nearest wall (out of the way).
+  EXPECT_LT((w.bot.s.odometry_pose.position() - Eigen::Vector2d(1.0, 1.0)).norm(),
+            0.5 + ActParams{}.guard_park_shift_m);
 }
 
 TEST(RobotBrain, ConnectivityLossReturnsTowardStart) {

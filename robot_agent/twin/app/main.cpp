@@ -67,6 +67,12 @@ bool apply_config_file(const std::string& path, const CLI::App& app, twin::TwinC
   if (!given("--max-sim")) c.max_sim_s = mission.max_sim_s;
   c.failures = mission.failures;
   const YAML::Node d = (*root)["dispatcher"];
+  if (dc) c.dispatcher = *dc;
+  if (dc && d.IsMap() && d["requeue_after_s"]) c.requeue_after_s = dc->requeue_after_s;
+  if ((*root)["mission"] && (*root)["mission"]["connectivity_wait_s"])
+    c.connectivity_wait_s = mission.connectivity_wait_s;
+  if ((*root)["mission"] && (*root)["mission"]["report_carry_after_s"])
+    c.report_carry_after_s = mission.report_carry_after_s;
   if (dc && d.IsMap() && d["mode"] && !given("--mode")) c.mode = dc->mode;
   if (dc && d.IsMap() && d["strategy"] && !given("--strategy")) c.strategy = dc->strategy;
   if (congestion && !given("--congestion")) c.congestion = *congestion;
@@ -102,6 +108,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-sim", c.max_sim_s, "sim time limit, s")->capture_default_str();
   app.add_flag("--no-protect", no_protect, "stop when the search is complete");
   app.add_flag("--json", json, "also print a one-line JSON summary (last line)");
+  app.add_flag("--brain-events", c.brain_events,
+               "print the robots' events (jobs given back: why and where) to stderr");
   app.add_option("--out", out_dir, "folder for events.csv and events.jsonl (written while the run goes)");
   CLI11_PARSE(app, argc, argv);
   c.mode = mode == "auction" ? dispatch::DispatchMode::auction : dispatch::DispatchMode::managed;
@@ -125,7 +133,8 @@ int main(int argc, char** argv) {
   std::cout << "robots " << c.robots << " dispatchers " << c.dispatchers << " mode " << mode
             << " strategy " << strategy << " congestion " << congestion << " seed " << c.seed << '\n'
             << "search jobs " << r->search_jobs_done << "/" << r->search_jobs << ", completed at "
-            << opt(r->search_completion_s) << " s (lower bound " << r->lower_bound_s << " s)\n"
+            << opt(r->search_completion_s) << " s, done in the field at " << opt(r->search_done_in_field_s)
+            << " s (lower bound " << r->lower_bound_s << " s)\n"
             << "ooi found at " << opt(r->ooi_found_s) << " s; guard posts " << r->guard_posts_occupied
             << "/" << r->guard_posts << " occupied at " << opt(r->protect_complete_s) << " s\n"
             << "robots killed " << r->robots_killed << ", dispatchers killed " << r->dispatchers_killed
@@ -143,6 +152,7 @@ int main(int argc, char** argv) {
                      {"congestion", congestion},
                      {"seed", c.seed},
                      {"completion_s", completion},
+                     {"done_in_field_s", r->search_done_in_field_s.value_or(-1.0)},
                      {"lower_bound_s", r->lower_bound_s},
                      {"ratio", r->lower_bound_s > 0 && completion > 0 ? completion / r->lower_bound_s : -1.0},
                      {"jobs_done", r->search_jobs_done},

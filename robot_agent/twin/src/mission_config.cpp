@@ -33,6 +33,8 @@ MissionConfig read_mission_config(const YAML::Node& root, ConfigErrors& errors) 
   r.require(c.max_sim_s > 0, "max_sim_s", "must be > 0");
   r.get("connectivity_wait_s", c.connectivity_wait_s);
   r.require(c.connectivity_wait_s > 0, "connectivity_wait_s", "must be > 0");
+  r.get("report_carry_after_s", c.report_carry_after_s);
+  r.require(c.report_carry_after_s >= 0, "report_carry_after_s", "must be >= 0 (0: off)");
   r.get("record_dir", c.record_dir);
   r.get("mapping", c.mapping);
   c.failures = read_failures(r.raw("failures"), r.path_of("failures"), errors);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <set>
@@ -68,6 +69,7 @@ class Mission {
   void on_incoming(TeamSlot& t, const dispatch::Incoming& in);
   void add_jobs(const std::vector<dispatch::TeamJobs>& split);
   std::size_t occupied_posts() const;
+  bool search_done_in_field() const;
   void check_deaths();
   void fire_due_failures(double t);
   void fire(const FailureSpec& f, std::size_t entry, double t);
@@ -93,6 +95,8 @@ class Mission {
   std::vector<RobotSlot> robots_;
   std::vector<TeamSlot> teams_;
   std::set<dispatch::JobId> completed_;
+  /// Jobs some robot has finished in the field (ground truth, heard by a dispatcher or not).
+  std::set<dispatch::JobId> done_in_field_;
   std::map<dispatch::RobotId, dispatch::JobId> last_assigned_;
   std::size_t killed_ = 0;
   std::size_t dispatchers_killed_ = 0;
@@ -236,7 +240,7 @@ Expected<bool, std::string> Mission::setup() {
   for (int k = 0; k < c_.dispatchers; ++k) team_ids.push_back(static_cast<dispatch::TeamId>(k));
   const auto clock = [this] { return now(); };
   for (auto team : team_ids) {
-    dispatch::DispatcherConfig dc;
+    dispatch::DispatcherConfig dc = c_.dispatcher.value_or(dispatch::DispatcherConfig{});
     dc.team = team;
     dc.mode = c_.mode;
     dc.strategy = c_.strategy;
@@ -244,7 +248,7 @@ Expected<bool, std::string> Mission::setup() {
     dc.requeue_after_s = c_.requeue_after_s;
     dc.protect.enabled = c_.protect;
     // Far guards are out of range until the backbone is manned: do not take silence for death too soon.
-    dc.protect.guard_silent_after_s = 60.0;
+    if (!c_.dispatcher) dc.protect.guard_silent_after_s = 60.0;
     TeamSlot t;
     t.team = team;
     t.dispatcher = std::make_unique<dispatch::Dispatcher>(dc, cost_);
@@ -290,7 +294,14 @@ Expected<bool, std::string> Mission::setup() {
     bc.mode = c_.mode;
     bc.strategy = c_.strategy;
     bc.connectivity_wait_s = c_.connectivity_wait_s;
+    bc.report_carry_after_s = c_.report_carry_after_s;
     r.brain = std::make_unique<robot::RobotBrain>(bc, path_planner_, cost_, *r.body, *r.body, *r.radio);
+    if (c_.brain_events) {
+      r.brain->set_event_log([this, id](const std::string& m) {
+        std::fprintf(stderr, "%.1f robot %u: %s\n", now(), id, m.c_str());
+      });
+    }
+    r.brain->set_job_done_hook([this](const dispatch::Job& j) { done_in_field_.insert(j.id); });
     robots_.push_back(std::move(r));
   }
   auto split = commander_->start_search(c_.robots, now());
@@ -344,6 +355,14 @@ std::size_t Mission::occupied_posts() const {
   return n;
 }
 
+bool Mission::search_done_in_field() const {
+  const auto& jobs = commander_->search_jobs();
+  if (jobs.empty()) return false;
+  for (const auto& j : jobs)
+    if (done_in_field_.count(j.id) == 0) return false;
+  return true;
+}
+
 void Mission::check_deaths() {
   for (auto& r : robots_) {
     if (!r.alive) continue;
@@ -387,6 +406,7 @@ Expected<TwinResult, std::string> Mission::run() {
     if (!guards) return unexpected(guards.error());
     add_jobs(*guards);
     if (!result.search_completion_s && commander_->search_complete()) result.search_completion_s = t;
+    if (!result.search_done_in_field_s && search_done_in_field()) result.search_done_in_field_s = t;
     const bool search_done = result.search_completion_s.has_value();
     if (!c_.protect && search_done) break;
     if (c_.protect && search_done && !commander_->ooi()) break;  // nothing to protect

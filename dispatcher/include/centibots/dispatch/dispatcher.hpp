@@ -28,7 +28,11 @@ namespace centibots::dispatch {
 
 struct DispatchStats {
   std::size_t assignments = 0;
-  std::size_t duplicate_completions = 0;  ///< reports of a job already done (not re-recorded)
+  /// Reports of a job another robot had already done (the work was done twice; not re-recorded).
+  std::size_t duplicate_completions = 0;
+  /// The same robot reporting the same completion again (it had not heard us since): answered
+  /// with an acknowledgement, neither re-recorded nor counted as a duplicate.
+  std::size_t repeated_reports = 0;
   std::size_t unknown_completions = 0;    ///< reports of a job this dispatcher never had
   std::size_t requeued_jobs = 0;          ///< taken back from silent robots
   std::size_t reclaimed_jobs = 0;         ///< taken back from robots whose status disowned them
@@ -93,6 +97,8 @@ class Dispatcher {
   bool resend_held(RobotId robot, Out& out);
   void assign(RobotId robot, JobId job, Out& out);
   [[nodiscard]] std::vector<Job> nearby_of(const Job& job) const;
+  /// Partition: the next open jobs of the robot's region after `job` (JobAssignment::ahead).
+  [[nodiscard]] std::vector<Job> ahead_of(RobotId robot, const Job& job);
   [[nodiscard]] PreferenceParams params() const;
   void ensure_partition(double now_s);
   std::vector<JobId> home_jobs(RobotId robot, double now_s);

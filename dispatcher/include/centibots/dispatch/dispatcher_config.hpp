@@ -42,6 +42,9 @@ struct PartitionConfig {
   /// their number grows (at most once per rebuild_interval_s unless it grew by a quarter).
   std::optional<int> regions;
   double rebuild_interval_s = 1.0;
+  /// With each assignment go this many next jobs of the robot's region (JobAssignment::ahead);
+  /// 0 turns it off.
+  int ahead_jobs = 6;
 };
 
 struct ProtectConfig {

@@ -79,6 +79,11 @@ struct JobAssignment {
   /// Open jobs near the assigned one, which the robot may claim afterwards without asking
   /// (nearby strategy); empty when nearby jobs are disabled.
   std::vector<Job> nearby_open;
+  /// Partition strategy (ours): the next open jobs of the robot's own region, in its tour
+  /// order. The robot works through them without a round trip, claiming each as it starts it,
+  /// so a robot that finishes a job out of radio range keeps working its region instead of
+  /// idling until it finds the network again (the paper's 2-minute wait, 4.2).
+  std::vector<Job> ahead;
 };
 
 enum class NoJobReason : std::uint8_t {

@@ -41,6 +41,8 @@ struct ActParams {
   /// then it ends as if stuck (the body's follower may orbit a waypoint it cannot settle on).
   double time_budget_factor = 3.0;
   double nominal_speed_mps = 0.5;
+  /// A guard parks this far from its post at most, against the nearest wall (0: on the post).
+  double guard_park_shift_m = 1.0;
   double near_enough_m = 3.5;       ///< give up driving this close to the goal: count it reached
   double track_distance_m = 1.5;    ///< track keeps this far behind the target
   double track_lost_after_s = 10.0;
@@ -138,7 +140,7 @@ class SearchForAct final : public Act {
 /// the post. A replace act also names the relieved guard.
 class GuardAct final : public Act {
  public:
-  enum class Phase : std::uint8_t { kTravelling, kOnPost, kFailed };
+  enum class Phase : std::uint8_t { kTravelling, kParking, kOnPost, kFailed };
   GuardAct(const PathPlanner& planner, Eigen::Vector2d post_m, ActParams params,
            std::optional<std::uint32_t> relieves = std::nullopt);
   ActStatus step(const ActInput& in, Drive& drive) override;
@@ -147,12 +149,17 @@ class GuardAct final : public Act {
   }
   [[nodiscard]] std::string_view phase() const override;
   [[nodiscard]] Phase state() const { return phase_; }
-  [[nodiscard]] bool reached() const { return phase_ == Phase::kOnPost; }
+  [[nodiscard]] bool reached() const { return phase_ == Phase::kParking || phase_ == Phase::kOnPost; }
   [[nodiscard]] std::optional<std::uint32_t> relieves() const { return relieves_; }
   [[nodiscard]] std::string_view failure() const override { return go_.failure(); }
 
  private:
+  const PathPlanner& planner_;
+  ActParams params_;
   GoTo go_;
+  /// After arrival: the short drive to the wall side of the post (PathPlanner::wall_side_spot),
+  /// so a guard in a corridor does not block the robots still on their way to theirs.
+  std::optional<GoTo> park_;
   Phase phase_ = Phase::kTravelling;
   std::optional<std::uint32_t> relieves_;
 };

@@ -34,6 +34,9 @@ struct BrainConfig {
   ActParams acts;
   double status_period_s = 1.0;
   double connectivity_wait_s = 120.0;  ///< paper 4.2: "2 minutes" by default
+  /// Completions unconfirmed, nothing to do, nothing heard this long: head back to report
+  /// them now rather than after connectivity_wait_s (ours; 0 turns it off).
+  double report_carry_after_s = 15.0;
   double request_retry_s = 2.0;        ///< nobody had jobs: ask again after this long
   double battery_home_below = 0.15;    ///< charge in [0, 1]
   double ooi_retry_s = 2.0;
@@ -52,6 +55,9 @@ class RobotBrain {
   void step(double now_s);
   /// Where the brain tells why it gave a job back (a process logs it; the twin ignores it).
   void set_event_log(std::function<void(const std::string&)> log) { event_log_ = std::move(log); }
+  /// Called when this robot finishes a job in the field (its act succeeded), before the
+  /// dispatcher has heard of it: ground truth for measuring, never used by the brain itself.
+  void set_job_done_hook(std::function<void(const dispatch::Job&)> hook) { job_done_hook_ = std::move(hook); }
 
   [[nodiscard]] Mode mode() const { return mode_; }
   [[nodiscard]] std::string_view mode_name() const;
@@ -74,6 +80,7 @@ class RobotBrain {
   void send_status();
   void report_ooi();
   [[nodiscard]] bool heard_recently() const;
+  [[nodiscard]] bool should_head_back() const;
   [[nodiscard]] static dispatch::TeamId team_of(const radio::Envelope& e);
   [[nodiscard]] dispatch::Point2 position() const;
 
@@ -88,6 +95,8 @@ class RobotBrain {
   std::unique_ptr<Act> act_;
   std::optional<dispatch::Job> job_;
   std::vector<dispatch::Job> nearby_known_;
+  /// The rest of our region's tour as of the last assignment (partition strategy).
+  std::vector<dispatch::Job> ahead_;
   std::set<dispatch::JobId> done_;
   /// Completions not yet known to have arrived (no answer from that dispatcher since):
   /// re-sent before every request, so a JobDone lost out of range is not lost for good.
@@ -97,6 +106,7 @@ class RobotBrain {
   std::vector<Sighting> sightings_;
   double now_s_ = 0.0;
   double last_heard_s_ = 0.0;
+  double returning_since_s_ = 0.0;
   double next_status_s_ = 0.0;
   double next_request_s_ = 0.0;
   double next_done_resend_s_ = 0.0;
@@ -105,6 +115,7 @@ class RobotBrain {
   double next_ooi_s_ = 0.0;
   bool ooi_acked_ = false;
   std::function<void(const std::string&)> event_log_;
+  std::function<void(const dispatch::Job&)> job_done_hook_;
 };
 
 }  // namespace centibots::robot

@@ -61,6 +61,11 @@ class PathPlanner {
                                                       const Eigen::Vector2d& goal_m,
                                                       const std::vector<PlanObstacle>& avoid,
                                                       const PlanStop& stop = {}) const;
+  /// The free cell nearest `p_m` (within `max_shift_m`, in straight sight of it) that touches
+  /// the inflated walls: where a robot that stays put (a guard on its post) parks so that the
+  /// others can pass it in a corridor. Nullopt when there is none.
+  [[nodiscard]] std::optional<Eigen::Vector2d> wall_side_spot(const Eigen::Vector2d& p_m,
+                                                              double max_shift_m) const;
   /// True when the straight segment crosses only free cells.
   [[nodiscard]] bool line_of_sight(CellIndex a, CellIndex b) const;
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }

@@ -38,6 +38,10 @@ struct MissionConfig {
   double max_sim_s = 3600.0;
   /// Robots: connectivity loss wait before driving home (paper 4.2: 2 min).
   double connectivity_wait_s = 120.0;
+  /// Robots: with completions no dispatcher has confirmed, no work left and nothing heard for
+  /// this long, drive back toward the start at once to report them (ours; 0: the paper's
+  /// behaviour, wait connectivity_wait_s like any idle robot).
+  double report_carry_after_s = 15.0;
   /// Stage 1, mapping (issue 6): the building is unknown; the commander waits until
   /// map_publisher (map_publisher.mode: fuse) says the fused map is final, then places the
   /// search on it. False: the known map (mission.map) from the start.

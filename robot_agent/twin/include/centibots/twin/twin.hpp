@@ -43,14 +43,23 @@ struct TwinConfig {
   /// Stop the search when the OOI is found (the paper's mission) instead of finishing it.
   bool protect_after_search = true;
   double requeue_after_s = 30.0;
+  /// The mission YAML's `dispatcher` section, when one was given: every team dispatcher starts
+  /// from it (as the dispatcher processes do); mode, strategy and requeue_after_s above win.
+  std::optional<dispatch::DispatcherConfig> dispatcher;
   /// The robots' connectivity wait (paper 4.2 uses 2 min; the twin's building is small and
   /// its radio short, so robots head back sooner by default).
   double connectivity_wait_s = 30.0;
+  double report_carry_after_s = 15.0;  ///< MissionConfig::report_carry_after_s
+  /// Print what the brains tell (why a job was given back, where) to stderr, with sim time.
+  bool brain_events = false;
 };
 
 struct TwinResult {
   MissionRecord record;
-  std::optional<double> search_completion_s;
+  std::optional<double> search_completion_s;  ///< when the dispatchers had heard of every search job
+  /// When robots had finished every search job in the field (ground truth; the news may reach
+  /// the command center later, when the robots are back in radio contact).
+  std::optional<double> search_done_in_field_s;
   std::optional<double> ooi_found_s;
   std::optional<double> protect_complete_s;  ///< every guard post occupied
   std::size_t search_jobs = 0;
