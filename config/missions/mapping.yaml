@@ -14,7 +14,8 @@ mission:
   guard_fraction: 0.8
   protect_hold_s: 20.0
   max_sim_s: 7200.0
-  connectivity_wait_s: 120.0
+  connectivity_wait_s: 120.0   # paper 4.2: an idle robot that hears nothing waits 2 min, then heads back
+  report_carry_after_s: 15.0   # ours: with completions nobody confirmed, head back after 15 s (0: off)
 map_publisher:
   mode: fuse
   # state_dir: where the fusion state and map.yaml go; required unless mission.record_dir is
