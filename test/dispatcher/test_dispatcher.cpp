@@ -265,3 +265,53 @@ TEST(HandOver, ReleaseGivesEveryUnfinishedJobAndAddIgnoresKnownIds) {
 
 }  // namespace
 }  // namespace centibots::dispatch
+
+namespace centibots::dispatch {
+namespace {
+
+TEST(PartitionAhead, AnAssignmentCarriesTheNextJobsOfTheRobotsRegion) {
+  DispatcherConfig c = managed(StrategyKind::partition);
+  c.partition.regions = 1;  // one region: every job is robot 1's
+  c.partition.ahead_jobs = 2;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(1, 1, 0), job_at(2, 2, 0), job_at(3, 3, 0), job_at(4, 4, 0)});
+  const auto a = of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
+  ASSERT_EQ(a.size(), 1U);
+  ASSERT_EQ(a[0].ahead.size(), 2U);  // capped at ahead_jobs
+  for (const auto& j : a[0].ahead) EXPECT_NE(j.id, a[0].job.id);
+  // The ahead jobs are still open: the robot claims each as it starts it.
+  for (const auto& j : a[0].ahead) EXPECT_TRUE(d.jobs().is_open(j.id));
+  const auto claimed = d.handle(JobClaim{1, a[0].ahead[0].id}, 1.0);
+  EXPECT_EQ(of_type<ClaimRejected>(claimed).size(), 0U);
+  EXPECT_EQ(d.jobs().holder(a[0].ahead[0].id), 1U);
+}
+
+TEST(PartitionAhead, OtherStrategiesAndZeroSendNone) {
+  Dispatcher closest = with_line_jobs(managed(StrategyKind::closest));
+  EXPECT_TRUE(of_type<JobAssignment>(closest.handle(request(1, 0, 0), 0.0))[0].ahead.empty());
+  DispatcherConfig c = managed(StrategyKind::partition);
+  c.partition.ahead_jobs = 0;
+  Dispatcher off = with_line_jobs(c);
+  EXPECT_TRUE(of_type<JobAssignment>(off.handle(request(1, 0, 0), 0.0))[0].ahead.empty());
+}
+
+TEST(Status, ARobotOnAJobSomebodyElseHoldsIsToldAgain) {
+  Dispatcher d = with_line_jobs(managed());
+  ASSERT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 1U);
+  ASSERT_EQ(assigned(d.handle(request(2, 0, 0), 0.0)), 4U);
+  // Robot 2 says it is on job 1 (its revocation was lost while it was out of range).
+  auto s = status(2, 0.5, 0.0, 1.0, TaskStatus::travelling);
+  s.current_job = 1;
+  const auto revoked = of_type<JobRevoked>(d.handle(s, 1.0));
+  ASSERT_EQ(revoked.size(), 1U);
+  EXPECT_EQ(revoked[0].robot, 2U);
+  EXPECT_EQ(revoked[0].job, 1U);
+  EXPECT_EQ(d.jobs().holder(1), 1U);  // the holder keeps it
+  // Its own job named: nothing to say.
+  auto own = status(1, 0.5, 0.0, 1.0, TaskStatus::travelling);
+  own.current_job = 1;
+  EXPECT_TRUE(of_type<JobRevoked>(d.handle(own, 1.0)).empty());
+}
+
+}  // namespace
+}  // namespace centibots::dispatch

@@ -207,3 +207,52 @@ TEST(RobotBrain, UnacknowledgedOoiIsCarriedHome) {
 
 }  // namespace
 }  // namespace centibots::robot
+
+namespace centibots::robot {
+namespace {
+
+TEST(RobotBrain, OutOfRangeItWorksOnThroughItsRegionsNextJobs) {
+  World w;
+  dispatch::DispatcherConfig dc;
+  dc.strategy = dispatch::StrategyKind::partition;
+  dc.partition.regions = 1;
+  dc.nearby.enabled = false;
+  w.dispatcher = dispatch::Dispatcher(dc, w.cost);
+  w.dispatcher.add_jobs({job(1, 3.0, 3.0), job(2, 4.0, 1.5)});
+  w.run(0.5);
+  ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kWorking);
+  ASSERT_TRUE(w.brain->job().has_value());
+  const auto first = w.brain->job()->id;
+  w.bus.connected = false;  // out of range from here on: no request can be answered
+  for (int i = 0; i < 600 && w.brain->jobs_done() < 2; ++i) w.run(0.1);
+  EXPECT_EQ(w.brain->jobs_done(), 2U) << "it did not take its region's next job without asking";
+  EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 0U);  // nothing heard yet
+  w.bus.connected = true;  // back in range: both completions arrive
+  w.run(10.0);
+  EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 2U);
+  EXPECT_EQ(w.dispatcher.jobs().holder(first), 1U);
+}
+
+TEST(RobotBrain, UnreportedCompletionsSendItBackBeforeTheConnectivityWait) {
+  for (const double carry_after_s : {0.0, 5.0}) {
+    BrainConfig c;
+    c.connectivity_wait_s = 120.0;
+    c.report_carry_after_s = carry_after_s;
+    World w(c);
+    w.dispatcher.add_jobs({job(1, 8.0, 4.0)});
+    w.run(0.5);
+    ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kWorking);
+    w.bus.connected = false;  // the JobDone will not get through
+    for (int i = 0; i < 600 && w.brain->jobs_done() < 1; ++i) w.run(0.1);
+    ASSERT_EQ(w.brain->jobs_done(), 1U);
+    w.run(10.0);
+    if (carry_after_s > 0.0) {
+      EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kReturning) << w.brain->mode_name();
+    } else {  // the paper's behaviour: it waits the 2 minutes out where it is
+      EXPECT_NE(w.brain->mode(), RobotBrain::Mode::kReturning) << w.brain->mode_name();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace centibots::robot

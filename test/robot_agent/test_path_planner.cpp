@@ -91,3 +91,26 @@ TEST(PathPlanner, AnObstacleOverTheGoalIsIgnored) {
 
 }  // namespace
 }  // namespace centibots::robot
+
+namespace centibots::robot {
+namespace {
+
+TEST(PathPlanner, WallSideSpotIsTheNearestFreeCellAgainstAWall) {
+  const PathPlanner p(inflate_obstacles(test::room(true), 0.2));
+  // 0.8 m from the wall at x = 5 m (the inflated wall ends about 0.3 m from it).
+  const Eigen::Vector2d near_wall(4.2, 1.5);
+  const auto spot = p.wall_side_spot(near_wall, 1.0);
+  ASSERT_TRUE(spot.has_value());
+  EXPECT_LE((*spot - near_wall).norm(), 1.0 + 1e-9);
+  EXPECT_GT(spot->x(), near_wall.x());  // toward the wall, not away from it
+  const auto c = p.grid().cell_at(*spot);
+  EXPECT_TRUE(p.grid().is_free(c));
+  const bool touches = !p.grid().is_free({c.x + 1, c.y}) || !p.grid().is_free({c.x - 1, c.y}) ||
+                       !p.grid().is_free({c.x, c.y + 1}) || !p.grid().is_free({c.x, c.y - 1});
+  EXPECT_TRUE(touches);
+  // In the middle of the open half-room no wall is within 1 m: nowhere to park.
+  EXPECT_FALSE(p.wall_side_spot({2.5, 3.0}, 1.0).has_value());
+}
+
+}  // namespace
+}  // namespace centibots::robot
