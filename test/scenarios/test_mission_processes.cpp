@@ -6,7 +6,7 @@
 //  (b) 10 % of the robots are SIGKILLed during the search: every search job still completes;
 //  (c) three team dispatchers, the busiest one SIGKILLed mid-search: no job is lost.
 // The robot count is CENTIBOTS_SCENARIO_ROBOTS (default 30, so CI stays within its time; the
-// issue's 100-robot runs use the same test with the variable set).
+// issue's 100-robot runs use the same test with the variable set, and CENTIBOTS_SCENARIO_RTF=1).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -35,6 +35,13 @@ int scenario_robots() {
   return v != nullptr ? std::max(5, std::atoi(v)) : 30;
 }
 
+/// Sim time runs this many times faster than wall time (CENTIBOTS_SCENARIO_RTF, default 4;
+/// 100 robot processes on 2 cores keep up with about 1).
+std::string scenario_rtf() {
+  const char* v = std::getenv("CENTIBOTS_SCENARIO_RTF");
+  return v != nullptr && std::atof(v) > 0 ? std::string(v) : std::string("4");
+}
+
 /// A launched run, stopped (by pid, through scripts/stop) whatever the test's outcome.
 class LaunchedRun {
  public:
@@ -51,7 +58,7 @@ class LaunchedRun {
                       " --set mission.dispatchers=" + std::to_string(dispatchers) +
                       " --set mission.protect=" + (protect ? "true" : "false") +
                       " --set mission.record_dir=" + dir_ + "/record --set mission.max_sim_s=3000" +
-                      " --set sim_world.real_time_factor=4";
+                      " --set sim_world.real_time_factor=" + scenario_rtf();
     const auto r = run_command(cmd);
     launched_ = r.status == 0;
     launch_error_ = r.err;
@@ -100,7 +107,8 @@ class LaunchedRun {
   std::string launch_error_;
 };
 
-constexpr double kMissionTimeoutS = 900.0;
+/// Wall time a mission may take: an hour of sim time (mission.max_sim_s is 3000 s).
+const double kMissionTimeoutS = 3600.0 / std::stod(scenario_rtf());
 
 // (a) The search finds the OOI and the protect stage ends with every guard post occupied
 // and held for mission.protect_hold_s.
