@@ -7,6 +7,14 @@ namespace {
 double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 }  // namespace
 
+std::optional<Eigen::Vector2d> parking_spot(const PathPlanner& planner, const Eigen::Vector2d& here_m,
+                                            const ActParams& params) {
+  if (params.guard_park_shift_m <= 0.0) return std::nullopt;
+  const auto spot = planner.wall_side_spot(here_m, params.guard_park_shift_m);
+  if (!spot || (*spot - here_m).norm() <= params.goal_tolerance_m) return std::nullopt;
+  return spot;
+}
+
 // ---- GoTo
 GoTo::GoTo(const PathPlanner& planner, Eigen::Vector2d goal_m, ActParams params)
     : planner_(planner), goal_m_(std::move(goal_m)), params_(params) {}
@@ -203,13 +211,9 @@ ActStatus GuardAct::step(const ActInput& in, Drive& drive) {
     if (st == ActStatus::kFailed) phase_ = Phase::kFailed;
     if (st == ActStatus::kSucceeded) {
       phase_ = Phase::kOnPost;
-      const Eigen::Vector2d here = in.body.odometry_pose.position();
-      if (params_.guard_park_shift_m > 0.0) {
-        if (const auto spot = planner_.wall_side_spot(here, params_.guard_park_shift_m);
-            spot && (*spot - here).norm() > params_.goal_tolerance_m) {
-          park_.emplace(planner_, *spot, params_);
-          phase_ = Phase::kParking;
-        }
+      if (const auto spot = parking_spot(planner_, in.body.odometry_pose.position(), params_)) {
+        park_.emplace(planner_, *spot, params_);
+        phase_ = Phase::kParking;
       }
     }
   }

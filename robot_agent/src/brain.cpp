@@ -83,9 +83,8 @@ void RobotBrain::register_handlers() {
     // the others) by parking against the nearest wall, and wait there, still asking. Not at
     // the start: a hundred robots crowding there jam the doors when the protect stage sends
     // them out again, and spread out they keep the radio network up and are near new jobs.
-    const Eigen::Vector2d here = state_.odometry_pose.position();
-    if (const auto spot = planner_.wall_side_spot(here, config_.acts.guard_park_shift_m);
-        spot && (*spot - here).norm() > config_.acts.goal_tolerance_m && !act_) {
+    if (act_) return;
+    if (const auto spot = parking_spot(planner_, state_.odometry_pose.position(), config_.acts)) {
       act_ = std::make_unique<GoTo>(planner_, *spot, config_.acts);
     }
   });

@@ -20,9 +20,10 @@ import json
 import re
 from pathlib import Path
 
+from figures.common import PROTECT_FIRST_JOB_ID  # noqa: F401 (re-exported for plots and summary)
+
 from . import maps
 
-PROTECT_FIRST_JOB_ID = 100000  # twin::CommanderConfig::protect_first_id: search ids are below
 REPO = Path(__file__).resolve().parents[3]
 OFFICE = REPO / "config" / "buildings" / "office.yaml"
 

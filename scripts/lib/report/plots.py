@@ -6,6 +6,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from figures.common import step_xy
+
 from . import maps
 from .inputs import PROTECT_FIRST_JOB_ID, RunInputs
 
@@ -31,17 +33,6 @@ def _save(fig, path: Path) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt().close(fig)
-
-
-def _step(times: list[float], t_end: float | None) -> tuple[list[float], list[int]]:
-    xs, ys = [0.0], [0]
-    for k, t in enumerate(sorted(times), 1):
-        xs += [t, t]
-        ys += [k - 1, k]
-    if t_end is not None and t_end > xs[-1]:
-        xs.append(t_end)
-        ys.append(ys[-1])
-    return xs, ys
 
 
 def _end_s(inp: RunInputs, summary: dict) -> float | None:
@@ -76,10 +67,10 @@ def jobs(inp: RunInputs, summary: dict, path: Path) -> str:
     search_t = [t for j, t in done.items() if is_search(j)]
     guard_t = [t for j, t in done.items() if not is_search(j)]
     fig, ax = plt().subplots(figsize=(8, 4.5))
-    xs, ys = _step(search_t, end)
+    xs, ys = step_xy(sorted(search_t), end)
     ax.plot(xs, ys, label="search jobs completed", color="tab:blue")
     if guard_t:
-        xs, ys = _step(guard_t, end)
+        xs, ys = step_xy(sorted(guard_t), end)
         ax.plot(xs, ys, label="guard jobs reported completed", color="tab:orange", lw=0.9)
     posts = [(p["sim_s"], p["posts_occupied"]) for p in prog if p.get("posts_total")]
     if posts:

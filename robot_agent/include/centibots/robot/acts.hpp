@@ -138,6 +138,12 @@ class SearchForAct final : public Act {
 /// guard(agent, object) and replace(agent1, agent2): go to the post and stay. Both succeed
 /// on arrival once (reached() turns true; the brain reports) and then keep running, holding
 /// the post. A replace act also names the relieved guard.
+/// Where a robot that stays put parks so that others can pass it: the wall side of where it
+/// is (PathPlanner::wall_side_spot, within params.guard_park_shift_m); nullopt when it is
+/// there already or parking is off.
+std::optional<Eigen::Vector2d> parking_spot(const PathPlanner& planner, const Eigen::Vector2d& here_m,
+                                            const ActParams& params);
+
 class GuardAct final : public Act {
  public:
   enum class Phase : std::uint8_t { kTravelling, kParking, kOnPost, kFailed };
