@@ -35,15 +35,12 @@ BodyLink::BodyLink(Participant& participant, int robot_id, Handlers handlers, bo
   command_writer_ = participant_.make_writer(participant_.topic<msg::BodyCommandPubSubType>(topics::kBodyCommand),
                                              "body_command_writer");
 
-  auto add_reader = [&](dds::Topic* topic, const char* name, std::function<void(dds::DataReader*)> on_data) {
-    auto* cft = participant_.filtered_topic(topic, std::string(name) + "/robot_" + std::to_string(robot_id),
-                                            0, {robot_id});
-    filters_.push_back(cft);
+  // Each body's samples come on the robot's own topics (topics::receiver_topic).
+  auto add_reader = [&](dds::Topic* topic, std::function<void(dds::DataReader*)> on_data) {
     listeners_.push_back(std::make_unique<Listener>(std::move(on_data)));
-    readers_.push_back(participant_.make_reader(cft != nullptr ? static_cast<dds::TopicDescription*>(cft) : topic,
-                                                "body_state_reader", listeners_.back().get(), 1));
+    readers_.push_back(participant_.make_reader(topic, "body_state_reader", listeners_.back().get(), 1));
   };
-  add_reader(participant_.topic<msg::BodyStatePubSubType>(topics::kBodyState), topics::kBodyState,
+  add_reader(participant_.topic<msg::BodyStatePubSubType>(topics::receiver_topic(topics::kBodyState, robot_id)),
              [this](dds::DataReader* r) {
                drain<msg::BodyState>(r, [this](const msg::BodyState& m) {
                  if (m.robot_id() != robot_id_) return;
@@ -57,7 +54,7 @@ BodyLink::BodyLink(Participant& participant, int robot_id, Handlers handlers, bo
                  if (handlers_.on_state) handlers_.on_state(s);
                });
              });
-  add_reader(participant_.topic<msg::CameraMsgPubSubType>(topics::kBodyCamera), topics::kBodyCamera,
+  add_reader(participant_.topic<msg::CameraMsgPubSubType>(topics::receiver_topic(topics::kBodyCamera, robot_id)),
              [this](dds::DataReader* r) {
                drain<msg::CameraMsg>(r, [this](const msg::CameraMsg& m) {
                  if (m.robot_id() != robot_id_ || !handlers_.on_camera) return;
@@ -69,7 +66,7 @@ BodyLink::BodyLink(Participant& participant, int robot_id, Handlers handlers, bo
                });
              });
   if (want_laser) {
-    add_reader(participant_.topic<msg::LaserScanMsgPubSubType>(topics::kBodyLaser), topics::kBodyLaser,
+    add_reader(participant_.topic<msg::LaserScanMsgPubSubType>(topics::receiver_topic(topics::kBodyLaser, robot_id)),
                [this](dds::DataReader* r) {
                  drain<msg::LaserScanMsg>(r, [this](const msg::LaserScanMsg& m) {
                    if (m.robot_id() != robot_id_ || !handlers_.on_laser) return;
@@ -89,9 +86,6 @@ BodyLink::~BodyLink() {
     }
   }
   participant_.delete_writer(command_writer_);
-  for (auto* f : filters_) {
-    if (f != nullptr) participant_.get().delete_contentfilteredtopic(f);
-  }
 }
 
 std::uint32_t BodyLink::send(int kind, double v, double w, const std::vector<std::pair<double, double>>& wp,

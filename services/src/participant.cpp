@@ -117,19 +117,21 @@ dds::ContentFilteredTopic* Participant::filtered_topic(dds::Topic* topic, const 
 }
 
 dds::DataWriter* Participant::make_writer(dds::Topic* topic, const std::string& profile,
-                                          dds::DataWriterListener* listener) {
+                                          dds::DataWriterListener* listener, int max_instances_hint) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   publisher_->get_datawriter_qos_from_profile(profile, qos);
   // Data sharing would give every writer its own /dev/shm segment, which `fastdds shm clean`
   // does not reclaim after a SIGKILL; the shared-memory transport is enough for our sizes.
   qos.data_sharing().off();
   // Keyed writers (one instance per robot) need room for every robot too.
-  const int instances = config_.max_robots + 64;
+  const int instances = max_instances_hint > 0 ? max_instances_hint : config_.max_robots + 64;
   const int depth = qos.history().depth > 0 ? qos.history().depth : 1;
   qos.resource_limits().max_instances = instances;
   qos.resource_limits().max_samples_per_instance = depth;
   qos.resource_limits().max_samples = instances * depth;
-  qos.resource_limits().allocated_samples = std::min(instances * depth, 64);
+  // Preallocated payloads: sim_world keeps hundreds of one-receiver writers (receiver_writers.hpp),
+  // and 64 radio frames of 8 KiB each for every one of them would be half a megabyte a robot.
+  qos.resource_limits().allocated_samples = std::min(instances * depth, max_instances_hint > 0 ? 4 : 64);
   // Writer-side filtering is done for at most this many content-filtered readers (Fast DDS
   // default 32); past it every sample for robot 7 also wakes the other 199 robots.
   // Grown as readers match, not preallocated: most writers have no filtered reader.
@@ -150,7 +152,7 @@ dds::DataReader* Participant::make_reader(dds::TopicDescription* topic, const st
   const int depth = qos.history().depth > 0 ? qos.history().depth : 1;
   qos.resource_limits().max_samples_per_instance = depth;
   qos.resource_limits().max_samples = instances * depth;
-  qos.resource_limits().allocated_samples = std::min(instances * depth, 64);
+  qos.resource_limits().allocated_samples = std::min(instances * depth, max_instances_hint > 0 ? 4 : 64);
   return subscriber_->create_datareader(topic, qos, listener);
 }
 

@@ -17,7 +17,7 @@ namespace centibots {
 class SimRadioTransport::Listener final : public dds::DataReaderListener {
  public:
   explicit Listener(SimRadioTransport& t) : t_(t) {}
-  void on_data_available(dds::DataReader*) override { t_.on_data(); }
+  void on_data_available(dds::DataReader* r) override { t_.on_data(r); }
 
  private:
   SimRadioTransport& t_;
@@ -27,26 +27,24 @@ SimRadioTransport::SimRadioTransport(Participant& participant, int address)
     : participant_(participant), address_(address) {
   auto* up = participant_.topic<msg::RadioFramePubSubType>(topics::kRadioUplink);
   writer_ = participant_.make_writer(up, "radio_writer");
-  auto* down = participant_.topic<msg::RadioDeliveryPubSubType>(topics::kRadioDownlink);
-  // Base-station services also hear broadcasts that reached the command center.
-  const int also = radio::is_base_station(address) ? radio::kAllBaseServices : address;
-  filtered_ = participant_.filtered_topic(down, std::string(topics::kRadioDownlink) + "/to_" + std::to_string(address),
-                                          /*receiver*/ 0, {address, also});
   listener_ = std::make_unique<Listener>(*this);
-  reader_ = participant_.make_reader(filtered_ != nullptr ? static_cast<dds::TopicDescription*>(filtered_) : down,
-                                     "radio_reader", listener_.get(),
-                                     // Instances are receivers: ours, and kAllBaseServices for a base
-                                     // service. A reader sized for one silently refuses the second.
-                                     also == address ? 1 : 2);
+  // Our deliveries come on our own topic; a base-station service also hears, on a second
+  // topic, the broadcasts that reached the command center (receiver kAllBaseServices).
+  std::vector<int> receivers{address};
+  if (radio::is_base_station(address)) receivers.push_back(radio::kAllBaseServices);
+  for (int receiver : receivers) {
+    auto* down = participant_.topic<msg::RadioDeliveryPubSubType>(topics::receiver_topic(topics::kRadioDownlink, receiver));
+    readers_.push_back(participant_.make_reader(down, "radio_reader", listener_.get(), 1));
+  }
 }
 
 SimRadioTransport::~SimRadioTransport() {
-  if (reader_ != nullptr) {
-    reader_->set_listener(nullptr);
-    participant_.delete_reader(reader_);
+  for (auto* reader : readers_) {
+    if (reader == nullptr) continue;
+    reader->set_listener(nullptr);
+    participant_.delete_reader(reader);
   }
   participant_.delete_writer(writer_);
-  if (filtered_ != nullptr) participant_.get().delete_contentfilteredtopic(filtered_);
 }
 
 bool SimRadioTransport::transmit(const radio::Frame& frame) {
@@ -59,10 +57,13 @@ void SimRadioTransport::set_receiver(std::function<void(const radio::Frame&)> re
   receiver_.set(std::move(receiver));
 }
 
-void SimRadioTransport::on_data() {
+void SimRadioTransport::on_data(dds::DataReader* reader) {
+  // A base service has two readers: its receiver is called from one of them at a time,
+  // as it was when there was one.
+  std::lock_guard lock(on_data_mutex_);
   msg::RadioDelivery m;
   dds::SampleInfo info;
-  while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+  while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     const bool for_us = m.receiver() == address_ ||
                         (m.receiver() == radio::kAllBaseServices && radio::is_base_station(address_));

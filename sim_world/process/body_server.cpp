@@ -21,13 +21,14 @@ class BodyServer::Listener final : public dds::DataReaderListener {
   BodyServer& s_;
 };
 
-BodyServer::BodyServer(Participant& participant) : participant_(participant) {
+BodyServer::BodyServer(Participant& participant)
+    : participant_(participant),
+      state_(participant, topics::kBodyState, "body_state_writer"),
+      laser_(participant, topics::kBodyLaser, "body_state_writer"),
+      camera_(participant, topics::kBodyCamera, "body_state_writer") {
   listener_ = std::make_unique<Listener>(*this);
   commands_ = participant_.make_reader(participant_.topic<msg::BodyCommandPubSubType>(topics::kBodyCommand),
                                        "body_command_reader", listener_.get());
-  state_ = participant_.make_writer(participant_.topic<msg::BodyStatePubSubType>(topics::kBodyState), "body_state_writer");
-  laser_ = participant_.make_writer(participant_.topic<msg::LaserScanMsgPubSubType>(topics::kBodyLaser), "body_state_writer");
-  camera_ = participant_.make_writer(participant_.topic<msg::CameraMsgPubSubType>(topics::kBodyCamera), "body_state_writer");
   truth_ = participant_.make_writer(participant_.topic<msg::GroundTruthMsgPubSubType>(topics::kGroundTruth),
                                     "ground_truth_writer");
 }
@@ -38,9 +39,12 @@ BodyServer::~BodyServer() {
     participant_.delete_reader(commands_);
   }
   participant_.delete_writer(truth_);
-  participant_.delete_writer(state_);
-  participant_.delete_writer(laser_);
-  participant_.delete_writer(camera_);
+}
+
+void BodyServer::open(int robot_id, bool with_laser) {
+  state_.open(robot_id);
+  camera_.open(robot_id);
+  if (with_laser) laser_.open(robot_id);
 }
 
 void BodyServer::on_data() {
@@ -96,7 +100,7 @@ void BodyServer::publish_state(const world::RobotState& s, double stamp_s, std::
   m.bumped(s.bumped);
   m.waypoints_done(s.waypoints_done);
   m.last_command_sequence(last_command_sequence);
-  state_->write(&m);
+  state_.write(static_cast<int>(s.id), &m);
 }
 
 void BodyServer::publish_laser(int robot_id, const world::LaserScan& scan) {
@@ -110,7 +114,7 @@ void BodyServer::publish_laser(int robot_id, const world::LaserScan& scan) {
   m.angle_increment_rad(scan.angle_increment_rad);
   m.range_max_m(scan.max_range_m);
   m.ranges_m(scan.ranges_m);
-  laser_->write(&m);
+  laser_.write(robot_id, &m);
 }
 
 void BodyServer::publish_camera(int robot_id, const world::CameraFrame& frame) {
@@ -125,7 +129,7 @@ void BodyServer::publish_camera(int robot_id, const world::CameraFrame& frame) {
     dm.bearing_rad(d.bearing_rad);
     m.detections().push_back(dm);
   }
-  camera_->write(&m);
+  camera_.write(robot_id, &m);
 }
 
 bool BodyServer::ground_truth_wanted() const {

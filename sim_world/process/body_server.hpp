@@ -1,7 +1,7 @@
 #pragma once
 // sim_world's end of body I/O: every robot's commands come in on one reader (queued for the
-// simulation thread); each body's state, laser and camera go out keyed by robot id, and the
-// robots' content filters make the writer send each robot only its own samples.
+// simulation thread); each body's state, laser and camera go out on that robot's own topics
+// (topics::receiver_topic), so a robot matches only its own body's writers.
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "centibots/services/participant.hpp"
+#include "centibots/services/receiver_writers.hpp"
 #include "centibots/world/world.hpp"
+#include <centibots_idl/BodyPubSubTypes.h>
 
 namespace centibots {
 
@@ -31,6 +33,9 @@ class BodyServer {
   BodyServer(const BodyServer&) = delete;
   BodyServer& operator=(const BodyServer&) = delete;
 
+  /// Creates robot `robot_id`'s writers (at its hello), so its readers match before its
+  /// first state goes out.
+  void open(int robot_id, bool with_laser);
   /// Commands received since the last call, in arrival order.
   std::vector<BodyCommandIn> take_commands();
   void publish_state(const world::RobotState& s, double stamp_s, std::uint32_t last_command_sequence);
@@ -48,9 +53,9 @@ class BodyServer {
   Participant& participant_;
   std::unique_ptr<Listener> listener_;
   dds::DataReader* commands_ = nullptr;
-  dds::DataWriter* state_ = nullptr;
-  dds::DataWriter* laser_ = nullptr;
-  dds::DataWriter* camera_ = nullptr;
+  ReceiverWriters<msg::BodyStatePubSubType> state_;
+  ReceiverWriters<msg::LaserScanMsgPubSubType> laser_;
+  ReceiverWriters<msg::CameraMsgPubSubType> camera_;
   dds::DataWriter* truth_ = nullptr;
   std::mutex mutex_;
   std::vector<BodyCommandIn> queue_;

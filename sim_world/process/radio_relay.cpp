@@ -70,11 +70,17 @@ struct RadioRelay::Outgoing {
 };
 
 RadioRelay::RadioRelay(Participant& participant, world::NodeId base_station_node)
-    : participant_(participant), base_node_(base_station_node) {
+    : participant_(participant),
+      base_node_(base_station_node),
+      downlink_(participant, topics::kRadioDownlink, "radio_downlink_writer") {
   listener_ = std::make_unique<Listener>(*this);
   uplink_ = participant_.make_reader(participant_.topic<msg::RadioFramePubSubType>(topics::kRadioUplink),
                                      "radio_uplink_reader", listener_.get(), 1);
-  downlink_ = participant_.make_writer(participant_.topic<msg::RadioDeliveryPubSubType>(topics::kRadioDownlink), "radio_writer");
+  // The base services that are always there; dispatchers' writers come with their first frame.
+  for (int address : {radio::kAllBaseServices, radio::kCommanderAddress, radio::kMapPublisherAddress,
+                      radio::kSpareAddress}) {
+    downlink_.open(address);
+  }
   writer_thread_ = std::thread([this] { write_loop(); });
 }
 
@@ -86,7 +92,7 @@ void RadioRelay::write_loop() {
     std::deque<std::unique_ptr<Outgoing>> batch;
     batch.swap(outgoing_);
     lock.unlock();
-    for (auto& o : batch) downlink_->write(&o->m);
+    for (auto& o : batch) downlink_.write(o->m.receiver(), &o->m);
     lock.lock();
     stats_.frames_out += batch.size();
   }
@@ -103,7 +109,7 @@ RadioRelay::~RadioRelay() {
     uplink_->set_listener(nullptr);
     participant_.delete_reader(uplink_);
   }
-  participant_.delete_writer(downlink_);  // after the writer thread: nobody writes any more
+  // downlink_'s writers go with it, after the writer thread: nobody writes any more.
 }
 
 void RadioRelay::on_data() {

@@ -1,8 +1,9 @@
 #pragma once
 // sim_world's end of the radio plane: frames from every radio come up on one reader, go
 // through the world's radio medium (range, walls, multi-hop, channel capacity, loss) and
-// the survivors go down to their receivers. Base-station services (addresses from
-// radio::kCommandCenterBase) all sit behind the command center's base-station node.
+// the survivors go down to their receivers, each on its own topic (topics::receiver_topic).
+// Base-station services (addresses from radio::kCommandCenterBase) all sit behind the
+// command center's base-station node.
 #include <condition_variable>
 #include <deque>
 #include <memory>
@@ -12,7 +13,9 @@
 
 #include "centibots/common/radio.hpp"
 #include "centibots/services/participant.hpp"
+#include "centibots/services/receiver_writers.hpp"
 #include "centibots/world/world.hpp"
+#include <centibots_idl/BodyPubSubTypes.h>  // RadioDelivery
 
 namespace centibots {
 
@@ -32,6 +35,9 @@ class RadioRelay {
   RadioRelay(const RadioRelay&) = delete;
   RadioRelay& operator=(const RadioRelay&) = delete;
 
+  /// Creates the downlink writer of radio `address` ahead of its first delivery (a robot's,
+  /// at its hello), so its reader has matched by then.
+  void open(int address) { downlink_.open(address); }
   /// Hands every frame received since the last call to the world's medium.
   void push_uplink(world::World& world);
   /// Delivers what the medium delivered up to the world's current time. The DDS writes
@@ -49,7 +55,7 @@ class RadioRelay {
   world::NodeId base_node_;
   std::unique_ptr<Listener> listener_;
   dds::DataReader* uplink_ = nullptr;
-  dds::DataWriter* downlink_ = nullptr;
+  ReceiverWriters<msg::RadioDeliveryPubSubType> downlink_;
   void write_loop();
   static constexpr std::size_t kMaxQueued = 4096;  // as deep as the uplink reader
   mutable std::mutex mutex_;

@@ -141,6 +141,8 @@ void SimLoop::apply(const BodyCommandIn& c) {
       return;
     }
     books_[c.robot_id] = BodyBook{};
+    bodies_.open(c.robot_id, type_it->second.laser.enabled);
+    relay_.open(c.robot_id);
     ctx_.log().info("body {} ({}) at ({:.2f}, {:.2f})", c.robot_id, type_it->first, pose->x_m, pose->y_m);
     return;
   }

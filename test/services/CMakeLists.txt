@@ -3,6 +3,7 @@ centibots_add_test(test_services_config SOURCES test_services_config.cpp DEPS ce
 centibots_add_test(test_common_clock SOURCES test_clock.cpp DEPS centibots::common)
 centibots_add_test(test_common_radio SOURCES test_radio.cpp DEPS centibots::common)
 centibots_add_test(test_services_direct_radio SOURCES test_direct_radio.cpp DEPS centibots::services LABELS dds TIMEOUT 120)
+centibots_add_test(test_services_receiver_topics SOURCES test_receiver_topics.cpp DEPS centibots::services LABELS dds TIMEOUT 120)
 centibots_add_test(test_services_registry_dds SOURCES test_registry_dds.cpp DEPS centibots::services LABELS dds TIMEOUT 120)
 centibots_add_test(test_services_cli SOURCES test_cli.cpp DEPS centibots::services LABELS process TIMEOUT 120)
 # Launches 20 real processes behind a Discovery Server with scripts/launch, kills 3.

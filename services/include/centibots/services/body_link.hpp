@@ -77,7 +77,6 @@ class BodyLink {
   std::vector<std::unique_ptr<Listener>> listeners_;
   dds::DataWriter* command_writer_ = nullptr;
   std::vector<dds::DataReader*> readers_;
-  std::vector<dds::ContentFilteredTopic*> filters_;
 };
 
 }  // namespace centibots

@@ -16,7 +16,7 @@ class DirectRadioTransport final : public DdsFrameTransport<msg::RadioFrame, msg
   DirectRadioTransport(Participant& participant, int address)
       : DdsFrameTransport(participant, address,
                           {topics::kRadioDirect, "radio_writer", "radio_reader",
-                           static_cast<std::size_t>(msg::RADIO_MAX_BODY_BYTES)}) {}
+                           static_cast<std::size_t>(msg::RADIO_MAX_BODY_BYTES), /*filter_at_writer*/ true}) {}
 };
 
 }  // namespace centibots

@@ -1,7 +1,11 @@
 #pragma once
 // Frames straight over one DDS topic: every endpoint writes, and reads only what is for its
-// address or broadcast (our key filter, on the writer side). The direct radio (a real
-// network) and the command center's wired network are this with different types and QoS.
+// address or broadcast. The direct radio (a real network) and the command center's wired
+// network are this with different types and QoS. With `filter_at_writer` our key filter
+// runs on the writer side, so an endpoint is not even sent what is not for it: the direct
+// radio's many robots need that. The wired network's handful of base services do not, and
+// there it would risk Fast DDS 2.9's writer-filter crash when a killed service's reader goes
+// away during a write (Fast-DDS#4878, see topics::receiver_topic).
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
@@ -20,6 +24,7 @@ struct FrameTopic {
   const char* writer_profile;
   const char* reader_profile;
   std::size_t max_body_bytes;
+  bool filter_at_writer;
 };
 
 /// Msg: a fastddsgen struct with source, destination, kind, sequence_number, sent_time_s,
@@ -34,8 +39,10 @@ class DdsFrameTransport : public radio::Transport {
     // Base-station services also take frames for all of them (robot status).
     std::vector<std::int32_t> accepted{address, radio::kBroadcast};
     if (radio::is_base_station(address)) accepted.push_back(radio::kAllBaseServices);
-    filtered_ = participant_.filtered_topic(topic, std::string(spec.topic) + "/to_" + std::to_string(address),
-                                            /*destination*/ 4, accepted);
+    if (spec.filter_at_writer) {
+      filtered_ = participant_.filtered_topic(topic, std::string(spec.topic) + "/to_" + std::to_string(address),
+                                              /*destination*/ 4, accepted);
+    }
     listener_ = std::make_unique<Listener>(*this);
     reader_ = participant_.make_reader(filtered_ != nullptr ? static_cast<dds::TopicDescription*>(filtered_) : topic,
                                        spec.reader_profile, listener_.get(), 1);
@@ -88,8 +95,8 @@ class DdsFrameTransport : public radio::Transport {
         ++malformed_;
         continue;
       }
-      // The writer side filtered already; a writer without our filter factory (another
-      // vendor, a tool) may still send us everything.
+      // Without writer-side filtering (or from a writer without our filter factory: another
+      // vendor, a tool) we get every frame: keep ours.
       const bool for_all_base = m.destination() == radio::kAllBaseServices && radio::is_base_station(address_);
       if (m.destination() != address_ && m.destination() != radio::kBroadcast && !for_all_base) continue;
       radio::Frame f;

@@ -60,9 +60,10 @@ class Participant {
                                             std::uint32_t field_offset,
                                             const std::vector<std::int32_t>& values);
 
-  /// A writer with the XML profile's QoS.
+  /// A writer with the XML profile's QoS; resource limits sized for `max_instances_hint`
+  /// instances (-1: every robot plus the base services, for a keyed topic).
   dds::DataWriter* make_writer(dds::Topic* topic, const std::string& profile,
-                               dds::DataWriterListener* listener = nullptr);
+                               dds::DataWriterListener* listener = nullptr, int max_instances_hint = -1);
   /// A reader with the XML profile's QoS and resource limits sized for the team.
   dds::DataReader* make_reader(dds::TopicDescription* topic, const std::string& profile,
                                dds::DataReaderListener* listener = nullptr,

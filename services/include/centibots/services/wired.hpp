@@ -16,7 +16,7 @@ class WiredTransport final : public DdsFrameTransport<msg::WiredFrame, msg::Wire
   WiredTransport(Participant& participant, int address)
       : DdsFrameTransport(participant, address,
                           {topics::kWired, "wired_writer", "wired_reader",
-                           static_cast<std::size_t>(msg::WIRED_MAX_BODY_BYTES)}) {}
+                           static_cast<std::size_t>(msg::WIRED_MAX_BODY_BYTES), /*filter_at_writer*/ false}) {}
 };
 
 /// Limits of a Radio over the wired network: whole maps, no rate limit worth the name.
