@@ -4,6 +4,7 @@ centibots_add_library(robot
   SOURCES
     src/acts.cpp
     src/brain.cpp
+    src/make_way.cpp
     src/messages.cpp
     src/path_planner.cpp
   DEPS centibots::common centibots::dispatch nlohmann_json::nlohmann_json Eigen3::Eigen)

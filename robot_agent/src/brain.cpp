@@ -122,6 +122,7 @@ void RobotBrain::register_handlers() {
     // replace(agent1, agent2) is complete: the relieved guard heads home (paper section 3).
     if (mode_ == Mode::kGuarding) go(Mode::kHeadingHome, config_.start_m);
   });
+  radio_.on<MakeWay>([this](const radio::Envelope&, const MakeWay& m) { make_way(m); });
   radio_.on<OoiAck>([this](const radio::Envelope&, const OoiAck&) {
     last_heard_s_ = now_s_;
     ooi_acked_ = true;
@@ -304,6 +305,11 @@ void RobotBrain::step(double now_s) {
     if (job_) finish_job(false);
     go(Mode::kHeadingHome, config_.start_m);
   }
+  if (state_.bumped && act_ && now_s >= next_make_way_s_) {
+    if (mode_ == Mode::kWorking && job_) ask_way({job_->position_m.x_m, job_->position_m.y_m});
+    else if (mode_ == Mode::kReturning || mode_ == Mode::kHeadingHome || mode_ == Mode::kCarryingOoi)
+      ask_way(config_.start_m);
+  }
   const ActInput in{now_s, state_, sightings_};
   switch (mode_) {
     case Mode::kIdle:
@@ -357,8 +363,41 @@ void RobotBrain::step(double now_s) {
       }
       break;
     case Mode::kHome:
+      if (act_ && act_->step(in, drive_) != ActStatus::kRunning) {  // made way for someone
+        act_.reset();
+        drive_.stop();
+      }
       if (state_.battery_level >= config_.battery_home_below) ask_for_work();
       break;
+  }
+}
+
+void RobotBrain::ask_way(const Eigen::Vector2d& goal_m) {
+  if (config_.make_way.clearance_m <= 0.0) return;
+  next_make_way_s_ = now_s_ + config_.make_way.ask_period_s;
+  MakeWay m;
+  m.robot = config_.robot;
+  for (const auto& p : way_ahead(planner_, state_.odometry_pose.position(), goal_m, config_.make_way))
+    m.way_m.push_back({p.x(), p.y()});
+  radio_.send(radio::kBroadcast, m);
+}
+
+void RobotBrain::make_way(const MakeWay& m) {
+  // Only a robot with nothing to do moves (idle, asking for work, or home): a guard holds its
+  // post, a worker has its own way to go.
+  const bool free_to_move = mode_ == Mode::kIdle || mode_ == Mode::kWaiting || mode_ == Mode::kHome;
+  if (config_.make_way.clearance_m <= 0.0 || !free_to_move) return;
+  if (m.robot == config_.robot || m.way_m.empty() || m.way_m.size() > config_.make_way.max_points) return;
+  std::vector<Eigen::Vector2d> way;
+  for (const auto& p : m.way_m) {
+    if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) return;  // garbage: ignored
+    way.emplace_back(p.x_m, p.y_m);
+  }
+  const Eigen::Vector2d here = state_.odometry_pose.position();
+  if (distance_to_way(here, way) >= config_.make_way.clearance_m) return;  // not in its way
+  if (const auto spot = spot_off_way(planner_, here, way, config_.make_way)) {
+    act_ = std::make_unique<GoTo>(planner_, *spot, config_.acts);
+    if (event_log_) event_log_("making way for robot " + std::to_string(m.robot));
   }
 }
 

@@ -156,6 +156,16 @@ void from_json(const json& j, OoiReport& m) {
   m.position_m = pt(j.at("p"));
   m.seen_at_s = j.at("t").get<double>();
 }
+void to_json(json& j, const MakeWay& m) {
+  json way = json::array();
+  for (const auto& p : m.way_m) way.push_back(pt(p));
+  j = json{{"r", m.robot}, {"w", way}};
+}
+void from_json(const json& j, MakeWay& m) {
+  m.robot = j.at("r").get<std::uint32_t>();
+  m.way_m.clear();
+  for (const auto& p : j.at("w")) m.way_m.push_back(pt(p));
+}
 void to_json(json& j, const OoiAck& m) { j = json{{"r", m.robot}}; }
 void from_json(const json& j, OoiAck& m) { m.robot = j.at("r").get<std::uint32_t>(); }
 

@@ -40,7 +40,9 @@ class QueueBus {
       for (auto& [a, e] : ends) {
         const bool base = radio::is_base_station(a);
         if (a == f.source || !e->rx) continue;
-        if (f.destination == a || (base && f.destination == radio::kAllBaseServices)) e->rx(f);
+        if (f.destination == a || f.destination == radio::kBroadcast ||
+            (base && f.destination == radio::kAllBaseServices))
+          e->rx(f);
       }
     }
   }
@@ -252,6 +254,88 @@ TEST(RobotBrain, UnreportedCompletionsSendItBackBeforeTheConnectivityWait) {
       EXPECT_NE(w.brain->mode(), RobotBrain::Mode::kReturning) << w.brain->mode_name();
     }
   }
+}
+
+// Making way (make_way.hpp): robot 2, pressed in a jam, asks; robot 1 stands on its way.
+MakeWay way_over(std::vector<dispatch::Point2> points) {
+  MakeWay m;
+  m.robot = 2;
+  m.way_m = std::move(points);
+  return m;
+}
+
+TEST(RobotBrain, AnIdleRobotOnAnothersWayMovesOffIt) {
+  World w;
+  radio::Radio other{w.bus.attach(2), {}, [&w] { return w.t; }};
+  w.run(10.0);  // no jobs: idle, parked against the nearest wall
+  ASSERT_EQ(w.brain->mode() == RobotBrain::Mode::kIdle || w.brain->mode() == RobotBrain::Mode::kWaiting, true)
+      << w.brain->mode_name();
+  const Eigen::Vector2d here = w.bot.s.odometry_pose.position();
+  // A way that runs right past it.
+  const std::vector<Eigen::Vector2d> way{{here.x() - 1.0, here.y()}, {here.x() + 3.0, here.y()}};
+  other.send(radio::kBroadcast, way_over({{way[0].x(), way[0].y()}, {way[1].x(), way[1].y()}}));
+  w.bus.pump();
+  const auto* go = dynamic_cast<const GoTo*>(w.brain->act());
+  ASSERT_NE(go, nullptr) << "it did not start to move";
+  const Eigen::Vector2d spot = go->goal();  // the act ends on arrival: keep its goal
+  EXPECT_GE(distance_to_way(spot, way), MakeWayParams{}.clearance_m);
+  EXPECT_LE((spot - here).norm(), MakeWayParams{}.max_move_m + 0.1);
+  w.run(20.0);
+  const Eigen::Vector2d now = w.bot.s.odometry_pose.position();
+  EXPECT_LT((now - spot).norm(), ActParams{}.goal_tolerance_m + 0.05);
+  EXPECT_GE(distance_to_way(now, way), MakeWayParams{}.clearance_m - ActParams{}.goal_tolerance_m);
+}
+
+TEST(RobotBrain, MakeWayIsIgnoredByRobotsOffTheWayByGuardsAndWhenMalformed) {
+  World w;
+  radio::Radio other{w.bus.attach(2), {}, [&w] { return w.t; }};
+  w.run(10.0);
+  const Eigen::Vector2d here = w.bot.s.odometry_pose.position();
+  const Act* before = w.brain->act();
+  // Far from it: nothing to clear.
+  other.send(radio::kBroadcast, way_over({{here.x() + 3.0, here.y() + 3.0}, {here.x() + 6.0, here.y() + 3.0}}));
+  // Garbage: a NaN point.
+  other.send(radio::kBroadcast, way_over({{std::nan(""), here.y()}, {here.x() + 3.0, here.y()}}));
+  w.bus.pump();
+  EXPECT_EQ(w.brain->act(), before);
+
+  // A guard holds its post whoever asks.
+  w.dispatcher.add_jobs({job(7, 3.0, 3.0, dispatch::JobKind::guard)});
+  w.run(30.0);
+  ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
+  const Eigen::Vector2d post = w.bot.s.odometry_pose.position();
+  other.send(radio::kBroadcast, way_over({{post.x() - 1.0, post.y()}, {post.x() + 1.0, post.y()}}));
+  w.run(10.0);
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
+  EXPECT_LT((w.bot.s.odometry_pose.position() - post).norm(), 0.05);
+}
+
+TEST(MakeWay, TheSpotOffAWayThroughADoorIsClearOfItInSightAndNear) {
+  const PathPlanner planner{inflate_obstacles(test::room(true), 0.2)};
+  const MakeWayParams params;
+  // The asker's way through the door of the wall at x = 5 m; the idle robot stands in it.
+  const Eigen::Vector2d here{4.3, 3.0};
+  const auto way_points = way_ahead(planner, {1.5, 3.0}, {8.5, 3.0}, params);
+  ASSERT_GE(way_points.size(), 5U);
+  EXPECT_LT(distance_to_way(here, way_points), params.clearance_m);
+  const auto spot = spot_off_way(planner, here, way_points, params);
+  ASSERT_TRUE(spot.has_value());
+  EXPECT_GE(distance_to_way(*spot, way_points), params.clearance_m);
+  EXPECT_LE((*spot - here).norm(), params.max_move_m + 1e-9);
+  EXPECT_TRUE(planner.grid().is_free(planner.grid().cell_at(*spot)));
+  EXPECT_TRUE(planner.line_of_sight(*planner.free_cell_near(here), planner.grid().cell_at(*spot)));
+  // Boxed in: a way that fills every spot within reach leaves none.
+  MakeWayParams wide = params;
+  wide.clearance_m = 20.0;
+  EXPECT_FALSE(spot_off_way(planner, here, way_points, wide).has_value());
+}
+
+TEST(MakeWay, DistanceToWayIsToTheNearestSegment) {
+  const std::vector<Eigen::Vector2d> way{{0, 0}, {4, 0}, {4, 4}};
+  EXPECT_DOUBLE_EQ(distance_to_way({2, 1}, way), 1.0);
+  EXPECT_DOUBLE_EQ(distance_to_way({5, 2}, way), 1.0);
+  EXPECT_DOUBLE_EQ(distance_to_way({-3, 4}, way), 5.0);
+  EXPECT_DOUBLE_EQ(distance_to_way({1, 1}, {{1, 2}}), 1.0);
 }
 
 }  // namespace

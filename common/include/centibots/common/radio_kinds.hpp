@@ -11,6 +11,7 @@ inline constexpr std::uint16_t kPing = 1;
 inline constexpr std::uint16_t kRobotStatus = 100;
 inline constexpr std::uint16_t kOoiReport = 101;
 inline constexpr std::uint16_t kOoiAck = 102;
+inline constexpr std::uint16_t kMakeWay = 103;  // robot -> robots nearby (robot/make_way.hpp)
 // 200..299: dispatching (dispatcher library)
 inline constexpr std::uint16_t kDispatchBase = 200;
 // robot -> dispatcher (robot_agent/include/centibots/robot/messages.hpp)

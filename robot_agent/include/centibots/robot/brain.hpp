@@ -19,6 +19,7 @@
 #include "centibots/dispatch/dispatcher_config.hpp"
 #include "centibots/dispatch/travel_cost.hpp"
 #include "centibots/robot/acts.hpp"
+#include "centibots/robot/make_way.hpp"
 #include "centibots/robot/messages.hpp"
 
 namespace centibots::robot {
@@ -32,6 +33,7 @@ struct BrainConfig {
   dispatch::StrategyKind strategy = dispatch::StrategyKind::clustering;  ///< auction ranking
   dispatch::ChooserConfig chooser;
   ActParams acts;
+  MakeWayParams make_way;
   double status_period_s = 1.0;
   double connectivity_wait_s = 120.0;  ///< paper 4.2: "2 minutes" by default
   /// Completions unconfirmed, nothing to do, nothing heard this long: head back to report
@@ -79,6 +81,10 @@ class RobotBrain {
   void drop_job();
   void send_status();
   void report_ooi();
+  /// Pressed against a body on the way to `goal_m`: ask the robots nearby to clear the way.
+  void ask_way(const Eigen::Vector2d& goal_m);
+  /// Another robot asked us to clear its way (make_way.hpp).
+  void make_way(const MakeWay& m);
   [[nodiscard]] bool heard_recently() const;
   [[nodiscard]] bool should_head_back() const;
   [[nodiscard]] static dispatch::TeamId team_of(const radio::Envelope& e);
@@ -110,6 +116,7 @@ class RobotBrain {
   double next_status_s_ = 0.0;
   double next_request_s_ = 0.0;
   double next_done_resend_s_ = 0.0;
+  double next_make_way_s_ = 0.0;
   std::optional<Eigen::Vector2d> ooi_m_;
   double ooi_seen_s_ = 0.0;
   double next_ooi_s_ = 0.0;

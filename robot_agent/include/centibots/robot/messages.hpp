@@ -49,6 +49,16 @@ struct OoiAck {
   static constexpr const char* kName = "OoiAck";
   std::uint32_t robot = 0;
 };
+/// A robot pressed against a body on its way asks the robots nearby to clear it
+/// (make_way.hpp): `way_m` is where it is, then points along its planned path ahead.
+struct MakeWay {
+  static constexpr std::uint16_t kKind = radio::kinds::kMakeWay;
+  static constexpr const char* kName = "MakeWay";
+  std::uint32_t robot = 0;
+  std::vector<dispatch::Point2> way_m;
+};
+void to_json(nlohmann::json& j, const MakeWay& m);
+void from_json(const nlohmann::json& j, MakeWay& m);
 void to_json(nlohmann::json& j, const OoiReport& m);
 void from_json(const nlohmann::json& j, OoiReport& m);
 void to_json(nlohmann::json& j, const OoiAck& m);

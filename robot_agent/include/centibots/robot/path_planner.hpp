@@ -66,6 +66,11 @@ class PathPlanner {
   /// others can pass it in a corridor. Nullopt when there is none.
   [[nodiscard]] std::optional<Eigen::Vector2d> wall_side_spot(const Eigen::Vector2d& p_m,
                                                               double max_shift_m) const;
+  /// The free cell at `p_m`, or the nearest one within snap_radius_m (a robot grazing a wall
+  /// stands on an inflated cell); nullopt when there is none.
+  [[nodiscard]] std::optional<CellIndex> free_cell_near(const Eigen::Vector2d& p_m) const {
+    return snap(grid_.cell_at(p_m));
+  }
   /// True when the straight segment crosses only free cells.
   [[nodiscard]] bool line_of_sight(CellIndex a, CellIndex b) const;
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }

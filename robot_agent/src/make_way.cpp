@@ -1,0 +1,75 @@
+#include "centibots/robot/make_way.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace centibots::robot {
+
+double distance_to_way(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& way) {
+  if (way.empty()) return std::numeric_limits<double>::infinity();
+  double best = (p - way.front()).norm();
+  for (std::size_t i = 1; i < way.size(); ++i) {
+    const Eigen::Vector2d a = way[i - 1], ab = way[i] - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (p - (a + t * ab)).norm());
+  }
+  return best;
+}
+
+std::vector<Eigen::Vector2d> way_ahead(const PathPlanner& planner, const Eigen::Vector2d& here_m,
+                                       const Eigen::Vector2d& goal_m, const MakeWayParams& params) {
+  std::vector<Eigen::Vector2d> way{here_m};
+  const auto path = planner.plan(here_m, goal_m);
+  if (!path) return way;
+  double travelled = 0.0, next_mark = 1.0;
+  Eigen::Vector2d last = here_m;
+  for (const auto& c : path->cells_m) {
+    travelled += (c - last).norm();
+    last = c;
+    if (travelled >= next_mark) {
+      way.push_back(c);
+      next_mark += 1.0;
+    }
+    if (travelled >= params.way_ahead_m || way.size() >= params.max_points) break;
+  }
+  if (way.size() < params.max_points && travelled < params.way_ahead_m && (last - way.back()).norm() > 1e-6)
+    way.push_back(last);  // the goal is nearer than way_ahead_m
+  return way;
+}
+
+std::optional<Eigen::Vector2d> spot_off_way(const PathPlanner& planner, const Eigen::Vector2d& here_m,
+                                            const std::vector<Eigen::Vector2d>& way, const MakeWayParams& params) {
+  const auto& grid = planner.grid();
+  const auto start = planner.free_cell_near(here_m);
+  if (!start) return std::nullopt;
+  const CellIndex from = *start;
+  const double res = grid.resolution_m();
+  const int r = static_cast<int>(std::ceil(params.max_move_m / res));
+  // Off a wall costs as much as a metre more of driving: parked against one, the robot
+  // leaves the corridor free for the next one too.
+  constexpr double kOffWallCost = 1.0;
+  std::optional<CellIndex> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      if (dx * dx + dy * dy > r * r) continue;
+      const CellIndex c{from.x + dx, from.y + dy};
+      if (!grid.in_bounds(c) || !grid.is_free(c)) continue;
+      const double d = std::hypot(dx, dy) * res;
+      if (d >= best_cost) continue;
+      const Eigen::Vector2d p = grid.cell_center(c);
+      if (distance_to_way(p, way) < params.clearance_m) continue;
+      const bool at_wall = !grid.is_free({c.x - 1, c.y}) || !grid.is_free({c.x + 1, c.y}) ||
+                           !grid.is_free({c.x, c.y - 1}) || !grid.is_free({c.x, c.y + 1});
+      const double cost = d + (at_wall ? 0.0 : kOffWallCost);
+      if (cost >= best_cost || !planner.line_of_sight(from, c)) continue;
+      best = c;
+      best_cost = cost;
+    }
+  }
+  if (!best) return std::nullopt;
+  return grid.cell_center(*best);
+}
+
+}  // namespace centibots::robot
