@@ -16,6 +16,7 @@ mission:
   max_sim_s: 3600.0
   connectivity_wait_s: 120.0   # paper 4.2: an idle robot that hears nothing waits 2 min, then heads back
   report_carry_after_s: 15.0   # ours: with completions nobody confirmed, head back after 15 s (0: off)
+  make_way_clearance_m: 0.9    # ours: idle robots this close to a jammed robot's way move off it (0: off)
 dispatcher:
   mode: managed              # managed | auction | auction_as_managed
   strategy: partition        # closest | farthest | clustering | partition (ours)

@@ -55,6 +55,16 @@ TEST(FailureSpec, NoFailuresByDefault) {
   EXPECT_TRUE(errors.empty());
 }
 
+TEST(MissionConfig, MakeWayClearanceIsReadAndValidated) {
+  ConfigErrors ok;
+  EXPECT_DOUBLE_EQ(read_mission_config(YAML::Load("mission: {make_way_clearance_m: 0}"), ok).make_way_clearance_m, 0.0);
+  EXPECT_TRUE(ok.empty()) << ok.to_string();
+  for (const char* bad : {"-0.5", "9", "wide"})
+    EXPECT_TRUE(has_error(errors_of(std::string("mission: {make_way_clearance_m: ") + bad + "}"),
+                          "mission.make_way_clearance_m"))
+        << bad;
+}
+
 struct BadCase {
   std::string item;   ///< one list entry
   std::string path;   ///< the key path the error must name

@@ -42,6 +42,9 @@ struct MissionConfig {
   /// this long, drive back toward the start at once to report them (ours; 0: the paper's
   /// behaviour, wait connectivity_wait_s like any idle robot).
   double report_carry_after_s = 15.0;
+  /// Robots: an idle robot this close to the way of a robot jammed against it moves off it
+  /// (robot/make_way.hpp; ours, 0: off, as in the paper).
+  double make_way_clearance_m = 0.9;
   /// Stage 1, mapping (issue 6): the building is unknown; the commander waits until
   /// map_publisher (map_publisher.mode: fuse) says the fused map is final, then places the
   /// search on it. False: the known map (mission.map) from the start.

@@ -50,6 +50,7 @@ struct TwinConfig {
   /// its radio short, so robots head back sooner by default).
   double connectivity_wait_s = 30.0;
   double report_carry_after_s = 15.0;  ///< MissionConfig::report_carry_after_s
+  double make_way_clearance_m = 0.9;   ///< MissionConfig::make_way_clearance_m
   /// Print what the brains tell (why a job was given back, where) to stderr, with sim time.
   bool brain_events = false;
 };
