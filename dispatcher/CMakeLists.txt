@@ -17,6 +17,7 @@ centibots_add_library(dispatch
     src/messages.cpp
     src/partition.cpp
     src/partition_plan.cpp
+    src/partition_routes.cpp
     src/robot_registry.cpp
     src/strategy.cpp
   DEPS centibots::common yaml-cpp)

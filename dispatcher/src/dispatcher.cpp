@@ -89,15 +89,32 @@ void Dispatcher::ensure_partition(double now_s) {
     const bool grew_a_lot = clients >= have + std::max<std::size_t>(1, have / 4);
     const bool grew_a_while =
         clients > have && now_s - plan_built_at_s_ >= config_.partition.rebuild_interval_s;
-    if (!grew_a_lot && !grew_a_while) return;
+    if (!grew_a_lot && !grew_a_while) {
+      // Grew a little, too soon: rebuild when the interval is over (tick), not at the next
+      // request, which may come only when the robots are spread over the building.
+      rebuild_pending_ = rebuild_pending_ || clients > have;
+      return;
+    }
   }
-  const auto open = book_.open_jobs();
-  if (open.empty()) return;
+  // Every unfinished job: the held ones too (a robot on its way to one keeps it, and the
+  // region around it is the one that suits that robot; a job left out of every region would
+  // be nobody's and done last, by whoever passes).
+  auto open = book_.open_jobs();
+  if (open.empty()) {
+    rebuild_pending_ = false;
+    return;
+  }
+  for (const auto& [job, holder] : book_.assigned_jobs()) {
+    if (job.kind != JobKind::replace) open.push_back(job);
+  }
   PartitionParams pp;
   pp.max_iterations = static_cast<std::size_t>(config_.partition.max_iterations);
+  pp.job_cost_m = config_.partition.job_cost_m;
   plan_.build(open, k, config_.start_m, *cost_, pp,
               [this](RobotId robot) { return whereabouts(robot); });
   plan_built_at_s_ = now_s;
+  rebuild_pending_ = false;
+  for (const auto& [id, r] : robots_.all()) stale_ahead_.insert(id);
 }
 
 std::optional<Point2> Dispatcher::whereabouts(RobotId robot) const {
@@ -126,26 +143,43 @@ PreferenceInput Dispatcher::overheard_preference(RobotId robot, double now_s) {
   }
   in.home_jobs = home_jobs(robot, now_s);
   if (config_.strategy == StrategyKind::partition && plan_.built()) {
-    // Owners are located where they are now (not at their target): an owner still stuck in
-    // the crowd at the start must not keep its region from robots already nearby.
-    // A guard holds its post for good (protect stage): it will work no other job of its
-    // region, so it owns none of them and they are free for all.
-    auto now_at = [this](RobotId other) -> std::optional<Point2> {
-      if (roster_.is_guarding(other)) return std::nullopt;
-      const RobotRecord* r = robots_.find(other);
-      if (r != nullptr && r->has_position && !r->lost) return r->position_m;
-      return std::nullopt;
-    };
-    in.stealable = plan_.stealable(robot, in.position_m, book_.open_jobs(), now_at, *cost_);
+    in.stealable = plan_.stealable(robot, in.position_m, book_.open_jobs(), owners(now_s), *cost_,
+                                   config_.partition.speed_mps * config_.requeue_after_s);
   }
   return in;
+}
+
+std::function<std::optional<PartitionPlan::OwnerState>(RobotId)> Dispatcher::owners(
+    double now_s) const {
+  // Owners are located where they are now (not at their target): an owner still stuck in
+  // the crowd at the start must not keep its region from robots already nearby. A silent
+  // owner (out of range) is where it was last heard, plus its silence's worth of work along
+  // its tour (it carries its region's next jobs). A guard holds its post for good (protect
+  // stage): it will work no other job of its region, so it owns none of them.
+  return [this, now_s](RobotId other) -> std::optional<PartitionPlan::OwnerState> {
+    if (roster_.is_guarding(other)) return std::nullopt;
+    const RobotRecord* r = robots_.find(other);
+    if (r == nullptr || !r->has_position) return std::nullopt;
+    const double silent_s = std::max(0.0, now_s - r->last_heard_s);
+    return PartitionPlan::OwnerState{r->position_m, config_.partition.speed_mps * silent_s};
+  };
 }
 
 std::vector<Job> Dispatcher::nearby_of(const Job& job) const {
   if (!config_.nearby.enabled || config_.nearby.max_jobs <= 0) return {};
   std::vector<std::pair<double, Job>> near;
+  // Partition: a nearby job of another region is its owner's, who works it in its tour
+  // anyway (taking it as well would do it twice; the own region's next jobs ride along as
+  // `ahead`). A region of a single job has no tour to keep: its job is anybody's nearby job
+  // (paper 4.2), e.g. while its owner is still stuck in the crowd at the start.
+  const bool partition = config_.strategy == StrategyKind::partition && plan_.built();
+  const auto region = partition ? plan_.region_of(job.id) : std::nullopt;
   for (const Job& other : book_.open_jobs()) {
     if (other.id == job.id) continue;
+    if (partition) {
+      const auto theirs = plan_.region_of(other.id);
+      if (theirs && theirs != region && plan_.clusters()[*theirs].jobs.size() > 1) continue;
+    }
     const double c = cost_->between_jobs_m(job, other);
     if (std::isfinite(c) && c <= config_.nearby.radius_m) near.emplace_back(c, other);
   }
@@ -164,7 +198,8 @@ std::vector<Job> Dispatcher::ahead_of(RobotId robot, const Job& job) {
   const int limit = config_.partition.ahead_jobs;
   if (config_.strategy != StrategyKind::partition || limit <= 0 || !plan_.built()) return {};
   if (job.kind != JobKind::search_for) return {};
-  auto region = plan_.home_jobs(robot, [this](JobId id) { return book_.is_open(id); }, *cost_);
+  auto region = plan_.home_jobs(
+      robot, [this, &job](JobId id) { return id == job.id || book_.is_open(id); }, *cost_);
   // Continue the tour from the assigned job (a stolen job is not in it: from the start then).
   if (const auto at = std::find(region.begin(), region.end(), job.id); at != region.end()) {
     std::rotate(region.begin(), at, region.end());
@@ -193,6 +228,36 @@ bool Dispatcher::resend_held(RobotId robot, Out& out) {
   return true;
 }
 
+void Dispatcher::refresh_region(const RobotStatus& m, Out& out) {
+  // The plan was rebuilt since this robot got its job and its region's next jobs (the first
+  // requests come in a burst, each growing the plan). A robot whose job is where its
+  // region's tour begins gets it again with the tour's next jobs; any other job goes back
+  // (to its region's owner) and the robot starts its own tour: a job from an older plan,
+  // kept, would have it drive to the middle of its tour first and back again.
+  const auto held = book_.held_by(m.robot);
+  if (held.empty()) return;
+  const Job& job = *book_.find(held.front());
+  if (job.kind != JobKind::search_for) return;
+  const auto tour = plan_.home_jobs(
+      m.robot, [this, &job](JobId id) { return id == job.id || book_.is_open(id); }, *cost_);
+  if (tour.empty() || tour.front() == job.id || !book_.is_open(tour.front())) {
+    resend_held(m.robot, out);
+    return;
+  }
+  if (!book_.reopen(job.id)) return;
+  ++stats_.reassigned_jobs;
+  out.emplace_back(JobRevoked{m.robot, job.id});
+  // The job is open again: its region's owners may have got their next jobs without it.
+  if (const auto c = plan_.region_of(job.id)) {
+    for (RobotId owner : plan_.owners_of(*c)) {
+      if (owner != m.robot) stale_ahead_.insert(owner);
+    }
+  }
+  // Its tour's first job is what it would ask or bid for first: it gets it at once (in
+  // auction mode too, without a round for one robot's own first choice).
+  assign(m.robot, tour.front(), out);
+}
+
 void Dispatcher::reclaim_disowned(const RobotStatus& m, double now_s, Out& out) {
   for (JobId job : book_.held_by(m.robot)) {
     if (m.current_job == job) {
@@ -214,6 +279,7 @@ void Dispatcher::on_status(const RobotStatus& m, double now_s, Out& out) {
   const bool was_lost = robots_.find(m.robot) != nullptr && robots_.find(m.robot)->lost;
   robots_.update(m, now_s);
   if (!was_lost) reclaim_disowned(m, now_s, out);
+  if (stale_ahead_.erase(m.robot) != 0) refresh_region(m, out);
   if (!m.current_job) return;
   const bool busy = m.task_status == TaskStatus::travelling || m.task_status == TaskStatus::working;
   if (!busy) return;
@@ -254,7 +320,7 @@ void Dispatcher::on_request(const JobRequest& m, double now_s, Out& out) {
   if (resend_held(m.robot, out)) return;
 
   PreferenceInput in = overheard_preference(m.robot, now_s);
-  auto candidates = book_.open_jobs();
+  auto candidates = offerable(m.robot, now_s);
   if (in.stealable) {
     for (const Job& j : overtakeable(m.robot, in.position_m)) {
       candidates.push_back(j);
@@ -338,9 +404,31 @@ void Dispatcher::on_claim(const JobClaim& m, double now_s, Out& out) {
   out.emplace_back(ClaimAccepted{m.robot, m.job});
 }
 
+std::vector<Job> Dispatcher::offerable(RobotId robot, double now_s) const {
+  auto open = book_.open_jobs();
+  std::erase_if(open, [&](const Job& j) {
+    const auto it = gave_up_.find(j.id);
+    return it != gave_up_.end() && it->second.first == robot &&
+           now_s - it->second.second < config_.requeue_after_s;
+  });
+  return open;
+}
+
 void Dispatcher::on_abandoned(const JobAbandoned& m, double now_s, [[maybe_unused]] Out& out) {
   robots_.heard(m.robot, now_s);
-  if (book_.holder(m.job) == m.robot && book_.reopen(m.job)) ++stats_.abandoned_jobs;
+  if (book_.holder(m.job) == m.robot && book_.reopen(m.job)) {
+    ++stats_.abandoned_jobs;
+    if (config_.strategy == StrategyKind::partition && config_.mode == DispatchMode::managed &&
+        plan_.built()) {
+      // Given back (it could not get there: a jammed door, a wedge): as its region's owner
+      // it would get the same job at once and fail the same way, again and again. The job
+      // leaves the region (anybody's now, the nearest robot's first) and this robot is not
+      // offered it again for a while. (Managed mode: in auction mode the robots' own bids
+      // spread such a job over many robots that then jam on the same way; measured worse.)
+      plan_.free_job(m.job);
+      gave_up_[m.job] = {m.robot, now_s};
+    }
+  }
 }
 
 }  // namespace centibots::dispatch

@@ -68,6 +68,8 @@ DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::strin
       p.get("regions", c.partition.regions);
       p.get("rebuild_interval_s", c.partition.rebuild_interval_s);
       p.get("ahead_jobs", c.partition.ahead_jobs);
+      p.get("speed_mps", c.partition.speed_mps);
+      p.get("job_cost_m", c.partition.job_cost_m);
     }
     {
       auto p = r.child("protect");
@@ -116,6 +118,10 @@ void validate(const DispatcherConfig& c, const std::string& path, ConfigErrors& 
     errors.add(join(path, "partition.ahead_jobs"),
                "must be in [0, 32] (they ride in one radio frame), got " +
                    std::to_string(c.partition.ahead_jobs));
+  }
+  positive(c.partition.speed_mps, "partition.speed_mps");
+  if (!(c.partition.job_cost_m >= 0.0)) {
+    errors.add(join(path, "partition.job_cost_m"), "must be >= 0, got " + num(c.partition.job_cost_m));
   }
   const double b = c.protect.replace_below_battery;
   if (!(b >= 0.0 && b <= 1.0)) {

@@ -13,7 +13,7 @@ void Dispatcher::on_query(const OpenJobsQuery& m, double now_s, Out& out) {
   }
   robots_.heard(m.robot, now_s).client = true;
   if (resend_held(m.robot, out)) return;
-  auto open = book_.open_jobs();
+  auto open = offerable(m.robot, now_s);
   if (open.empty()) {
     out.emplace_back(NoJob{m.robot, NoJobReason::queue_empty});
     return;
@@ -79,6 +79,9 @@ void Dispatcher::close_round(bool timed_out, Out& out) {
 std::vector<Outgoing> Dispatcher::tick(double now_s) {
   Out out;
   if (round_ && round_->expired(now_s)) close_round(true, out);
+  if (rebuild_pending_ && now_s - plan_built_at_s_ >= config_.partition.rebuild_interval_s) {
+    ensure_partition(now_s);
+  }
   requeue_silent(now_s, out);
   if (config_.protect.enabled) replace_guards(now_s, out);
   return out;

@@ -1,5 +1,7 @@
 #include "centibots/dispatch/partition.hpp"
 
+#include "centibots/dispatch/partition_routes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -214,13 +216,21 @@ std::vector<JobCluster> partition_jobs(const std::vector<Job>& jobs, std::size_t
     medoids = std::move(updated);
     cluster = assign();
   }
-  std::vector<JobCluster> out(k);
-  for (std::size_t c = 0; c < k; ++c) out[c].medoid = jobs[medoids[c]];
   std::vector<std::vector<std::size_t>> members(k);
   for (std::size_t i = 0; i < jobs.size(); ++i) members[cluster[i]].push_back(i);
+  std::vector<std::vector<std::size_t>> tours(k);
+  for (std::size_t c = 0; c < k; ++c) tours[c] = open_tour(jobs, members[c], start_m, cost);
+  if (params.balance_by_time && params.balance_routes) {
+    // The regions are compact; now even out their times (partition_routes.hpp).
+    RouteBalanceParams rb;
+    rb.job_cost_m = params.job_cost_m;
+    rb.cancel = params.cancel;
+    tours = balance_routes(jobs, std::move(tours), start_m, cost, rb);
+  }
+  std::vector<JobCluster> out(k);
   for (std::size_t c = 0; c < k; ++c) {
-    for (std::size_t i : open_tour(jobs, members[c], start_m, cost))
-      out[c].jobs.push_back(jobs[i].id);
+    out[c].medoid = jobs[tours[c].empty() ? medoids[c] : medoid_of(jobs, tours[c], cost)];
+    for (std::size_t i : tours[c]) out[c].jobs.push_back(jobs[i].id);
   }
   return out;
 }

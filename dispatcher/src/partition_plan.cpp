@@ -25,6 +25,7 @@ void PartitionPlan::build(const std::vector<Job>& jobs, std::size_t k, const Poi
   clusters_ = partition_jobs(jobs, k, start_m, cost, params);
   owners_.assign(clusters_.size(), 0);
   home_.clear();
+  away_.clear();
   jobs_.clear();
   region_of_.clear();
   for (const Job& j : jobs) jobs_[j.id] = j;
@@ -90,8 +91,13 @@ std::size_t PartitionPlan::home_of(RobotId robot, const std::function<bool(JobId
                                    const TravelCost& cost) {
   if (auto it = home_.find(robot); it != home_.end()) return it->second;
   std::optional<std::size_t> pick;
+  if (auto it = away_.find(robot); it != away_.end()) {
+    if (it->second < owners_.size() && owners_[it->second] == 0) pick = it->second;
+    away_.erase(it);
+  }
+  const bool returning = pick.has_value();
   double pick_far = -1.0;
-  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+  for (std::size_t c = 0; c < clusters_.size() && !returning; ++c) {
     if (owners_[c] != 0) continue;
     const double far = finite(cost.to_job_m(start_m_, clusters_[c].medoid));
     if (far > pick_far) {
@@ -131,36 +137,52 @@ std::vector<JobId> PartitionPlan::home_jobs(RobotId robot,
 
 std::vector<JobId> PartitionPlan::stealable(
     RobotId robot, const Point2& from_m, const std::vector<Job>& open,
-    const std::function<std::optional<Point2>(RobotId)>& where, const TravelCost& cost) const {
+    const std::function<std::optional<OwnerState>(RobotId)>& where, const TravelCost& cost,
+    double overdue_grace_m) const {
   const auto mine = home_.find(robot);
-  std::vector<std::vector<Point2>> owner_at(clusters_.size());
-  for (const auto& [other, c] : home_) {
-    if (other == robot) continue;
+  std::vector<std::vector<OwnerState>> owner_at(clusters_.size());
+  auto locate = [&](RobotId other, std::size_t c) {
+    if (other == robot || c >= clusters_.size()) return;
     if (auto at = where ? where(other) : std::nullopt) owner_at[c].push_back(*at);
+  };
+  for (const auto& [other, c] : home_) locate(other, c);
+  // A released robot (silent) still works its region unless somebody took it over.
+  for (const auto& [other, c] : away_) {
+    if (c < owners_.size() && owners_[c] == 0) locate(other, c);
   }
   std::map<JobId, const Job*> open_by_id;
   for (const Job& j : open) open_by_id[j.id] = &j;
   // When would the owners reach each open job of their region, working along its tour?
-  // (travel-equivalent metres; several owners share the tour.)
+  // (travel-equivalent metres from now; several owners share the tour.)
   std::map<JobId, double> owner_eta_m;
   for (std::size_t c = 0; c < clusters_.size(); ++c) {
     if (owner_at[c].empty() || (mine != home_.end() && mine->second == c)) continue;
     const Job* prev = nullptr;
     double eta = 0.0;
+    double worked = kInf;
+    std::vector<std::pair<JobId, double>> etas;
     for (JobId id : clusters_[c].jobs) {
       auto it = open_by_id.find(id);
       if (it == open_by_id.end()) continue;
       const Job& j = *it->second;
       if (prev == nullptr) {
         eta = kInf;
-        for (const Point2& at : owner_at[c]) eta = std::min(eta, finite(cost.to_job_m(at, j)));
+        for (const OwnerState& o : owner_at[c]) {
+          const double e = finite(cost.to_job_m(o.at_m, j)) - o.worked_m;
+          if (e < eta) eta = e, worked = o.worked_m;
+        }
       } else {
         eta += (job_cost_m_ + finite(cost.between_jobs_m(*prev, j))) /
                static_cast<double>(owner_at[c].size());
       }
-      owner_eta_m[id] = eta;
+      etas.emplace_back(id, eta);
       prev = &j;
     }
+    if (etas.empty()) continue;
+    // Overdue: the owner should have been back to report its whole tour long ago.
+    const double report_m = eta + job_cost_m_ + finite(cost.to_job_m(start_m_, *prev));
+    if (worked > 0.0 && report_m + overdue_grace_m < 0.0) continue;
+    for (const auto& [id, e] : etas) owner_eta_m[id] = e;
   }
   std::vector<JobId> out;
   for (const Job& j : open) {
@@ -182,10 +204,26 @@ std::optional<std::size_t> PartitionPlan::region_of(JobId job) const {
   return it->second;
 }
 
+void PartitionPlan::free_job(JobId job) {
+  const auto it = region_of_.find(job);
+  if (it == region_of_.end()) return;
+  if (it->second < clusters_.size()) std::erase(clusters_[it->second].jobs, job);
+  region_of_.erase(it);
+}
+
+std::vector<RobotId> PartitionPlan::owners_of(std::size_t c) const {
+  std::vector<RobotId> out;
+  for (const auto& [robot, region] : home_) {
+    if (region == c) out.push_back(robot);
+  }
+  return out;
+}
+
 void PartitionPlan::release(RobotId robot) {
   auto it = home_.find(robot);
   if (it == home_.end()) return;
   if (it->second < owners_.size() && owners_[it->second] > 0) --owners_[it->second];
+  away_[robot] = it->second;
   home_.erase(it);
 }
 

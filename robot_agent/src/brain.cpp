@@ -51,7 +51,21 @@ bool RobotBrain::should_head_back() const {
 void RobotBrain::heard_from(const radio::Envelope& e) {
   last_heard_s_ = now_s_;
   const auto team = team_of(e);
-  std::erase_if(unconfirmed_done_, [&](const Job& j) { return j.team == team; });
+  // The answer confirms what we sent it just before (sent in an earlier step: what we send
+  // in this one has not arrived yet). A completion sent long before, out of range, may have
+  // been lost although we hear the dispatcher now: send it again while it is in reach.
+  std::erase_if(unconfirmed_done_, [&](const PendingDone& p) {
+    return p.job.team == team && p.sent_s < now_s_ && now_s_ - p.sent_s <= config_.done_confirm_window_s;
+  });
+  for (auto& p : unconfirmed_done_) {
+    if (p.job.team == team && now_s_ - p.sent_s > config_.done_confirm_window_s) send_done(p);
+  }
+}
+
+void RobotBrain::send_done(PendingDone& p) {
+  // A send the radio refused (no route out of range) does not count as sent.
+  const int to = radio::kDispatcherBase + static_cast<int>(p.job.team);
+  if (radio_.send(to, JobDoneMsg({config_.robot, p.job.id})) == radio::SendResult::kSent) p.sent_s = now_s_;
 }
 
 void RobotBrain::register_handlers() {
@@ -61,6 +75,12 @@ void RobotBrain::register_handlers() {
       // Our JobDone was lost: the dispatcher re-sent the job. Report again, ask again.
       radio_.send(e.source, JobDoneMsg({m.robot, m.job.id}));
       send_request(team_of(e));
+      return;
+    }
+    if (job_ && job_->id == m.job.id && mode_ == Mode::kWorking) {
+      // The job we are on, again: the dispatcher's plan changed, take its next jobs.
+      nearby_known_ = m.nearby_open;
+      ahead_ = m.ahead;
       return;
     }
     const bool can_work = state_.battery_level >= config_.battery_home_below &&
@@ -134,8 +154,7 @@ void RobotBrain::register_handlers() {
 
 void RobotBrain::send_request(dispatch::TeamId team) {
   const int to = radio::kDispatcherBase + static_cast<int>(team);
-  for (const auto& j : unconfirmed_done_)
-    radio_.send(radio::kDispatcherBase + static_cast<int>(j.team), JobDoneMsg({config_.robot, j.id}));
+  for (auto& p : unconfirmed_done_) send_done(p);
   mode_ = Mode::kWaiting;
   if (config_.mode == dispatch::DispatchMode::auction) {
     radio_.send(to, OpenJobsQueryMsg({config_.robot}));
@@ -194,9 +213,9 @@ void RobotBrain::finish_job(bool succeeded) {
     return;
   }
   if (job_done_hook_) job_done_hook_(job);
-  radio_.send(to, JobDoneMsg({config_.robot, job.id}));
   done_.insert(job.id);
-  unconfirmed_done_.push_back(job);
+  unconfirmed_done_.push_back({job, -1.0e9});
+  send_done(unconfirmed_done_.back());
   ++jobs_done_;
   if (job.kind == JobKind::guard || job.kind == JobKind::replace) {
     mode_ = Mode::kGuarding;  // the act keeps holding the post
@@ -207,31 +226,33 @@ void RobotBrain::finish_job(bool succeeded) {
 }
 
 bool RobotBrain::try_nearby() {
-  // Nearby jobs (paper 4.2): take the closest known open job at once and claim it.
-  std::vector<Job> open;
-  for (const auto& j : nearby_known_)
-    if (done_.count(j.id) == 0) open.push_back(j);
-  nearby_known_ = open;
   const auto claim = [&](const Job& j) {
     radio_.send(radio::kDispatcherBase + static_cast<int>(j.team), JobClaimMsg({config_.robot, j.id}));
     std::erase_if(nearby_known_, [&](const Job& k) { return k.id == j.id; });
     std::erase_if(ahead_, [&](const Job& k) { return k.id == j.id; });
     start_job(j);
   };
+  // First the next job of our region's planned tour (partition): no round trip, so out of
+  // radio range the robot keeps working its region, in the order the dispatcher planned (the
+  // closest job first would leave stragglers to drive back to). A claim the dispatcher
+  // rejects drops the job.
+  std::erase_if(ahead_, [&](const Job& j) { return done_.count(j.id) != 0; });
+  if (!ahead_.empty()) {
+    const Job next = ahead_.front();
+    claim(next);
+    return true;
+  }
+  // Nearby jobs (paper 4.2): take the closest known open job at once and claim it.
+  std::vector<Job> open;
+  for (const auto& j : nearby_known_)
+    if (done_.count(j.id) == 0) open.push_back(j);
+  nearby_known_ = open;
   if (const auto pick = dispatch::pick_nearby_job(position(), open, config_.nearby_radius_m, *cost_)) {
     for (const auto& j : open) {
       if (j.id != pick->job) continue;
       claim(j);
       return true;
     }
-  }
-  // Then the next job of our region's tour (partition): no round trip, so out of radio range
-  // the robot keeps working its region. A claim the dispatcher rejects drops the job.
-  std::erase_if(ahead_, [&](const Job& j) { return done_.count(j.id) != 0; });
-  if (!ahead_.empty()) {
-    const Job next = ahead_.front();
-    claim(next);
-    return true;
   }
   return false;
 }
@@ -295,8 +316,7 @@ void RobotBrain::step(double now_s) {
   // forming) would never be repeated: re-send unconfirmed completions periodically.
   if (!unconfirmed_done_.empty() && now_s >= next_done_resend_s_) {
     next_done_resend_s_ = now_s + config_.request_retry_s;
-    for (const auto& j : unconfirmed_done_)
-      radio_.send(radio::kDispatcherBase + static_cast<int>(j.team), JobDoneMsg({config_.robot, j.id}));
+    for (auto& p : unconfirmed_done_) send_done(p);
   }
   // Low battery: give the job back and head home; a guard waits for its replacement.
   if (state_.battery_level < config_.battery_home_below &&

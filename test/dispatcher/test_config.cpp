@@ -41,7 +41,7 @@ TEST(DispatchConfig, EveryBadFieldIsReportedWithItsKeyPath) {
       mode: bazaar, strategy: nearest, requeue_after_s: 0,
       auction: {timeout_s: -1, max_bid_jobs: 0},
       nearby: {radius_m: -2, max_jobs: -1, colour: red},
-      partition: {max_iterations: -3, regions: 0},
+      partition: {max_iterations: -3, regions: 0, speed_mps: 0, job_cost_m: -1},
       protect: {replace_below_battery: 1.5, guard_silent_after_s: 0}})"),
                          "dispatcher", errors);
   const auto text = errors.to_string();
@@ -56,6 +56,8 @@ TEST(DispatchConfig, EveryBadFieldIsReportedWithItsKeyPath) {
   EXPECT_TRUE(has(errors, "dispatcher.nearby.colour: unknown key")) << text;
   EXPECT_TRUE(has(errors, "dispatcher.partition.max_iterations: must be >= 0")) << text;
   EXPECT_TRUE(has(errors, "dispatcher.partition.regions: must be >= 1")) << text;
+  EXPECT_TRUE(has(errors, "dispatcher.partition.speed_mps: must be > 0")) << text;
+  EXPECT_TRUE(has(errors, "dispatcher.partition.job_cost_m: must be >= 0")) << text;
   EXPECT_TRUE(has(errors, "dispatcher.protect.replace_below_battery: must be in [0, 1]")) << text;
   EXPECT_TRUE(has(errors, "dispatcher.protect.guard_silent_after_s: must be > 0")) << text;
 }

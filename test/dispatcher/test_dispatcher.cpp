@@ -295,6 +295,96 @@ TEST(PartitionAhead, OtherStrategiesAndZeroSendNone) {
   EXPECT_TRUE(of_type<JobAssignment>(off.handle(request(1, 0, 0), 0.0))[0].ahead.empty());
 }
 
+TEST(PartitionNearby, JobsOfAnotherRegionDoNotRideAlong) {
+  DispatcherConfig c = managed(StrategyKind::partition);
+  c.partition.regions = 2;
+  c.partition.ahead_jobs = 0;
+  c.nearby.enabled = true;
+  c.nearby.radius_m = 6.0;
+  Dispatcher d(c, testing::euclid());
+  // Two groups 4 m apart: each group's jobs are within the nearby radius of the other's.
+  d.add_jobs({job_at(1, -10, 0), job_at(2, -9.5, 0), job_at(3, -9, 0), job_at(4, -5, 0),
+              job_at(5, -4.5, 0), job_at(6, -4, 0)});
+  const auto a = of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
+  ASSERT_EQ(a.size(), 1U);
+  ASSERT_FALSE(a[0].nearby_open.empty());
+  const auto region = d.partition().region_of(a[0].job.id);
+  for (const auto& j : a[0].nearby_open) {
+    EXPECT_EQ(d.partition().region_of(j.id), region) << "job " << j.id << " is another region's";
+  }
+}
+
+std::vector<Job> grid_of(int w, int h) {
+  std::vector<Job> jobs;
+  JobId id = 1;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) jobs.push_back(job_at(id++, 2.0 + 3.0 * x, 3.0 * y));
+  return jobs;
+}
+
+TEST(PartitionRebuild, HeldJobsStayInTheRegionsAndTheirRobotsGetTheNewNextJobs) {
+  DispatcherConfig c = managed(StrategyKind::partition);
+  c.partition.ahead_jobs = 3;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(1, -20, 0), job_at(2, -21, 0), job_at(3, -22, 0), job_at(4, -23, 0),
+              job_at(5, 30, 0), job_at(6, 31, 0), job_at(7, 32, 0), job_at(8, 33, 0)});
+  // One robot asks: one region. A second: the plan is rebuilt with two, while robot 1 is on
+  // its way to a job of the first plan.
+  const auto first = of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
+  ASSERT_EQ(first.size(), 1U);
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(2, 0, 0), 0.0)).size(), 1U);
+  ASSERT_EQ(d.partition().clusters().size(), 2U);
+  // Every unfinished job has a region, the held ones too (else nobody's, done last).
+  for (JobId id = 1; id <= 8; ++id) EXPECT_TRUE(d.partition().region_of(id).has_value()) << id;
+  // Robot 1's next status: its job again, with the next jobs of its region in the new plan.
+  auto s = status(1, 0.5, 0.0, 1.0, TaskStatus::travelling);
+  s.current_job = first[0].job.id;
+  const auto again = of_type<JobAssignment>(d.handle(s, 1.0));
+  ASSERT_EQ(again.size(), 1U);
+  EXPECT_EQ(again[0].job.id, first[0].job.id);
+  ASSERT_FALSE(again[0].ahead.empty());
+  for (const auto& j : again[0].ahead) {
+    EXPECT_EQ(d.partition().region_of(j.id), d.partition().region_of(first[0].job.id)) << j.id;
+  }
+  // Only once: the following status says nothing new.
+  EXPECT_TRUE(of_type<JobAssignment>(d.handle(s, 2.0)).empty());
+}
+
+TEST(PartitionRebuild, ALateRobotOfTheFirstBurstGetsItsRegionWhenTheIntervalEnds) {
+  DispatcherConfig c = managed(StrategyKind::partition);
+  c.partition.rebuild_interval_s = 1.0;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs(grid_of(6, 4));
+  for (RobotId r = 1; r <= 9; ++r) d.handle(request(r, 0, 0), 0.0);
+  // Eight regions so far: one more robot is not a quarter more, and the interval is not over.
+  EXPECT_EQ(d.partition().regions_requested(), 8U);
+  d.tick(0.5);
+  EXPECT_EQ(d.partition().regions_requested(), 8U);
+  // The interval is over: rebuilt at once, not at the next request (which may come only when
+  // the robots are spread over the building).
+  d.tick(1.0);
+  EXPECT_EQ(d.partition().regions_requested(), 9U);
+}
+
+TEST(PartitionGiveBack, AJobGivenBackGoesToSomebodyElseNotToTheSameRobotAgain) {
+  DispatcherConfig c = managed(StrategyKind::partition);
+  c.partition.regions = 1;  // every job is robot 1's
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(1, 10, 0), job_at(2, 11, 0)});
+  const auto first = assigned(d.handle(request(1, 0, 0), 0.0));
+  ASSERT_TRUE(first.has_value());
+  // It could not get there (a jammed door): as the region's owner it would get it back at
+  // once and fail the same way forever.
+  d.handle(JobAbandoned{1, *first}, 5.0);
+  ASSERT_EQ(d.jobs().state(*first), JobState::open);
+  EXPECT_FALSE(d.partition().region_of(*first).has_value());  // anybody's now
+  const auto next = assigned(d.handle(request(1, 0, 0), 6.0));
+  ASSERT_TRUE(next.has_value());
+  EXPECT_NE(*next, *first);
+  // Another robot takes it.
+  EXPECT_EQ(assigned(d.handle(request(2, 9, 0), 6.0)), *first);
+}
+
 TEST(Status, ARobotOnAJobSomebodyElseHoldsIsToldAgain) {
   Dispatcher d = with_line_jobs(managed());
   ASSERT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 1U);

@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "centibots/dispatch/lower_bound.hpp"
 #include "centibots/dispatch/partition_plan.hpp"
+#include "centibots/dispatch/partition_routes.hpp"
 #include "fixtures.hpp"
 
 namespace centibots::dispatch {
@@ -151,8 +153,9 @@ TEST(PartitionPlan, OnlyJobsTheRobotReachesBeforeTheOwnerMayBeStolen) {
   plan.home_jobs(1, open, kEuclid);  // robot 1 owns the right group (x around 30)
   plan.home_jobs(2, open, kEuclid);  // robot 2 owns the left group
   Point2 owner_at{0, 0};
-  auto where = [&](RobotId r) -> std::optional<Point2> {
-    return r == 1 ? std::optional<Point2>(owner_at) : std::nullopt;
+  auto where = [&](RobotId r) -> std::optional<PartitionPlan::OwnerState> {
+    if (r != 1) return std::nullopt;
+    return PartitionPlan::OwnerState{owner_at, 0.0};
   };
   const auto right = two_groups();
   // Robot 2 at (29, 0) is closer to the right group than its owner at the start.
@@ -167,6 +170,117 @@ TEST(PartitionPlan, OnlyJobsTheRobotReachesBeforeTheOwnerMayBeStolen) {
   EXPECT_TRUE(std::find(steal.begin(), steal.end(), 5U) == steal.end());
   // Far away from the region, a robot steals nothing from an owner already there.
   EXPECT_TRUE(plan.stealable(2, {-20, 0}, right, where, kEuclid).empty());
+}
+
+TEST(PartitionPlan, ASilentRobotGetsItsRegionBackWhenHeardAgain) {
+  PartitionPlan plan;
+  plan.build(two_groups(), 2, {0, 0}, kEuclid, {});
+  auto open = [](JobId) { return true; };
+  ASSERT_GE(plan.home_jobs(1, open, kEuclid).front(), 5U);  // the far (right) region
+  ASSERT_LT(plan.home_jobs(2, open, kEuclid).front(), 5U);  // the left one
+  // Both go silent (out of range, working on through the jobs they carry) ...
+  plan.release(1);
+  plan.release(2);
+  // ... and robot 2 is heard first: it gets its own region back, not the farthest free one.
+  EXPECT_LT(plan.home_jobs(2, open, kEuclid).front(), 5U);
+  EXPECT_GE(plan.home_jobs(1, open, kEuclid).front(), 5U);
+  // A region somebody took meanwhile is not given back: the returning robot shares by load.
+  plan.release(2);
+  EXPECT_LT(plan.home_jobs(3, open, kEuclid).front(), 5U);  // newcomer takes the free region
+  EXPECT_FALSE(plan.home_jobs(2, open, kEuclid).empty());
+}
+
+TEST(PartitionPlan, ASilentOwnerIsPresumedAtWorkUntilItsReportIsOverdue) {
+  PartitionPlan plan;
+  plan.build(two_groups(), 2, {0, 0}, kEuclid, {});
+  auto open = [](JobId) { return true; };
+  plan.home_jobs(1, open, kEuclid);  // robot 1 owns the right group (x around 30)
+  plan.home_jobs(2, open, kEuclid);
+  double worked_m = 0.0;
+  auto where = [&](RobotId r) -> std::optional<PartitionPlan::OwnerState> {
+    if (r != 1) return std::nullopt;
+    return PartitionPlan::OwnerState{{0.0, 0.0}, worked_m};  // last heard at the start
+  };
+  const auto jobs = two_groups();
+  // Heard just now at the start: robot 2, already at the region, may take all of it.
+  EXPECT_EQ(plan.stealable(2, {29, 0}, jobs, where, kEuclid, 20.0).size(), 5U);
+  // Silent for a while: it has presumably driven there and done the first jobs of its tour,
+  // which must not be done twice; only what it has not reached yet may go.
+  worked_m = 35.0;
+  const auto steal = plan.stealable(2, {29, 0}, jobs, where, kEuclid, 20.0);
+  EXPECT_LT(steal.size(), 5U);
+  for (JobId id : steal) EXPECT_NE(id, 5U);  // the tour's first job is presumably done
+  // Silent for far longer than its tour and the drive back take: presumed dead, all free.
+  worked_m = 30.0 + 5 * 5.0 + 35.0 + 20.0 + 1.0;
+  EXPECT_EQ(plan.stealable(2, {29, 0}, jobs, where, kEuclid, 20.0).size(), 5U);
+}
+
+// --- route balancing ---------------------------------------------------------------------
+
+std::vector<std::vector<std::size_t>> chunks(std::size_t n, std::size_t k) {
+  std::vector<std::vector<std::size_t>> r(k);
+  for (std::size_t i = 0; i < n; ++i) r[i * k / n].push_back(i);
+  return r;
+}
+
+double longest_m(const std::vector<Job>& jobs, const std::vector<std::vector<std::size_t>>& routes,
+                 double job_cost_m) {
+  double m = 0.0;
+  for (const auto& r : routes) m = std::max(m, route_cost_m(jobs, r, {0, 0}, kEuclid, job_cost_m));
+  return m;
+}
+
+TEST(PartitionRoutes, TheLongestRouteGetsShorterAndNoJobIsLost) {
+  // 30 jobs on a line away from the start, cut into three equal chunks: the far chunk costs
+  // its robot the drive there on top of the same work, so it is the longest.
+  std::vector<Job> jobs;
+  for (JobId i = 0; i < 30; ++i) jobs.push_back(job_at(i, 1.0 + i, 0));
+  const auto before = chunks(jobs.size(), 3);
+  RouteBalanceParams p;
+  p.job_cost_m = 5.0;
+  const auto after = balance_routes(jobs, before, {0, 0}, kEuclid, p);
+  ASSERT_EQ(after.size(), 3U);
+  EXPECT_LT(longest_m(jobs, after, 5.0), longest_m(jobs, before, 5.0) - 1.0);
+  std::multiset<std::size_t> seen;
+  for (const auto& r : after) {
+    EXPECT_FALSE(r.empty());
+    seen.insert(r.begin(), r.end());
+  }
+  ASSERT_EQ(seen.size(), jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(seen.count(i), 1U);
+  // The route that reaches the farthest job does fewer jobs than the one nearest the start.
+  auto route_of = [&](std::size_t job) {
+    for (const auto& r : after)
+      if (std::find(r.begin(), r.end(), job) != r.end()) return r.size();
+    return std::size_t{0};
+  };
+  EXPECT_LT(route_of(29), route_of(0));
+  // Deterministic.
+  EXPECT_EQ(balance_routes(jobs, before, {0, 0}, kEuclid, p), after);
+}
+
+TEST(PartitionRoutes, BalancedRegionsAreNoLongerThanCompactOnes) {
+  const auto jobs = grid_jobs(8, 6, 2.0);
+  PartitionParams compact;
+  compact.balance_routes = false;
+  PartitionParams balanced;
+  auto longest = [&](const std::vector<JobCluster>& clusters) {
+    std::map<JobId, std::size_t> index;
+    for (std::size_t i = 0; i < jobs.size(); ++i) index[jobs[i].id] = i;
+    double m = 0.0;
+    for (const auto& c : clusters) {
+      std::vector<std::size_t> r;
+      for (JobId id : c.jobs) r.push_back(index.at(id));
+      m = std::max(m, route_cost_m(jobs, r, {0, 0}, kEuclid, balanced.job_cost_m));
+    }
+    return m;
+  };
+  const auto a = partition_jobs(jobs, 5, {0, 0}, kEuclid, compact);
+  const auto b = partition_jobs(jobs, 5, {0, 0}, kEuclid, balanced);
+  EXPECT_LE(longest(b), longest(a) + 1e-9);
+  std::size_t total = 0;
+  for (const auto& c : b) total += c.jobs.size();
+  EXPECT_EQ(total, jobs.size());
 }
 
 // --- lower bound ---------------------------------------------------------------------------

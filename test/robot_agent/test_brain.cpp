@@ -233,6 +233,32 @@ TEST(RobotBrain, OutOfRangeItWorksOnThroughItsRegionsNextJobs) {
   EXPECT_EQ(w.dispatcher.jobs().holder(first), 1U);
 }
 
+TEST(RobotBrain, AnAnswerDoesNotConfirmACompletionLostOutOfRangeBeforeIt) {
+  World w;
+  dispatch::DispatcherConfig dc;
+  dc.strategy = dispatch::StrategyKind::partition;
+  dc.partition.regions = 1;
+  dc.nearby.enabled = false;
+  w.dispatcher = dispatch::Dispatcher(dc, w.cost);
+  w.dispatcher.add_jobs({job(1, 3.0, 3.0), job(2, 8.0, 4.0)});
+  w.run(0.5);
+  ASSERT_TRUE(w.brain->job().has_value());
+  const auto first = w.brain->job()->id;
+  w.bus.connected = false;  // its JobDone and the claim of its next job are lost
+  for (int i = 0; i < 600 && w.brain->jobs_done() < 1; ++i) w.run(0.1);
+  ASSERT_EQ(w.brain->jobs_done(), 1U);
+  ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kWorking);  // on its region's next job
+  const auto second = w.brain->job()->id;
+  w.run(3.0);
+  // Back in range, it hears the dispatcher (an answer to something else) before anything
+  // it sends: that must not count as the completion having arrived.
+  w.bus.connected = true;
+  w.disp_radio.send(1, ClaimAcceptedMsg({1, second}));
+  w.run(0.5);
+  EXPECT_EQ(w.dispatcher.jobs().state(first), dispatch::JobState::done)
+      << "the completion lost out of range was not sent again";
+}
+
 TEST(RobotBrain, UnreportedCompletionsSendItBackBeforeTheConnectivityWait) {
   for (const double carry_after_s : {0.0, 5.0}) {
     BrainConfig c;

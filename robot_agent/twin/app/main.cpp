@@ -110,6 +110,9 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "also print a one-line JSON summary (last line)");
   app.add_flag("--brain-events", c.brain_events,
                "print the robots' events (jobs given back: why and where) to stderr");
+  std::string timeline;
+  app.add_option("--timeline", timeline,
+                 "CSV of what every robot does each sim second (mode, act phase, position, job, radio hops to the base)");
   app.add_option("--out", out_dir, "folder for events.csv and events.jsonl (written while the run goes)");
   CLI11_PARSE(app, argc, argv);
   c.mode = mode == "auction" ? dispatch::DispatchMode::auction : dispatch::DispatchMode::managed;
@@ -122,6 +125,7 @@ int main(int argc, char** argv) {
   c.kill_fraction = kill_fraction;
   c.protect = !no_protect;
   if (!out_dir.empty()) c.record_dir = out_dir;
+  if (!timeline.empty()) c.timeline_csv = timeline;
 
   const auto r = twin::run_twin(c);
   if (!r) {

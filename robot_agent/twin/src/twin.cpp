@@ -78,6 +78,7 @@ class Mission {
   void update_blackouts(double t);
   void drain_batteries();
   void record_radio_load(double t);
+  void write_timeline(double t, const char* what, const RobotSlot& r, std::optional<dispatch::JobId> job);
   RobotSlot* robot_slot(int id);
 
   TwinConfig c_;
@@ -108,7 +109,28 @@ class Mission {
   std::set<world::RobotId> blacked_out_;
   world::RadioStats last_radio_;
   std::uint64_t last_delivered_ = 0;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> timeline_{nullptr, &std::fclose};
 };
+
+/// One row of the timeline CSV: the robot's brain mode, act and phase, where it is, its job
+/// and how many radio hops link it to the base station now (-1: none).
+void Mission::write_timeline(double t, const char* what, const RobotSlot& r,
+                             std::optional<dispatch::JobId> job) {
+  if (!timeline_) return;
+  const auto p = r.body->state().odometry_pose;
+  const auto hops = world_->radio().route_hops(r.id, world_->config().base_stations.front().id);
+  const robot::Act* act = r.brain->act();
+  if (!job && r.brain->job()) job = r.brain->job()->id;
+  const Eigen::Vector2d cc = world_->command_center_m();
+  const double from_start_m = cost_->between_m({cc.x(), cc.y()}, {p.x_m, p.y_m});
+  auto& medium = world_->radio();
+  const auto ix = medium.index_of(r.id);
+  const int component = ix ? medium.connectivity().component(*ix) : -1;
+  std::fprintf(timeline_.get(), "%.1f,%s,%u,%s,%s,%s,%.2f,%.2f,%d,%d,%u,%.1f,%d\n", t, what, r.id,
+               std::string(r.brain->mode_name()).c_str(), act ? std::string(act->name()).c_str() : "",
+               act ? std::string(act->phase()).c_str() : "", p.x_m, p.y_m,
+               job ? static_cast<int>(*job) : -1, hops ? *hops : -1, r.brain->jobs_done(), from_start_m, component);
+}
 
 RobotSlot* Mission::robot_slot(int id) {
   for (auto& r : robots_)
@@ -234,6 +256,11 @@ void Mission::record_radio_load(double t) {
 }
 
 Expected<bool, std::string> Mission::setup() {
+  if (c_.timeline_csv) {
+    timeline_.reset(std::fopen(c_.timeline_csv->c_str(), "w"));
+    if (!timeline_) return unexpected("cannot write the timeline " + *c_.timeline_csv);
+    std::fputs("t_s,row,robot,mode,act,phase,x_m,y_m,job,hops_to_base,jobs_done,tg_from_start_m,radio_component\n", timeline_.get());
+  }
   const Eigen::Vector2d cc = world_->command_center_m();
   const dispatch::Point2 start{cc.x(), cc.y()};
   std::vector<dispatch::TeamId> team_ids;
@@ -301,8 +328,11 @@ Expected<bool, std::string> Mission::setup() {
         std::fprintf(stderr, "%.1f robot %u: %s\n", now(), id, m.c_str());
       });
     }
-    r.brain->set_job_done_hook([this](const dispatch::Job& j) { done_in_field_.insert(j.id); });
     robots_.push_back(std::move(r));
+    robots_.back().brain->set_job_done_hook([this, slot = robots_.size() - 1](const dispatch::Job& j) {
+      done_in_field_.insert(j.id);
+      write_timeline(now(), "done", robots_[slot], j.id);
+    });
   }
   auto split = commander_->start_search(c_.robots, now());
   if (!split) return unexpected(split.error());
@@ -400,6 +430,8 @@ Expected<TwinResult, std::string> Mission::run() {
     check_deaths();
     handle_dead_dispatchers(t);
     if (c_.radio_load_events) record_radio_load(t);
+    for (const auto& r : robots_)
+      if (r.alive) write_timeline(t, "second", r, std::nullopt);
     int live = 0;
     for (const auto& r : robots_) live += r.alive ? 1 : 0;
     auto guards = commander_->tick(t, live);

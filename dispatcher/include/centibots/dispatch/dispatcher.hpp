@@ -9,9 +9,11 @@
 //   it (the reply may have been lost on the radio), so a robot reports JobDone first;
 // - a guard job is done when the robot reaches its post; it then keeps guarding;
 // - JobDone may arrive more than once or for a re-queued job: the first report is recorded.
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "centibots/dispatch/auction.hpp"
@@ -97,10 +99,15 @@ class Dispatcher {
   bool resend_held(RobotId robot, Out& out);
   void assign(RobotId robot, JobId job, Out& out);
   [[nodiscard]] std::vector<Job> nearby_of(const Job& job) const;
+  /// Partition: where the owners of regions are (PartitionPlan::stealable's `where`).
+  [[nodiscard]] std::function<std::optional<PartitionPlan::OwnerState>(RobotId)> owners(double now_s) const;
   /// Partition: the next open jobs of the robot's region after `job` (JobAssignment::ahead).
   [[nodiscard]] std::vector<Job> ahead_of(RobotId robot, const Job& job);
   [[nodiscard]] PreferenceParams params() const;
   void ensure_partition(double now_s);
+  void refresh_region(const RobotStatus& m, Out& out);
+  /// The open jobs this robot may be offered (not one it has just given back).
+  [[nodiscard]] std::vector<Job> offerable(RobotId robot, double now_s) const;
   std::vector<JobId> home_jobs(RobotId robot, double now_s);
   /// Where a robot is or will be: its held job's position, else its last known position.
   [[nodiscard]] std::optional<Point2> whereabouts(RobotId robot) const;
@@ -112,6 +119,14 @@ class Dispatcher {
   GuardRoster roster_;
   PartitionPlan plan_;
   double plan_built_at_s_ = 0.0;
+  /// Robots whose region's next jobs (JobAssignment::ahead) predate the last rebuild of the
+  /// plan: their next status gets their held job again with the new ones.
+  std::set<RobotId> stale_ahead_;
+  bool rebuild_pending_ = false;
+  /// Partition: job -> (robot, when) it was given back by; not offered to it again for
+  /// requeue_after_s.
+  std::map<JobId, std::pair<RobotId, double>> gave_up_;
+  double now_s_ = 0.0;  ///< the time of the message or tick being handled  ///< more robots than regions: rebuild when the interval ends
   std::optional<AuctionRound> round_;
   RoundId last_round_ = 0;  ///< ids start at 1
   DispatchStats stats_;

@@ -45,6 +45,12 @@ struct PartitionConfig {
   /// With each assignment go this many next jobs of the robot's region (JobAssignment::ahead);
   /// 0 turns it off.
   int ahead_jobs = 6;
+  /// The robots' real average driving speed (corners, doors and accelerations included), for
+  /// how far a robot out of radio range has presumably worked through its region.
+  double speed_mps = 0.6;
+  /// The time model of the regions' tours: one job (stop, 360-degree sweep at the camera's
+  /// rate, start again) as an equivalent travel distance at speed_mps.
+  double job_cost_m = 5.0;
 };
 
 struct ProtectConfig {

@@ -13,7 +13,11 @@
 //   corridors and no region is left without an owner. Regions are balanced by estimated time
 //   (the drive to the region plus its jobs), since the makespan is the max over robots.
 // - Inside its region a robot follows a planned tour (nearest neighbour + 2-opt), which
-//   leaves no straggler to drive back to.
+//   leaves no straggler to drive back to; then the tours' times are evened out by moving
+//   jobs between regions (partition_routes.hpp), the makespan being the longest tour.
+// - A robot carries its region's next jobs (JobAssignment::ahead) and works them out of
+//   radio range; an owner that is silent is presumed at work along its tour (PartitionPlan::
+//   stealable), so robots near the start do not steal, and do twice, what it is doing.
 // - The tail is removed dynamically (dispatcher.cpp, partition_plan.hpp): a robot whose region
 //   is empty steals the nearest job it is closer to than the region's owners (so idle robots
 //   do not all converge on the last jobs and jam there), and a held job whose holder is still
@@ -39,8 +43,12 @@ struct PartitionParams {
   /// Balance regions by estimated work time, not by job count: a region far from the start
   /// costs its robot the drive there, so it gets fewer jobs (see partition_jobs).
   bool balance_by_time = true;
-  /// The work at one job as an equivalent travel distance (speed x rotation time).
+  /// The work at one job as an equivalent travel distance: the robots' real driving speed
+  /// times the time a job takes besides the drive (stop, 360-degree sweep, start again).
   double job_cost_m = 5.0;
+  /// With balance_by_time: then even out the regions' tour times by moving jobs between
+  /// them (balance_routes, partition_routes.hpp), so the longest tour is as short as it gets.
+  bool balance_routes = true;
   /// Checked once per iteration; when it returns true the current partition is returned.
   std::function<bool()> cancel;
 };

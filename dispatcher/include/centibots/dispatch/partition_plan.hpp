@@ -32,15 +32,34 @@ class PartitionPlan {
   /// The open jobs of the robot's region in tour order (binding it if needed).
   std::vector<JobId> home_jobs(RobotId robot, const std::function<bool(JobId)>& is_open,
                                const TravelCost& cost);
+  /// Where an owner was last heard and how much of its tour it has presumably worked since
+  /// (travel-equivalent metres: its speed times its silence).
+  struct OwnerState {
+    Point2 at_m;
+    double worked_m = 0.0;
+  };
   /// The open jobs of other regions the robot may steal: those it can reach before their
   /// owners would, working along their region's tour (`where` locates the owners; regions
   /// without a located owner are free for all). So idle robots take the tail of the longest
   /// tours (dynamic balancing), and do not all converge on the last jobs and jam there.
+  /// An owner out of radio range is not idle: it works on through the jobs it carries
+  /// (JobAssignment::ahead), so the jobs it has presumably reached meanwhile are not stolen
+  /// either, until its whole tour and the drive back to report are overdue by
+  /// `overdue_grace_m` (it is then presumed dead, and its region is free for all).
   [[nodiscard]] std::vector<JobId> stealable(
       RobotId robot, const Point2& from_m, const std::vector<Job>& open,
-      const std::function<std::optional<Point2>(RobotId)>& where, const TravelCost& cost) const;
+      const std::function<std::optional<OwnerState>(RobotId)>& where, const TravelCost& cost,
+      double overdue_grace_m = 0.0) const;
   [[nodiscard]] std::optional<std::size_t> region_of(JobId job) const;
-  /// The robot is gone: its region becomes free for a newcomer.
+  /// The job leaves its region (and its tour): it is anybody's, free for all to steal.
+  void free_job(JobId job);
+  /// The robots bound to region c now.
+  [[nodiscard]] std::vector<RobotId> owners_of(std::size_t c) const;
+  /// The robot is gone silent (out of range or dead): its region becomes free for a newcomer,
+  /// but when the robot is heard again and nobody has taken the region meanwhile, it gets the
+  /// region back. Out of radio range is where partition robots work (they carry their next
+  /// jobs, JobAssignment::ahead): one that comes back to report must not be sent to the
+  /// region farthest from the start as if it were new.
   void release(RobotId robot);
   [[nodiscard]] const std::vector<JobCluster>& clusters() const { return clusters_; }
 
@@ -48,6 +67,7 @@ class PartitionPlan {
   std::vector<JobCluster> clusters_;
   std::vector<std::size_t> owners_;      ///< owner count per cluster
   std::map<RobotId, std::size_t> home_;  ///< robot -> cluster
+  std::map<RobotId, std::size_t> away_;  ///< released robot -> the cluster it had
   std::map<JobId, Job> jobs_;
   std::map<JobId, std::size_t> region_of_;
   Point2 start_m_;

@@ -42,6 +42,10 @@ struct BrainConfig {
   double ooi_retry_s = 2.0;
   double ooi_carry_after_s = 10.0;     ///< unacknowledged this long: carry the news home
   double nearby_radius_m = 6.0;
+  /// An answer from a dispatcher confirms the completions sent to it at most this long before
+  /// (the radio's latency is milliseconds): one sent earlier, while out of range, may have been
+  /// lost though the answer came, and is sent again.
+  double done_confirm_window_s = 1.0;
 };
 
 class RobotBrain {
@@ -98,9 +102,15 @@ class RobotBrain {
   /// The rest of our region's tour as of the last assignment (partition strategy).
   std::vector<dispatch::Job> ahead_;
   std::set<dispatch::JobId> done_;
-  /// Completions not yet known to have arrived (no answer from that dispatcher since):
-  /// re-sent before every request, so a JobDone lost out of range is not lost for good.
-  std::vector<dispatch::Job> unconfirmed_done_;
+  /// Completions not yet known to have arrived: re-sent before every request and
+  /// periodically, so a JobDone lost out of range is not lost for good. An answer from the
+  /// dispatcher confirms only those last sent shortly before it (done_confirm_window_s).
+  struct PendingDone {
+    dispatch::Job job;
+    double sent_s = 0.0;
+  };
+  std::vector<PendingDone> unconfirmed_done_;
+  void send_done(PendingDone& p);
   std::uint32_t jobs_done_ = 0;
   BodyState state_;
   std::vector<Sighting> sightings_;

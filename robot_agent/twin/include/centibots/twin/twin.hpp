@@ -52,6 +52,9 @@ struct TwinConfig {
   double report_carry_after_s = 15.0;  ///< MissionConfig::report_carry_after_s
   /// Print what the brains tell (why a job was given back, where) to stderr, with sim time.
   bool brain_events = false;
+  /// Write what every robot does to this CSV file, once per sim second and at each job done in
+  /// the field (where the time goes: driving, rotating, idle, heading back to report).
+  std::optional<std::string> timeline_csv;
 };
 
 struct TwinResult {
