@@ -53,6 +53,9 @@ struct TwinConfig {
   double make_way_clearance_m = 0.9;   ///< MissionConfig::make_way_clearance_m
   /// Print what the brains tell (why a job was given back, where) to stderr, with sim time.
   bool brain_events = false;
+  /// Write what every robot does to this CSV file, once per sim second and at each job done in
+  /// the field (where the time goes: driving, rotating, idle, heading back to report).
+  std::optional<std::string> timeline_csv;
 };
 
 struct TwinResult {
