@@ -5,8 +5,9 @@ centibots_add_library(common
     src/config.cpp
     src/clock.cpp
     src/radio.cpp
+    src/distance_transform.cpp
     src/inflation.cpp
     src/map_io.cpp
     src/image_io.cpp
     src/office_generator.cpp
-  DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgproc PNG::PNG)
+  DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads PNG::PNG)

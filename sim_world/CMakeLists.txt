@@ -13,4 +13,4 @@ centibots_add_library(world
     src/world_config.cpp
     src/world_motion.cpp
     src/world_placement.cpp
-  DEPS centibots::common Eigen3::Eigen yaml-cpp opencv_core opencv_imgproc)
+  DEPS centibots::common Eigen3::Eigen yaml-cpp)

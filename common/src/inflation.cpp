@@ -1,34 +1,19 @@
 #include "centibots/common/inflation.hpp"
 
-#include <algorithm>
-#include <limits>
-#include <opencv2/imgproc.hpp>
+#include "centibots/common/distance_transform.hpp"
 
 namespace centibots {
 
 std::vector<float> obstacle_distance_m(const OccupancyGrid& grid, const InflationOptions& options) {
-  const int w = grid.width();
-  const int h = grid.height();
-  std::vector<float> out(grid.cell_count(), 0.0F);
-  if (w == 0 || h == 0) return out;
-  // distanceTransform measures the distance to the nearest zero pixel: obstacles are 0.
-  cv::Mat src(h, w, CV_8UC1);
   const auto& data = grid.data();
-  bool any_obstacle = false;
+  std::vector<std::uint8_t> obstacle(data.size(), 0);
   for (std::size_t i = 0; i < data.size(); ++i) {
     const std::int8_t v = data[i];
-    const bool obstacle = v >= options.occupied_min_value || (v < 0 && options.unknown_is_obstacle);
-    any_obstacle = any_obstacle || obstacle;
-    src.data[i] = obstacle ? 0 : 255;
+    obstacle[i] = (v >= options.occupied_min_value || (v < 0 && options.unknown_is_obstacle)) ? 1 : 0;
   }
-  if (!any_obstacle) {
-    std::fill(out.begin(), out.end(), std::numeric_limits<float>::infinity());
-    return out;
-  }
-  cv::Mat dist(h, w, CV_32FC1, out.data());
-  cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  std::vector<float> out = euclidean_distance_transform(grid.width(), grid.height(), obstacle);
   const auto res = static_cast<float>(grid.resolution_m());
-  for (float& d : out) d *= res;
+  for (float& d : out) d *= res;  // infinity (no obstacle at all) stays infinity
   return out;
 }
 

@@ -16,6 +16,13 @@
       </rtps>
     </participant>
 
+    <!-- Payload memory (historyMemoryPolicy): Fast DDS's default preallocates every history
+         slot at the type's largest serialized size (up to 64 slots per endpoint); for an
+         announcement (unbounded strings, about 27 KB at most), a radio frame (8 KB body) or
+         a waypoint list (16 KB) that was most of a robot process's heap, though real samples
+         are a few hundred bytes. DYNAMIC_REUSABLE takes payloads as samples come and reuses
+         them (issue 2: rss_mb_median <= 20 per robot). -->
+
     <!-- Service heartbeats: lossy by design, the registry's lease tolerates lost samples.
          Best effort keeps 200 heartbeat writers from costing acknowledgements. -->
     <data_writer profile_name="announcement_writer">
@@ -24,6 +31,7 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="announcement_reader">
       <qos>
@@ -31,6 +39,7 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
     <!-- The sim clock: only the newest sample matters. -->
@@ -65,10 +74,12 @@
     <data_writer profile_name="radio_writer">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="radio_reader">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
     <!-- The command center's wired network: reliable, and payload memory taken as needed
@@ -109,6 +120,7 @@
     <data_reader profile_name="radio_uplink_reader">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
     <!-- Body commands: each robot's latest command per key; reliable so that a waypoint list
@@ -116,27 +128,33 @@
     <data_writer profile_name="body_command_writer">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="body_command_reader">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
     <!-- Body state, laser, camera: the newest sample of each robot is what counts. -->
     <data_writer profile_name="body_state_writer">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="body_state_reader">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
     <data_writer profile_name="ground_truth_writer">
       <qos><reliability><kind>BEST_EFFORT</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="ground_truth_reader">
       <qos><reliability><kind>BEST_EFFORT</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
   </profiles>
 </dds>

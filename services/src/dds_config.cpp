@@ -36,6 +36,7 @@ DdsConfig read_dds_config(ConfigReader& r) {
               "expected ip:port or ip:port:server_id, got '" + *ds + "'");
   }
   r.get("udp_interfaces", c.udp_interfaces);
+  r.get("udp_receive_buffer_bytes", c.udp_receive_buffer_bytes);
   r.get("shared_memory", c.shared_memory);
   r.get("qos_profiles_file", c.qos_profiles_file);
   r.get("max_robots", c.max_robots);
@@ -47,6 +48,8 @@ DdsConfig read_dds_config(ConfigReader& r) {
   r.require(c.participant_id_tries > 0, "participant_id_tries", "must be > 0");
   r.require(c.max_robots > 0, "max_robots", "must be > 0, got " + std::to_string(c.max_robots));
   r.require(c.participant_lease_s > 0, "participant_lease_s", "must be > 0");
+  r.require(c.udp_receive_buffer_bytes >= 65536, "udp_receive_buffer_bytes",
+            "must be >= 65536 (one largest datagram), got " + std::to_string(c.udp_receive_buffer_bytes));
   return c;
 }
 

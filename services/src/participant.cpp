@@ -57,6 +57,7 @@ void apply_transports(const DdsConfig& c, dds::DomainParticipantQos& qos) {
   }
   auto udp = std::make_shared<UDPv4TransportDescriptor>();
   udp->interfaceWhiteList = c.udp_interfaces;
+  udp->receiveBufferSize = static_cast<std::uint32_t>(c.udp_receive_buffer_bytes);
   qos.transport().user_transports.push_back(udp);
 }
 }  // namespace
@@ -79,6 +80,11 @@ Expected<std::unique_ptr<Participant>, std::string> Participant::create(const Dd
       eprosima::fastrtps::Duration_t(std::max(0.5, config.participant_lease_s / 6.0));
   builtin.mutation_tries = static_cast<std::uint32_t>(config.participant_id_tries);
   qos.wire_protocol().participant_id = config.participant_id.value_or(-1);
+  // Fast DDS preallocates a send buffer of the largest message (64 KB) for every thread that
+  // may send: 3 plus one per receiver, 14 in a robot process (0.9 MB, zero-filled). Sends
+  // seldom overlap here; two to start with, grown when they do (issue 2: robot RSS).
+  qos.allocation().send_buffers.preallocated_number = 2;
+  qos.allocation().send_buffers.dynamic = true;
   if (config.discovery_server) apply_discovery_server(*config.discovery_server, qos);
   apply_transports(config, qos);
 

@@ -3,27 +3,30 @@
 #include <cmath>
 #include <deque>
 #include <limits>
-#include <opencv2/imgproc.hpp>
+
+#include "centibots/common/distance_transform.hpp"
 
 namespace centibots::world {
 
 WallMap::WallMap(const OccupancyGrid& grid) : grid_(grid), blocked_(grid.cell_count(), 0) {
   const int w = grid_.width();
   const int h = grid_.height();
-  cv::Mat free_mask(h + 2, w + 2, CV_8U, cv::Scalar(0));  // border blocked
+  // Clearance to the nearest blocked cell, with a blocked border one cell outside the grid.
+  const int pw = w + 2;
+  std::vector<std::uint8_t> blocked_padded(static_cast<std::size_t>(pw) * static_cast<std::size_t>(h + 2), 1);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const bool is_free = grid_.is_free({x, y});
       blocked_[grid_.index({x, y})] = is_free ? 0 : 1;
-      free_mask.at<std::uint8_t>(y + 1, x + 1) = is_free ? 255 : 0;
+      blocked_padded[static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(pw) + static_cast<std::size_t>(x + 1)] =
+          is_free ? 0 : 1;
     }
   }
-  cv::Mat dist;
-  cv::distanceTransform(free_mask, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const std::vector<float> dist = euclidean_distance_transform(pw, h + 2, blocked_padded);
   center_clearance_mm_.resize(grid_.cell_count());
   const double mm_per_cell = grid_.resolution_m() * 1000.0;
   for (int y = 0; y < h; ++y) {
-    const float* row = dist.ptr<float>(y + 1) + 1;
+    const float* row = &dist[static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(pw) + 1];
     for (int x = 0; x < w; ++x) {
       const double mm = std::floor(static_cast<double>(row[x]) * mm_per_cell);
       center_clearance_mm_[grid_.index({x, y})] = static_cast<std::uint16_t>(std::min(mm, 65535.0));

@@ -81,7 +81,8 @@ TEST(ProcessSkeleton, SigtermIsACleanShutdownThatRemovesItsSharedMemory) {
   const int participant_id = 77;
   const std::string log = testing_support::temp_path("robot") + ".log";
   const std::string cmd = kBin + "/robot_agent --id 5 --domain " + std::to_string(domain) +
-                          " --participant-id " + std::to_string(participant_id) + " --log-file " + log + " --set robot_agent.body=false";
+                          " --participant-id " + std::to_string(participant_id) + " --log-file " + log + " --set robot_agent.body=false" +
+                          " --set dds.shared_memory=true";  // off by default; this is the case that leaves files
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {

@@ -17,7 +17,7 @@ TEST(ServicesConfig, DefaultsAreValid) {
 TEST(ServicesConfig, EveryBadFieldIsReportedWithItsPath) {
   ConfigErrors errors;
   read_services_config(YAML::Load(R"({
-    dds: {domain_id: 400, discovery_server: "localhost", max_robots: 0, colour: 1},
+    dds: {domain_id: 400, discovery_server: "localhost", max_robots: 0, udp_receive_buffer_bytes: 1000, colour: 1},
     registry: {lease_s: 0.5, heartbeat_period_s: 1},
     radio: {max_body_bytes: 100000},
     clock: sundial,
@@ -25,7 +25,7 @@ TEST(ServicesConfig, EveryBadFieldIsReportedWithItsPath) {
                        errors);
   const std::string text = errors.to_string();
   for (const char* expected : {"dds.domain_id:", "dds.discovery_server: expected ip:port", "dds.max_robots:",
-                               "dds.colour: unknown key", "registry.lease_s:", "radio.max_body_bytes:",
+                               "dds.udp_receive_buffer_bytes: must be >= 65536", "dds.colour: unknown key", "registry.lease_s:", "radio.max_body_bytes:",
                                "clock: must be one of auto|wall|sim", "seed: expected a non-negative integer"}) {
     EXPECT_NE(text.find(expected), std::string::npos) << "missing '" << expected << "' in:\n" << text;
   }

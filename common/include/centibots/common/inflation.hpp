@@ -14,7 +14,7 @@ struct InflationOptions {
 };
 
 /// A copy of `grid` with obstacles grown by `radius_m` (exact Euclidean distance, linear
-/// time via OpenCV's distance transform). Unknown cells stay unknown.
+/// time: distance_transform.hpp). Unknown cells stay unknown.
 OccupancyGrid inflate_obstacles(const OccupancyGrid& grid, double radius_m,
                                 const InflationOptions& options = {});
 

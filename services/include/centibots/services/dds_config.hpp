@@ -26,8 +26,19 @@ struct DdsConfig {
   /// UDP interfaces; loopback only by default so nothing leaves the machine (pitfall 4).
   /// An empty list means every interface (for real networks).
   std::vector<std::string> udp_interfaces{"127.0.0.1"};
-  /// Shared-memory transport between processes on one host.
-  bool shared_memory = true;
+  /// Kernel receive buffer of each UDP socket (SO_RCVBUF; the kernel caps it at
+  /// net.core.rmem_max, 4 MiB here). The OS default (208 KiB) overflowed while 200 robots
+  /// started: a base service's socket takes every robot's heartbeat and discovery burst, and
+  /// a late receive thread then lost heartbeats (false removals) and discovery data (slow
+  /// joins). Memory is only taken while datagrams queue.
+  int udp_receive_buffer_bytes = 4 * 1024 * 1024;
+  /// Shared-memory transport between processes on one host, besides UDP. Off by default:
+  /// with both transports Fast DDS 2.9 sent every user sample over loopback UDP as well as
+  /// through shared memory (seen with strace: each heartbeat and clock sample went out
+  /// twice), so each delivery woke its reader twice. UDP alone carried the same traffic
+  /// for 35-40 % less CPU at 50 robots, 2 MB less RSS per process and nothing left in
+  /// /dev/shm after a SIGKILL (issue 2; DDS_NOTES pitfall 5).
+  bool shared_memory = false;
   /// XML QoS profiles; unset means the file shipped in config/qos.
   std::optional<std::string> qos_profiles_file;
   /// Sizes reader resource limits (pitfall 1: small default max_instances).
