@@ -87,9 +87,9 @@ void Radio::receive(const Frame& frame) {
     const auto it = handlers_.find(frame.kind);
     if (it == handlers_.end()) {
       ++stats_.dropped_unknown_kind;
-      if (log_drop_) {
-        log_drop_("radio: dropped frame of unknown kind " + std::to_string(frame.kind) +
-                  " from " + std::to_string(frame.source));
+      if (log_drop_ && unknown_logged_.insert(frame.kind).second) {
+        log_drop_("radio: dropped frame of unknown kind " + std::to_string(frame.kind) + " from " +
+                  std::to_string(frame.source) + " (further ones of this kind are counted, not logged)");
       }
       return;
     }

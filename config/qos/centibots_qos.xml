@@ -76,13 +76,6 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
-    <!-- sim_world's deliveries, one writer per receiver: payload memory taken as needed,
-         since hundreds of writers each preallocating 64 frames of 8 KiB add up. -->
-    <data_writer profile_name="radio_downlink_writer">
-      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
-      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-    </data_writer>
     <data_reader profile_name="radio_reader">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>

@@ -154,7 +154,14 @@ ActStatus RotateAct::step(const ActInput& in, Drive& drive) {
 
 // ---- SearchForAct
 SearchForAct::SearchForAct(const PathPlanner& planner, Eigen::Vector2d node_m, ActParams params)
-    : go_(planner, std::move(node_m), params), sweep_(2.0 * M_PI, params) {}
+    : planner_(planner), params_(params), go_(planner, std::move(node_m), params), sweep_(2.0 * M_PI, params) {}
+
+bool SearchForAct::node_in_sight(const Eigen::Vector2d& here_m) const {
+  if ((here_m - go_.goal()).norm() > params_.search_in_sight_m) return false;
+  const auto from = planner_.free_cell_near(here_m);
+  const auto to = planner_.free_cell_near(go_.goal());
+  return from && to && planner_.line_of_sight(*from, *to);
+}
 
 std::string_view SearchForAct::phase() const {
   switch (phase_) {
@@ -171,7 +178,11 @@ ActStatus SearchForAct::step(const ActInput& in, Drive& drive) {
     if (s.is_ooi && !ooi_m_) ooi_m_ = s.position_m;
   switch (phase_) {
     case Phase::kTravelling: {
-      const auto st = go_.step(in, drive);
+      auto st = go_.step(in, drive);
+      if (st == ActStatus::kFailed && node_in_sight(in.body.odometry_pose.position())) {
+        from_sight_ = true;
+        st = ActStatus::kSucceeded;
+      }
       if (st == ActStatus::kFailed) phase_ = Phase::kFailed;
       if (st == ActStatus::kSucceeded) {
         phase_ = Phase::kSweeping;

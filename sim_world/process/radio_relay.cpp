@@ -72,7 +72,7 @@ struct RadioRelay::Outgoing {
 RadioRelay::RadioRelay(Participant& participant, world::NodeId base_station_node)
     : participant_(participant),
       base_node_(base_station_node),
-      downlink_(participant, topics::kRadioDownlink, "radio_downlink_writer") {
+      downlink_(participant, topics::kRadioDownlink, "radio_writer") {
   listener_ = std::make_unique<Listener>(*this);
   uplink_ = participant_.make_reader(participant_.topic<msg::RadioFramePubSubType>(topics::kRadioUplink),
                                      "radio_uplink_reader", listener_.get(), 1);

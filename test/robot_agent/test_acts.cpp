@@ -124,6 +124,43 @@ TEST(SearchForAct, UnreachableNodeFails) {
   EXPECT_EQ(act.state(), SearchForAct::Phase::kFailed);
 }
 
+/// Steps `act` with a body that never moves (follow() is swallowed): every drive gets stuck.
+ActStatus step_stuck(Rig& r, Act& act, int steps) {
+  ActStatus s = ActStatus::kRunning;
+  for (int i = 0; i < steps && s == ActStatus::kRunning; ++i) {
+    const ActInput in{r.t, r.bot.state(), {}};
+    r.bot.s.waypoints_done = false;
+    s = act.step(in, r.bot);
+    r.bot.waypoints.clear();
+    r.t += 0.1;
+  }
+  return s;
+}
+
+TEST(SearchForAct, ANodeItCannotReachButSeesIsSweptFromWhereItStands) {
+  Rig r;
+  r.params.stuck_after_s = 1.0;
+  r.params.max_replans = 1;
+  // 4.5 m away through the door (beyond near_enough_m, within the camera's range).
+  r.bot.s.odometry_pose = {3.5, 3.0, 0.0};
+  SearchForAct act(r.planner, {8.0, 3.0}, r.params);
+  step_stuck(r, act, 200);
+  EXPECT_EQ(act.state(), SearchForAct::Phase::kSweeping);
+  EXPECT_TRUE(act.swept_from_sight());
+}
+
+TEST(SearchForAct, ANodeBehindAWallIsNotSweptFromSight) {
+  Rig r;
+  r.params.stuck_after_s = 1.0;
+  r.params.max_replans = 1;
+  // 4.5 m away but behind the wall at x = 5 m (the door is at y 2.5..3.5 m).
+  r.bot.s.odometry_pose = {2.5, 1.0, 0.0};
+  SearchForAct act(r.planner, {7.0, 1.0}, r.params);
+  EXPECT_EQ(step_stuck(r, act, 200), ActStatus::kFailed);
+  EXPECT_EQ(act.state(), SearchForAct::Phase::kFailed);
+  EXPECT_FALSE(act.swept_from_sight());
+}
+
 TEST(GuardAct, TravelsThenHoldsPost) {
   Rig r;
   GuardAct guard(r.planner, {3.0, 4.0}, r.params);

@@ -111,7 +111,7 @@ TEST(ReceiverTopics, ARobotLeavingWhileStatesGoOutCostsTheOthersNothing) {
 
 TEST(ReceiverTopics, ABaseServiceHearsItsOwnDeliveriesAndTheCommandCentersBroadcasts) {
   auto sim = make_participant("sim");
-  ReceiverWriters<msg::RadioDeliveryPubSubType> down(*sim, topics::kRadioDownlink, "radio_downlink_writer");
+  ReceiverWriters<msg::RadioDeliveryPubSubType> down(*sim, topics::kRadioDownlink, "radio_writer");
   auto base_p = make_participant("commander");
   auto robot_p = make_participant("robot-3");
   SimRadioTransport base(*base_p, radio::kCommanderAddress);

@@ -16,6 +16,7 @@
 #include <mutex>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace centibots::radio {
@@ -151,6 +152,9 @@ class Radio {
   mutable std::mutex mutex_;
   std::unordered_map<std::uint16_t, Decoder> handlers_;
   std::unordered_map<std::uint16_t, std::string> names_;
+  /// Unknown kinds already logged: each is logged once, then only counted (a robot's
+  /// broadcasts reach services that do not speak that message, every few seconds).
+  std::unordered_set<std::uint16_t> unknown_logged_;
   RadioStats stats_;
   std::uint32_t next_sequence_ = 1;
   double tokens_;

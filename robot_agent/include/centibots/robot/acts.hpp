@@ -44,6 +44,10 @@ struct ActParams {
   /// A guard parks this far from its post at most, against the nearest wall (0: on the post).
   double guard_park_shift_m = 1.0;
   double near_enough_m = 3.5;       ///< give up driving this close to the goal: count it reached
+  /// A search-for that cannot reach its node (a dead robot in the only door, say) sweeps
+  /// from where it stands when the node is this close and in straight sight: the camera's
+  /// range (world::CameraConfig, 5 m), so the sweep still looks at the node (0: never).
+  double search_in_sight_m = 5.0;
   double track_distance_m = 1.5;    ///< track keeps this far behind the target
   double track_lost_after_s = 10.0;
   double face_tolerance_rad = 0.1;
@@ -127,10 +131,18 @@ class SearchForAct final : public Act {
   /// Where the OOI was seen during this act, if it was.
   [[nodiscard]] const std::optional<Eigen::Vector2d>& ooi_seen_m() const { return ooi_m_; }
   [[nodiscard]] std::string_view failure() const override { return go_.failure(); }
+  /// True when the node could not be reached and was swept from within sight of it.
+  [[nodiscard]] bool swept_from_sight() const { return from_sight_; }
 
  private:
+  /// The drive failed: can the camera see the node from here (ActParams::search_in_sight_m)?
+  [[nodiscard]] bool node_in_sight(const Eigen::Vector2d& here_m) const;
+
+  const PathPlanner& planner_;
+  ActParams params_;
   GoTo go_;
   RotateAct sweep_;
+  bool from_sight_ = false;
   Phase phase_ = Phase::kTravelling;
   std::optional<Eigen::Vector2d> ooi_m_;
 };

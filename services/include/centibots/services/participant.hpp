@@ -40,12 +40,10 @@ class Participant {
   dds::Topic* topic(const std::string& name) {
     std::lock_guard lock(mutex_);
     if (auto it = topics_.find(name); it != topics_.end()) return it->second;
-    // Constructing one sample registers the type's TypeObject (fastddsgen -typeobject does
-    // it in the constructors), which content filters need.
-    [[maybe_unused]] const typename PubSubType::type sample;
     auto* pubsub = new PubSubType();
-    // The TypeObject stays local (for the filters): sent in discovery, Fast DDS 2.9 crashes
-    // building dynamic types of bounded sequences (PDP::check_and_notify_type_discovery).
+    // No TypeObject in discovery (the types are generated without -typeobject; our key
+    // filter reads bytes): sent, Fast DDS 2.9 crashes building dynamic types of bounded
+    // sequences (PDP::check_and_notify_type_discovery).
     pubsub->auto_fill_type_object(false);
     pubsub->auto_fill_type_information(false);
     dds::TypeSupport type(pubsub);
