@@ -137,10 +137,16 @@ ActStatus step_stuck(Rig& r, Act& act, int steps) {
   return s;
 }
 
-TEST(SearchForAct, ANodeItCannotReachButSeesIsSweptFromWhereItStands) {
+/// A rig whose drives give up fast (one replan after 1 s without progress).
+Rig quick_to_give_up() {
   Rig r;
   r.params.stuck_after_s = 1.0;
   r.params.max_replans = 1;
+  return r;
+}
+
+TEST(SearchForAct, ANodeItCannotReachButSeesIsSweptFromWhereItStands) {
+  Rig r = quick_to_give_up();
   // 4.5 m away through the door (beyond near_enough_m, within the camera's range).
   r.bot.s.odometry_pose = {3.5, 3.0, 0.0};
   SearchForAct act(r.planner, {8.0, 3.0}, r.params);
@@ -150,9 +156,7 @@ TEST(SearchForAct, ANodeItCannotReachButSeesIsSweptFromWhereItStands) {
 }
 
 TEST(SearchForAct, ANodeBehindAWallIsNotSweptFromSight) {
-  Rig r;
-  r.params.stuck_after_s = 1.0;
-  r.params.max_replans = 1;
+  Rig r = quick_to_give_up();
   // 4.5 m away but behind the wall at x = 5 m (the door is at y 2.5..3.5 m).
   r.bot.s.odometry_pose = {2.5, 1.0, 0.0};
   SearchForAct act(r.planner, {7.0, 1.0}, r.params);

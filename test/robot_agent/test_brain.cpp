@@ -213,13 +213,18 @@ TEST(RobotBrain, UnacknowledgedOoiIsCarriedHome) {
 namespace centibots::robot {
 namespace {
 
-TEST(RobotBrain, OutOfRangeItWorksOnThroughItsRegionsNextJobs) {
-  World w;
+/// The partition strategy with one region (every job is this robot's) and no nearby jobs.
+void use_one_partition_region(World& w) {
   dispatch::DispatcherConfig dc;
   dc.strategy = dispatch::StrategyKind::partition;
   dc.partition.regions = 1;
   dc.nearby.enabled = false;
   w.dispatcher = dispatch::Dispatcher(dc, w.cost);
+}
+
+TEST(RobotBrain, OutOfRangeItWorksOnThroughItsRegionsNextJobs) {
+  World w;
+  use_one_partition_region(w);
   w.dispatcher.add_jobs({job(1, 3.0, 3.0), job(2, 4.0, 1.5)});
   w.run(0.5);
   ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kWorking);
@@ -237,11 +242,7 @@ TEST(RobotBrain, OutOfRangeItWorksOnThroughItsRegionsNextJobs) {
 
 TEST(RobotBrain, AnAnswerDoesNotConfirmACompletionLostOutOfRangeBeforeIt) {
   World w;
-  dispatch::DispatcherConfig dc;
-  dc.strategy = dispatch::StrategyKind::partition;
-  dc.partition.regions = 1;
-  dc.nearby.enabled = false;
-  w.dispatcher = dispatch::Dispatcher(dc, w.cost);
+  use_one_partition_region(w);
   w.dispatcher.add_jobs({job(1, 3.0, 3.0), job(2, 8.0, 4.0)});
   w.run(0.5);
   ASSERT_TRUE(w.brain->job().has_value());
