@@ -62,6 +62,7 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
       return give_up(d, drive, "no path to the goal");
     }
     drive.follow(path->waypoints_m);
+    path_cells_ = path->cells_m;
     if (!deadline_s_)
       deadline_s_ = in.now_s + 30.0 + params_.time_budget_factor * path->length_m / params_.nominal_speed_mps;
     phase_ = Phase::kDriving;

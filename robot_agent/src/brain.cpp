@@ -325,11 +325,10 @@ void RobotBrain::step(double now_s) {
     if (job_) finish_job(false);
     go(Mode::kHeadingHome, config_.start_m);
   }
-  if (state_.bumped && act_ && now_s >= next_make_way_s_) {
-    if (mode_ == Mode::kWorking && job_) ask_way({job_->position_m.x_m, job_->position_m.y_m});
-    else if (mode_ == Mode::kReturning || mode_ == Mode::kHeadingHome || mode_ == Mode::kCarryingOoi)
-      ask_way(config_.start_m);
-  }
+  if (state_.bumped && act_ && now_s >= next_make_way_s_ &&
+      (mode_ == Mode::kWorking || mode_ == Mode::kReturning || mode_ == Mode::kHeadingHome ||
+       mode_ == Mode::kCarryingOoi))
+    ask_way();
   const ActInput in{now_s, state_, sightings_};
   switch (mode_) {
     case Mode::kIdle:
@@ -392,12 +391,13 @@ void RobotBrain::step(double now_s) {
   }
 }
 
-void RobotBrain::ask_way(const Eigen::Vector2d& goal_m) {
-  if (config_.make_way.clearance_m <= 0.0) return;
+void RobotBrain::ask_way() {
+  const auto* path = act_->planned_path();
+  if (config_.make_way.clearance_m <= 0.0 || path == nullptr) return;
   next_make_way_s_ = now_s_ + config_.make_way.ask_period_s;
   MakeWay m;
   m.robot = config_.robot;
-  for (const auto& p : way_ahead(planner_, state_.odometry_pose.position(), goal_m, config_.make_way))
+  for (const auto& p : way_ahead(path, state_.odometry_pose.position(), config_.make_way))
     m.way_m.push_back({p.x(), p.y()});
   radio_.send(radio::kBroadcast, m);
 }

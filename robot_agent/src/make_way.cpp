@@ -1,6 +1,7 @@
 #include "centibots/robot/make_way.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <limits>
 
 namespace centibots::robot {
@@ -17,24 +18,30 @@ double distance_to_way(const Eigen::Vector2d& p, const std::vector<Eigen::Vector
   return best;
 }
 
-std::vector<Eigen::Vector2d> way_ahead(const PathPlanner& planner, const Eigen::Vector2d& here_m,
-                                       const Eigen::Vector2d& goal_m, const MakeWayParams& params) {
+std::vector<Eigen::Vector2d> way_ahead(const std::vector<Eigen::Vector2d>* path, const Eigen::Vector2d& here_m,
+                                       const MakeWayParams& params) {
   std::vector<Eigen::Vector2d> way{here_m};
-  const auto path = planner.plan(here_m, goal_m);
-  if (!path) return way;
+  if (path == nullptr || path->empty()) return way;
+  // From the cell nearest the robot: the part of the path already driven is behind it.
+  std::size_t from = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < path->size(); ++i) {
+    const double d = ((*path)[i] - here_m).squaredNorm();
+    if (d < nearest) nearest = d, from = i;
+  }
   double travelled = 0.0, next_mark = 1.0;
   Eigen::Vector2d last = here_m;
-  for (const auto& c : path->cells_m) {
+  for (std::size_t i = from; i < path->size(); ++i) {
+    const Eigen::Vector2d& c = (*path)[i];
     travelled += (c - last).norm();
     last = c;
     if (travelled >= next_mark) {
       way.push_back(c);
       next_mark += 1.0;
     }
-    if (travelled >= params.way_ahead_m || way.size() >= params.max_points) break;
+    if (travelled >= params.way_ahead_m || way.size() >= params.max_points) return way;
   }
-  if (way.size() < params.max_points && travelled < params.way_ahead_m && (last - way.back()).norm() > 1e-6)
-    way.push_back(last);  // the goal is nearer than way_ahead_m
+  if ((last - way.back()).norm() > 1e-6) way.push_back(last);  // the goal is nearer than way_ahead_m
   return way;
 }
 
@@ -49,23 +56,27 @@ std::optional<Eigen::Vector2d> spot_off_way(const PathPlanner& planner, const Ei
   // Off a wall costs as much as a metre more of driving: parked against one, the robot
   // leaves the corridor free for the next one too.
   constexpr double kOffWallCost = 1.0;
-  std::optional<CellIndex> best;
-  double best_cost = std::numeric_limits<double>::infinity();
+  // The cheap tests first, on every cell in reach; the line of sight (a walk along the
+  // segment) only for the best candidates, in order of cost.
+  std::vector<std::pair<double, CellIndex>> candidates;
   for (int dy = -r; dy <= r; ++dy) {
     for (int dx = -r; dx <= r; ++dx) {
       if (dx * dx + dy * dy > r * r) continue;
       const CellIndex c{from.x + dx, from.y + dy};
       if (!grid.in_bounds(c) || !grid.is_free(c)) continue;
-      const double d = std::hypot(dx, dy) * res;
-      if (d >= best_cost) continue;
-      const Eigen::Vector2d p = grid.cell_center(c);
-      if (distance_to_way(p, way) < params.clearance_m) continue;
+      if (distance_to_way(grid.cell_center(c), way) < params.clearance_m) continue;
       const bool at_wall = !grid.is_free({c.x - 1, c.y}) || !grid.is_free({c.x + 1, c.y}) ||
                            !grid.is_free({c.x, c.y - 1}) || !grid.is_free({c.x, c.y + 1});
-      const double cost = d + (at_wall ? 0.0 : kOffWallCost);
-      if (cost >= best_cost || !planner.line_of_sight(from, c)) continue;
+      candidates.emplace_back(std::hypot(dx, dy) * res + (at_wall ? 0.0 : kOffWallCost), c);
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::optional<CellIndex> best;
+  for (const auto& [cost, c] : candidates) {
+    if (planner.line_of_sight(from, c)) {
       best = c;
-      best_cost = cost;
+      break;
     }
   }
   if (!best) return std::nullopt;

@@ -342,7 +342,9 @@ TEST(MakeWay, TheSpotOffAWayThroughADoorIsClearOfItInSightAndNear) {
   const MakeWayParams params;
   // The asker's way through the door of the wall at x = 5 m; the idle robot stands in it.
   const Eigen::Vector2d here{4.3, 3.0};
-  const auto way_points = way_ahead(planner, {1.5, 3.0}, {8.5, 3.0}, params);
+  const auto path = planner.plan({1.5, 3.0}, {8.5, 3.0});
+  ASSERT_TRUE(path.has_value());
+  const auto way_points = way_ahead(&path->cells_m, {1.5, 3.0}, params);
   ASSERT_GE(way_points.size(), 5U);
   EXPECT_LT(distance_to_way(here, way_points), params.clearance_m);
   const auto spot = spot_off_way(planner, here, way_points, params);

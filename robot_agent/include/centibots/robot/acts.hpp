@@ -62,6 +62,8 @@ class Act {
   [[nodiscard]] virtual std::string_view phase() const = 0;
   /// Why the act failed, once it has (for the robot's log); empty otherwise.
   [[nodiscard]] virtual std::string_view failure() const { return {}; }
+  /// The cells of the path the act drives along now, when it drives (make_way.hpp).
+  [[nodiscard]] virtual const std::vector<Eigen::Vector2d>* planned_path() const { return nullptr; }
 };
 
 /// Plan, drive, replan when stuck (congestion), give up near the goal or after max_replans.
@@ -76,6 +78,9 @@ class GoTo final : public Act {
   [[nodiscard]] int replans() const { return replans_; }
   [[nodiscard]] const Eigen::Vector2d& goal() const { return goal_m_; }
   [[nodiscard]] std::string_view failure() const override { return failure_; }
+  [[nodiscard]] const std::vector<Eigen::Vector2d>* planned_path() const override {
+    return path_cells_.empty() ? nullptr : &path_cells_;
+  }
 
  private:
   /// Stops; counts the goal reached when near enough, else fails for `why`.
@@ -98,6 +103,7 @@ class GoTo final : public Act {
     double until_s;
   };
   std::vector<Bumped> bumped_into_;
+  std::vector<Eigen::Vector2d> path_cells_;  ///< of the last plan
 };
 
 /// rotate(angle): turn in place by angle (sign = direction), measured on odometry.
@@ -131,6 +137,9 @@ class SearchForAct final : public Act {
   /// Where the OOI was seen during this act, if it was.
   [[nodiscard]] const std::optional<Eigen::Vector2d>& ooi_seen_m() const { return ooi_m_; }
   [[nodiscard]] std::string_view failure() const override { return go_.failure(); }
+  [[nodiscard]] const std::vector<Eigen::Vector2d>* planned_path() const override {
+    return phase_ == Phase::kTravelling ? go_.planned_path() : nullptr;
+  }
   /// True when the node could not be reached and was swept from within sight of it.
   [[nodiscard]] bool swept_from_sight() const { return from_sight_; }
 
@@ -170,6 +179,9 @@ class GuardAct final : public Act {
   [[nodiscard]] bool reached() const { return phase_ == Phase::kParking || phase_ == Phase::kOnPost; }
   [[nodiscard]] std::optional<std::uint32_t> relieves() const { return relieves_; }
   [[nodiscard]] std::string_view failure() const override { return go_.failure(); }
+  [[nodiscard]] const std::vector<Eigen::Vector2d>* planned_path() const override {
+    return phase_ == Phase::kTravelling ? go_.planned_path() : nullptr;
+  }
 
  private:
   const PathPlanner& planner_;

@@ -85,8 +85,8 @@ class RobotBrain {
   void drop_job();
   void send_status();
   void report_ooi();
-  /// Pressed against a body on the way to `goal_m`: ask the robots nearby to clear the way.
-  void ask_way(const Eigen::Vector2d& goal_m);
+  /// Pressed against a body on the way its act drives: ask the robots nearby to clear it.
+  void ask_way();
   /// Another robot asked us to clear its way (make_way.hpp).
   void make_way(const MakeWay& m);
   [[nodiscard]] bool heard_recently() const;

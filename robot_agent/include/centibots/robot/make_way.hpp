@@ -31,10 +31,10 @@ struct MakeWayParams {
 /// Distance from `p` to the polyline through `way` (a single point: the distance to it).
 double distance_to_way(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& way);
 
-/// Where the asker is and points every metre along its planned path to `goal_m`, up to
-/// way_ahead_m; just `here_m` when no path is found.
-std::vector<Eigen::Vector2d> way_ahead(const PathPlanner& planner, const Eigen::Vector2d& here_m,
-                                       const Eigen::Vector2d& goal_m, const MakeWayParams& params);
+/// Where the asker is and points every metre along `path` (the cells of the path it drives,
+/// Act::planned_path) from the cell nearest it, up to way_ahead_m; just `here_m` without one.
+std::vector<Eigen::Vector2d> way_ahead(const std::vector<Eigen::Vector2d>* path, const Eigen::Vector2d& here_m,
+                                       const MakeWayParams& params);
 
 /// The free cell nearest `here_m` (within max_move_m, in straight sight of it) at least
 /// clearance_m from `way`, preferring cells against a wall; nullopt when there is none.
