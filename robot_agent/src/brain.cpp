@@ -332,10 +332,7 @@ void RobotBrain::step(double now_s) {
   const ActInput in{now_s, state_, sightings_};
   switch (mode_) {
     case Mode::kIdle:
-      if (act_ && act_->step(in, drive_) != ActStatus::kRunning) {  // parking out of the way
-        act_.reset();
-        drive_.stop();
-      }
+      step_aside(in);
       ask_for_work();
       if (should_head_back()) go(Mode::kReturning, config_.start_m);
       break;
@@ -382,12 +379,16 @@ void RobotBrain::step(double now_s) {
       }
       break;
     case Mode::kHome:
-      if (act_ && act_->step(in, drive_) != ActStatus::kRunning) {  // made way for someone
-        act_.reset();
-        drive_.stop();
-      }
+      step_aside(in);
       if (state_.battery_level >= config_.battery_home_below) ask_for_work();
       break;
+  }
+}
+
+void RobotBrain::step_aside(const ActInput& in) {
+  if (act_ && act_->step(in, drive_) != ActStatus::kRunning) {
+    act_.reset();
+    drive_.stop();
   }
 }
 

@@ -65,9 +65,7 @@ std::optional<Eigen::Vector2d> spot_off_way(const PathPlanner& planner, const Ei
       const CellIndex c{from.x + dx, from.y + dy};
       if (!grid.in_bounds(c) || !grid.is_free(c)) continue;
       if (distance_to_way(grid.cell_center(c), way) < params.clearance_m) continue;
-      const bool at_wall = !grid.is_free({c.x - 1, c.y}) || !grid.is_free({c.x + 1, c.y}) ||
-                           !grid.is_free({c.x, c.y - 1}) || !grid.is_free({c.x, c.y + 1});
-      candidates.emplace_back(std::hypot(dx, dy) * res + (at_wall ? 0.0 : kOffWallCost), c);
+      candidates.emplace_back(std::hypot(dx, dy) * res + (planner.against_wall(c) ? 0.0 : kOffWallCost), c);
     }
   }
   std::stable_sort(candidates.begin(), candidates.end(),

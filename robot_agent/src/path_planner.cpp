@@ -47,13 +47,7 @@ std::optional<Eigen::Vector2d> PathPlanner::wall_side_spot(const Eigen::Vector2d
       const int d2 = dx * dx + dy * dy;
       if (d2 > r * r || d2 >= best_d2) continue;
       const CellIndex c{from->x + dx, from->y + dy};
-      if (c.x < 0 || c.y < 0 || c.x >= grid_.width() || c.y >= grid_.height()) continue;
-      const std::size_t i = padded(c);
-      if (free_[i] == 0) continue;
-      const bool at_wall = free_[i - 1] == 0 || free_[i + 1] == 0 ||
-                           free_[i - static_cast<std::size_t>(stride_)] == 0 ||
-                           free_[i + static_cast<std::size_t>(stride_)] == 0;
-      if (!at_wall || !line_of_sight(*from, c)) continue;
+      if (!against_wall(c) || !line_of_sight(*from, c)) continue;
       best = c;
       best_d2 = d2;
     }

@@ -122,6 +122,24 @@ dds::ContentFilteredTopic* Participant::filtered_topic(dds::Topic* topic, const 
                                                    kKeyFilterClass);
 }
 
+namespace {
+// Keyed endpoints (one instance per robot) need room for every robot plus the base services
+// (DDS_NOTES pitfall 1: a keyed reader with the default limits silently ignores most
+// writers); a one-receiver topic (receiver_writers.hpp) needs one. Preallocated payloads stay
+// few: sim_world keeps hundreds of one-receiver writers, and 64 radio frames of 8 KiB each
+// for every one of them would be half a megabyte a robot. Returns the instance count.
+int size_history(eprosima::fastdds::dds::ResourceLimitsQosPolicy& limits, int history_depth, int max_instances_hint,
+                 int max_robots) {
+  const int instances = max_instances_hint > 0 ? max_instances_hint : max_robots + 64;
+  const int depth = history_depth > 0 ? history_depth : 1;
+  limits.max_instances = instances;
+  limits.max_samples_per_instance = depth;
+  limits.max_samples = instances * depth;
+  limits.allocated_samples = std::min(instances * depth, max_instances_hint > 0 ? 4 : 64);
+  return instances;
+}
+}  // namespace
+
 dds::DataWriter* Participant::make_writer(dds::Topic* topic, const std::string& profile,
                                           dds::DataWriterListener* listener, int max_instances_hint) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
@@ -129,15 +147,8 @@ dds::DataWriter* Participant::make_writer(dds::Topic* topic, const std::string& 
   // Data sharing would give every writer its own /dev/shm segment, which `fastdds shm clean`
   // does not reclaim after a SIGKILL; the shared-memory transport is enough for our sizes.
   qos.data_sharing().off();
-  // Keyed writers (one instance per robot) need room for every robot too.
-  const int instances = max_instances_hint > 0 ? max_instances_hint : config_.max_robots + 64;
-  const int depth = qos.history().depth > 0 ? qos.history().depth : 1;
-  qos.resource_limits().max_instances = instances;
-  qos.resource_limits().max_samples_per_instance = depth;
-  qos.resource_limits().max_samples = instances * depth;
-  // Preallocated payloads: sim_world keeps hundreds of one-receiver writers (receiver_writers.hpp),
-  // and 64 radio frames of 8 KiB each for every one of them would be half a megabyte a robot.
-  qos.resource_limits().allocated_samples = std::min(instances * depth, max_instances_hint > 0 ? 4 : 64);
+  const int instances =
+      size_history(qos.resource_limits(), qos.history().depth, max_instances_hint, config_.max_robots);
   // Writer-side filtering is done for at most this many content-filtered readers (Fast DDS
   // default 32); past it every sample for robot 7 also wakes the other 199 robots.
   // Grown as readers match, not preallocated: most writers have no filtered reader.
@@ -151,14 +162,7 @@ dds::DataReader* Participant::make_reader(dds::TopicDescription* topic, const st
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
   subscriber_->get_datareader_qos_from_profile(profile, qos);
   qos.data_sharing().off();
-  // Pitfall 1 of DDS_NOTES: a keyed reader with the default limits silently ignores most
-  // writers. Size instances for every robot plus the base services.
-  const int instances = max_instances_hint > 0 ? max_instances_hint : config_.max_robots + 64;
-  qos.resource_limits().max_instances = instances;
-  const int depth = qos.history().depth > 0 ? qos.history().depth : 1;
-  qos.resource_limits().max_samples_per_instance = depth;
-  qos.resource_limits().max_samples = instances * depth;
-  qos.resource_limits().allocated_samples = std::min(instances * depth, max_instances_hint > 0 ? 4 : 64);
+  size_history(qos.resource_limits(), qos.history().depth, max_instances_hint, config_.max_robots);
   return subscriber_->create_datareader(topic, qos, listener);
 }
 

@@ -87,6 +87,9 @@ class RobotBrain {
   void report_ooi();
   /// Pressed against a body on the way its act drives: ask the robots nearby to clear it.
   void ask_way();
+  /// A robot without a job steps the drive it took to get out of the way (parking against a
+  /// wall, making way for another), if any, and stops when it ends.
+  void step_aside(const ActInput& in);
   /// Another robot asked us to clear its way (make_way.hpp).
   void make_way(const MakeWay& m);
   [[nodiscard]] bool heard_recently() const;

@@ -71,6 +71,13 @@ class PathPlanner {
   [[nodiscard]] std::optional<CellIndex> free_cell_near(const Eigen::Vector2d& p_m) const {
     return snap(grid_.cell_at(p_m));
   }
+  /// True for a free cell with an inflated wall (or the map's edge) beside it.
+  [[nodiscard]] bool against_wall(CellIndex c) const {
+    if (!grid_.in_bounds(c)) return false;
+    const std::size_t i = padded(c);
+    const auto row = static_cast<std::size_t>(stride_);
+    return free_[i] != 0 && (free_[i - 1] == 0 || free_[i + 1] == 0 || free_[i - row] == 0 || free_[i + row] == 0);
+  }
   /// True when the straight segment crosses only free cells.
   [[nodiscard]] bool line_of_sight(CellIndex a, CellIndex b) const;
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
