@@ -1,5 +1,6 @@
 #include "centibots/services/registry.hpp"
 
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
@@ -63,11 +64,27 @@ ServiceInfo from_msg(const msg::ServiceAnnouncement& m) {
 
 // ---- announcer ----
 
+/// The second heartbeat after a match: the matched reader may learn of this writer somewhat
+/// later than this writer learned of it (each hears of the other from the Discovery Server).
+constexpr auto kMatchRepeat = std::chrono::milliseconds(300);
+
+class ServiceAnnouncer::MatchListener final : public dds::DataWriterListener {
+ public:
+  explicit MatchListener(ServiceAnnouncer& a) : announcer_(a) {}
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& status) override {
+    if (status.current_count_change > 0) announcer_.on_reader_matched();
+  }
+
+ private:
+  ServiceAnnouncer& announcer_;
+};
+
 ServiceAnnouncer::ServiceAnnouncer(Participant& participant, ServiceInfo info, RegistryConfig config)
     : participant_(participant), config_(config), info_(std::move(info)) {
   info_.lease_s = config_.lease_s;
   auto* topic = participant_.topic<msg::ServiceAnnouncementPubSubType>(topics::kServiceAnnouncements);
-  writer_ = participant_.make_writer(topic, "announcement_writer");
+  match_listener_ = std::make_unique<MatchListener>(*this);
+  writer_ = participant_.make_writer(topic, "announcement_writer", match_listener_.get());
   {
     std::lock_guard lock(mutex_);
     publish_locked();
@@ -80,6 +97,7 @@ ServiceAnnouncer::~ServiceAnnouncer() {
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
   if (writer_ != nullptr) {
+    writer_->set_listener(nullptr);
     std::lock_guard lock(mutex_);
     auto m = to_msg(info_);
     writer_->dispose(&m, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
@@ -95,18 +113,43 @@ void ServiceAnnouncer::publish_locked() {
   writer_->write(&m);
 }
 
+void ServiceAnnouncer::on_reader_matched() {
+  const auto now = std::chrono::steady_clock::now();
+  {
+    std::lock_guard lock(wake_mutex_);
+    // Matches come in bursts at start-up: one owed pair serves every reader of the burst.
+    if (match_publishes_due_.empty()) match_publishes_due_ = {now, now + kMatchRepeat};
+  }
+  wake_.notify_all();
+}
+
 void ServiceAnnouncer::run() {
-  const auto period = std::chrono::duration<double>(config_.heartbeat_period_s);
-  auto next = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(config_.heartbeat_period_s));
+  auto next_heartbeat = Clock::now() + period;
   while (!stop_) {
-    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+    bool periodic = false;
     {
       std::unique_lock lock(wake_mutex_);
-      wake_.wait_until(lock, next, [this] { return stop_.load(); });
+      const auto due = [&] {
+        return match_publishes_due_.empty() ? next_heartbeat
+                                            : std::min(next_heartbeat, match_publishes_due_.front());
+      };
+      wake_.wait_until(lock, due(), [&] { return stop_.load() || Clock::now() >= due(); });
+      if (stop_) break;
+      const auto now = Clock::now();
+      if (!match_publishes_due_.empty() && now >= match_publishes_due_.front()) {
+        match_publishes_due_.erase(match_publishes_due_.begin());
+      } else {
+        periodic = true;
+      }
     }
-    if (stop_) break;
-    const auto now = std::chrono::steady_clock::now();
-    if (next < now - std::chrono::duration_cast<std::chrono::steady_clock::duration>(period)) next = now;
+    if (periodic) {
+      const auto now = Clock::now();
+      next_heartbeat += period;
+      if (next_heartbeat < now) next_heartbeat = now + period;  // after a stall, no burst to catch up
+    }
     std::lock_guard lock(mutex_);
     publish_locked();
   }

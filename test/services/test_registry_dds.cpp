@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <mutex>
+#include <thread>
 
 #include <centibots_idl/Registry.h>
 #include <centibots_idl/RegistryPubSubTypes.h>
@@ -97,6 +99,21 @@ TEST(RegistryOverDds, SilentServiceLeavesAfterItsLeaseWhileItsParticipantLives) 
   ASSERT_FALSE(changes.empty());
   EXPECT_EQ(changes.back().kind, RegistryChange::Kind::kLeft);
   EXPECT_EQ(changes.back().reason, "lease expired");
+}
+
+TEST(RegistryOverDds, AViewThatComesLaterSeesAnAnnouncerBeforeItsNextHeartbeat) {
+  // The announcer's first heartbeat goes out before any view exists, and the next one is a
+  // minute away: only the heartbeat it sends when the view's reader matches can show it.
+  RegistryConfig slow = fast_config();
+  slow.heartbeat_period_s = 60.0;
+  slow.lease_s = 120.0;
+  slow.startup_lease_s = 120.0;
+  auto p1 = make("r1");
+  ServiceAnnouncer announcer(*p1, robot(1), slow);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  auto base = make("base");
+  ServiceRegistry registry(*base, slow);
+  EXPECT_TRUE(eventually([&] { return registry.contains("robot_agent/1"); }, 20.0));
 }
 
 }  // namespace

@@ -2,13 +2,18 @@
 // The service registry over DDS (the Jini lookup): announcers heartbeat their ServiceInfo;
 // registries keep a live view and report joins and leaves. Liveness is the application
 // heartbeat (RegistryConfig), not the 20 s participant lease, so a SIGKILLed process leaves
-// every view within lease_s (startup_lease_s while it is new).
+// every view within lease_s (startup_lease_s while it is new). Heartbeats are best effort and
+// volatile, so one sent before a registry's reader has matched is lost to it: an announcer
+// also publishes when a new reader matches, and once more shortly after (the reader may
+// learn of the writer a little later than the writer of the reader), instead of leaving the
+// newcomer to wait a heartbeat period.
 #include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "centibots/services/participant.hpp"
 #include "centibots/services/registry_table.hpp"
@@ -28,17 +33,22 @@ class ServiceAnnouncer {
   [[nodiscard]] ServiceInfo info() const;
 
  private:
+  class MatchListener;
   void run();
   void publish_locked();
+  void on_reader_matched();
 
   Participant& participant_;
   RegistryConfig config_;
   mutable std::mutex mutex_;
   ServiceInfo info_;
+  std::unique_ptr<MatchListener> match_listener_;
   dds::DataWriter* writer_ = nullptr;
   std::atomic<bool> stop_{false};
-  std::mutex wake_mutex_;
+  std::mutex wake_mutex_;  // guards match_publishes_due_
   std::condition_variable wake_;
+  /// Extra heartbeats owed to readers that matched: at these steady times.
+  std::vector<std::chrono::steady_clock::time_point> match_publishes_due_;
   std::thread thread_;
 };
 
