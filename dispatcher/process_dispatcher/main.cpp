@@ -2,7 +2,9 @@
 // the commander over the wired network (TeamJobList, the team's whole list, idempotent);
 // robots talk to it over the radio through the base station; every second of sim time it
 // reports the jobs it knows and the completions it has heard of to the commander, which is
-// how a dispatcher's death loses nothing the commander cannot hand to another team.
+// how a dispatcher's death loses nothing the commander cannot hand to another team. With a
+// mission record_dir it streams its own part of the run record (assignments, re-queues,
+// replacements: twin::DispatchEventRecorder) to <record_dir>/dispatcher-<team>/.
 #include <set>
 
 #include "centibots/common/radio_addresses.hpp"
@@ -11,6 +13,7 @@
 #include "centibots/services/base_radios.hpp"
 #include "centibots/services/base_service.hpp"
 #include "centibots/spare/planner.hpp"
+#include "centibots/twin/dispatch_events.hpp"
 #include "centibots/twin/map_fetch.hpp"
 #include "centibots/twin/mission_config.hpp"
 #include "centibots/twin/tg_travel_cost.hpp"
@@ -56,8 +59,15 @@ int main(int argc, char** argv) {
                    dispatch::to_string(config.mode), dispatch::to_string(config.strategy),
                    tg->graph().vertices().size());
 
+    twin::MissionRecord record;
+    twin::DispatchEventRecorder record_events;
+    if (mission.record_dir) {
+      const std::string dir = *mission.record_dir + "/dispatcher-" + std::to_string(team);
+      if (auto st = record.stream_to(dir); !st) ctx.log().error("run record: {}", st.error());
+    }
     std::set<dispatch::JobId> heard_done;  // completions of any team's jobs reported to us
     auto emit = [&](const std::vector<dispatch::Outgoing>& outs) {
+      if (record.streaming()) record_events.record(record, ctx.clock().now_s(), config.team, outs);
       for (const auto& o : outs) robot::send_outgoing(radios.radio(), o);
     };
     robot::on_incoming(radios.radio(), [&](const radio::Envelope&, const dispatch::Incoming& in) {

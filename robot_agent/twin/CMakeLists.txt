@@ -2,6 +2,7 @@
 centibots_add_library(twin
   SOURCES
     src/commander.cpp
+    src/dispatch_events.cpp
     src/map_fetch.cpp
     src/mission_config.cpp
     src/failure_spec.cpp

@@ -3,7 +3,9 @@
 // a job is done, the commander is SIGKILLed. What it recorded until then is intact and
 // readable: events.jsonl (read back by read_record_jsonl) with the search stage and the
 // completion, events.csv, the map and TG it planned on, and the search jobs; no summary.json,
-// since the mission never ended. This is what the report of a killed run draws from.
+// since the mission never ended. The team dispatcher streams its part beside it
+// (dispatcher-0/events.jsonl): the assignments of the search jobs. This is what the report of
+// a killed run draws from.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -82,6 +84,16 @@ TEST(CommanderRecord, AKilledCommanderLeavesItsRecordIntact) {
       bool known = false;
       for (const auto& j : jobs) known = known || j["id"].get<std::uint32_t>() == e.job;
       EXPECT_TRUE(known) << "completed job " << e.job.value_or(0) << " is not among the recorded search jobs";
+    }
+  auto team = twin::read_record_jsonl(record + "/dispatcher-0/events.jsonl");
+  ASSERT_TRUE(team.has_value()) << team.error();
+  ASSERT_TRUE(has_event(team->events, twin::EventKind::kJobAssigned));
+  for (const auto& e : team->events)
+    if (e.kind == twin::EventKind::kJobAssigned) {
+      bool known = false;
+      for (const auto& j : jobs) known = known || j["id"].get<std::uint32_t>() == e.job;
+      EXPECT_TRUE(known) << "assigned job " << e.job.value_or(0) << " is not among the recorded search jobs";
+      EXPECT_EQ(e.team, 0U);
     }
   const auto tg = nlohmann::json::parse(slurp(record + "/tg.json"), nullptr, false);
   ASSERT_FALSE(tg.is_discarded());

@@ -55,6 +55,12 @@ def synthetic_run(d: Path) -> None:
               event(70.0, "job_completed", job=100000, team=0), event(95.0, "stage_change", detail="done")]
     # The commander was killed while writing its last line: no newline after it.
     (rec / "events.jsonl").write_text("\n".join(events) + '\n{"time_s": 96.0, "kin')
+    # The team dispatcher's own part of the record, merged into the commander's by time.
+    (rec / "dispatcher-0").mkdir()
+    (rec / "dispatcher-0" / "events.jsonl").write_text("\n".join([
+        event(35.0, "job_assigned", robot=2, job=0, team=0, detail="search_for"),
+        event(50.0, "job_requeued", robot=1, job=1, team=0, detail=""),
+        event(75.0, "replacement", robot=0, job=100000, team=0, detail="by 2")]) + "\n")
     (rec / "summary.json").write_text(json.dumps({
         "reason": "protect held", "end_s": 95.0, "search_jobs": 2, "search_jobs_done": 2, "guard_posts": 1,
         "guard_posts_occupied": 1, "robots_registered": 2, "robots_lost": 1, "dispatchers_lost": 0,
@@ -110,6 +116,8 @@ class ReportTest(unittest.TestCase):
             self.assertEqual(s["failures"]["robots_lost"], 1)
             self.assertEqual(s["failures"]["dead_bodies_at_end"], 1)
             self.assertEqual(len(s["failures"]["kills"]), 1)
+            self.assertEqual(s["failures"]["replacements"], 1)  # from the dispatcher's record
+            self.assertEqual([r["sim_s"] for r in s["failures"]["jobs_requeued"]], [50.0])
             self.assertAlmostEqual(s["map_vs_building"]["known_of_free"], 1.0)
             self.assertTrue(any("torn last line" in m for m in s["missing_inputs"]))
             for name in ("jobs.png", "timeline.png", "radio.png", "mapping.png", "map.png", "tg.png", "run.gif"):

@@ -15,6 +15,7 @@
 #include "centibots/dispatch/lower_bound.hpp"
 #include "centibots/robot/brain.hpp"
 #include "centibots/twin/commander.hpp"
+#include "centibots/twin/dispatch_events.hpp"
 #include "centibots/twin/tg_travel_cost.hpp"
 #include "centibots/twin/world_body.hpp"
 #include "centibots/twin/world_radio.hpp"
@@ -98,7 +99,7 @@ class Mission {
   std::set<dispatch::JobId> completed_;
   /// Jobs some robot has finished in the field (ground truth, heard by a dispatcher or not).
   std::set<dispatch::JobId> done_in_field_;
-  std::map<dispatch::RobotId, dispatch::JobId> last_assigned_;
+  DispatchEventRecorder dispatch_events_;
   std::size_t killed_ = 0;
   std::size_t dispatchers_killed_ = 0;
   std::size_t drained_ = 0;
@@ -358,25 +359,8 @@ void Mission::on_incoming(TeamSlot& t, const dispatch::Incoming& in) {
 }
 
 void Mission::emit(TeamSlot& t, const std::vector<dispatch::Outgoing>& outs) {
-  for (const auto& o : outs) {
-    if (const auto* a = std::get_if<dispatch::JobAssignment>(&o)) {
-      auto [it, fresh] = last_assigned_.try_emplace(a->robot, a->job.id);
-      if (fresh || it->second != a->job.id) {
-        it->second = a->job.id;
-        record_.add({now(), EventKind::kJobAssigned, a->robot, a->job.id, t.team,
-                     std::string(dispatch::to_string(a->job.kind))});
-      }
-    } else if (const auto* ca = std::get_if<dispatch::ClaimAccepted>(&o)) {
-      last_assigned_[ca->robot] = ca->job;
-      record_.add({now(), EventKind::kJobAssigned, ca->robot, ca->job, t.team, "claim"});
-    } else if (const auto* rv = std::get_if<dispatch::JobRevoked>(&o)) {
-      record_.add({now(), EventKind::kJobRequeued, rv->robot, rv->job, t.team, ""});
-    } else if (const auto* rl = std::get_if<dispatch::Relieve>(&o)) {
-      record_.add({now(), EventKind::kReplacement, rl->robot, rl->post, t.team,
-                   "by " + std::to_string(rl->replaced_by)});
-    }
-    robot::send_outgoing(*t.radio, o);
-  }
+  dispatch_events_.record(record_, now(), t.team, outs);
+  for (const auto& o : outs) robot::send_outgoing(*t.radio, o);
 }
 
 std::size_t Mission::occupied_posts() const {

@@ -7,6 +7,7 @@ A run folder of scripts/run (scripts/launch's layout plus the mission's record):
   run_meta.json                               scripts/run: command line, options, wall times, why it ended
   truth.csv                                   centibots_truth: sim_s,robot,x_m,y_m,yaw_rad,battery,alive
   record/events.jsonl                         the commander's streamed record (one JSON event a line)
+  record/dispatcher-<team>/events.jsonl       each dispatcher's: assignments, re-queues, replacements
   record/summary.json                         written when the mission ends
   record/mapping.json                         the mapping stage's end and map_publisher's last status
   record/mission_map.yaml, record/tg.json     the map and TG the mission was planned on
@@ -122,28 +123,37 @@ class RunInputs:
             self.record / "guard_posts.json", "written when the protect stage starts"))
 
     def events(self) -> list[dict] | None:
-        """record/events.jsonl; a torn last line (a killed writer) is dropped, as
-        twin::read_record_jsonl does; a malformed line before it is an error."""
+        """The run record: record/events.jsonl (the commander's) merged in time order with
+        record/dispatcher-*/events.jsonl (each dispatcher's). A torn last line (a killed
+        writer) is dropped, as twin::read_record_jsonl does; a malformed line before it is an
+        error."""
         def read():
             path = self.record / "events.jsonl"
             if not path.exists():
                 self.note("record/events.jsonl: not written (the commander never started its record)")
                 return None
-            text = path.read_text()
-            lines = text.split("\n")
-            tail = lines.pop()  # '' after the final newline, or a torn line
-            if tail:
-                self.note("record/events.jsonl: torn last line dropped (the commander was killed while writing)")
-            events = []
-            for n, line in enumerate(lines, 1):
-                if not line:
-                    continue
-                try:
-                    events.append(json.loads(line))
-                except json.JSONDecodeError as e:
-                    raise ValueError(f"line {n}: not a record event") from e
+            events = self._event_lines(path, "the commander")
+            for part in sorted(self.record.glob("dispatcher-*/events.jsonl")):
+                events += self._event_lines(part, "its dispatcher")
+            events.sort(key=lambda e: e["time_s"])  # stable: one writer's order is kept on ties
             return events
         return self._once("record/events.jsonl", read)
+
+    def _event_lines(self, path: Path, writer: str) -> list[dict]:
+        rel = path.relative_to(self.run_dir)
+        lines = path.read_text().split("\n")
+        tail = lines.pop()  # '' after the final newline, or a torn line
+        if tail:
+            self.note(f"{rel}: torn last line dropped ({writer} was killed while writing)")
+        events = []
+        for n, line in enumerate(lines, 1):
+            if not line:
+                continue
+            try:
+                events.append(json.loads(line))
+            except json.JSONDecodeError as e:
+                raise ValueError(f"{rel} line {n}: not a record event") from e
+        return events
 
     def truth(self) -> dict | None:
         """truth.csv as {'sim_s': [...], 'robot': [...], ...} numpy arrays, and the OOI (robot -1)."""
