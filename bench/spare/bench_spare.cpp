@@ -67,9 +67,9 @@ int main(int argc, char** argv) {
   nlohmann::json out;
   out["maps"] = nlohmann::json::array();
   // CPU columns are thread CPU time (the figures); *_w columns are wall time.
-  std::printf("%-16s %9s %5s %6s %7s %7s %8s %8s %8s %8s %9s %9s %9s %9s %8s %6s %8s %8s %8s %8s\n", "map", "cells", "nodes",
+  std::printf("%-16s %9s %5s %6s %7s %7s %8s %8s %8s %8s %9s %9s %9s %9s %8s %6s %8s %8s %8s %8s %8s %6s\n", "map", "cells", "nodes",
               "robots", "tg_ms", "tg_w", "sa_s_ms", "sa_s_w", "sa_p_ms", "sa_p_w", "search", "s_random", "s_best20",
-              "protect", "p_random", "cover", "s_greedy", "p_greedy", "s_med7", "s_worst7");
+              "protect", "p_random", "cover", "s_greedy", "p_greedy", "s_med7", "s_worst7", "tg_cover", "placed");
   for (const std::string& path : maps) {
     auto grid = load_map_server(path);
     if (!grid) {
@@ -140,11 +140,16 @@ int main(int argc, char** argv) {
       extra[mission + "_median7_cost"] = median(costs);  // seed 1 alone can be lucky
       extra[mission + "_worst7_cost"] = *std::max_element(costs.begin(), costs.end());
       row[mission + "_cost"] = first.cost;
+      extra[mission + "_placed"] = static_cast<int>(first.placements.size());
       row[mission + "_random_cost"] = random_baseline(**model, 1).cost;
       extra[mission + "_greedy_cost"] = greedy_baseline(**model).cost;
       if (mission == "search") {
+        // The reference: 20x the levels, each with the paper's n picks (at least), so a lighter
+        // annealing schedule in the config does not weaken the yardstick it is measured by.
         AnnealOptions longer = cfg.annealing;
         longer.cooling_steps *= 20;
+        longer.picks_per_vertex = std::max(longer.picks_per_vertex, 1.0);
+        longer.min_moves = std::max(longer.min_moves, 20000);
         double best = first.cost;
         for (int s = 101; s <= (quick ? 100 : 120); ++s) best = std::min(best, anneal(**model, longer, static_cast<std::uint64_t>(s))->cost);
         row["best_of_20_search_cost"] = best;
@@ -153,9 +158,16 @@ int main(int argc, char** argv) {
         row["coverage"] = camera_coverage(*grid, views, cfg.costs.sensor_range_m, tg.vertex(cc).position_m,
                                           cfg.graph.robot_radius_m)
                               .fraction();
+        // What the TG itself sees (every vertex a viewpoint): the ceiling for `coverage`; below
+        // 0.98 it is the TG that misses floor, above it the placement.
+        std::vector<Eigen::Vector2d> all;
+        for (const TgVertex& v : tg.vertices()) all.push_back(v.position_m);
+        extra["tg_coverage"] = camera_coverage(*grid, all, cfg.costs.sensor_range_m, tg.vertex(cc).position_m,
+                                               cfg.graph.robot_radius_m)
+                                   .fraction();
       }
     }
-    std::printf("%-16s %9zu %5d %6d %7.1f %7.1f %8.2f %8.2f %8.2f %8.2f %9.0f %9.0f %9.0f %9.0f %8.0f %6.3f %8.0f %8.0f %8.0f %8.0f\n",
+    std::printf("%-16s %9zu %5d %6d %7.1f %7.1f %8.2f %8.2f %8.2f %8.2f %9.0f %9.0f %9.0f %9.0f %8.0f %6.3f %8.0f %8.0f %8.0f %8.0f %8.3f %6d\n",
                 name.c_str(), grid->cell_count(), tg.vertex_count(), rq.robots, row["tg_ms"].get<double>(), tg_wall_ms,
                 row["sa_search_ms"].get<double>(), extra["sa_search_wall_ms"].get<double>(),
                 row["sa_protect_ms"].get<double>(), extra["sa_protect_wall_ms"].get<double>(), row["search_cost"].get<double>(),
@@ -163,7 +175,8 @@ int main(int argc, char** argv) {
                 row["protect_cost"].get<double>(), row["protect_random_cost"].get<double>(),
                 row["coverage"].get<double>(), extra["search_greedy_cost"].get<double>(),
                 extra["protect_greedy_cost"].get<double>(), extra["search_median7_cost"].get<double>(),
-                extra["search_worst7_cost"].get<double>());
+                extra["search_worst7_cost"].get<double>(), extra["tg_coverage"].get<double>(),
+                extra["search_placed"].get<int>());
     std::fflush(stdout);
     out["maps"].push_back(row);
   }

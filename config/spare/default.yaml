@@ -22,11 +22,17 @@ spare:
       - {max_ratio: -0.3, cost: 1.0}
       - {max_ratio: 0.0, cost: -2.0}
     c5_far_cost: 0.0
-    c5_uncovered_cost: 3.0
+    # w5 x c5_uncovered_cost must exceed what one more robot beyond N_R* costs on a dead-end
+    # vertex farther than R from the others (w10 + w8 (N_Emax - 1) = 30 + 2 x 5 with the
+    # search weights), or a dead-end room no other vertex sees stays unsearched once the
+    # count is reached (with 3.0, willow_garage's search placement saw 0.979 of the floor).
+    c5_uncovered_cost: 4.5
     ooi_threshold_m: 6.0           # c7: path distance to the OOI
   annealing:
     cooling_steps: 60
-    min_moves: 20000               # small TGs get more picks per level (>= n per level always)
+    min_moves: 5000                # small TGs get more picks per level
+    picks_per_vertex: 0.2          # the paper's n per level is 1.0; see annealer.hpp
+    kicks_per_robot: 3
     initial_acceptance: 0.03
     relocate_probability: 0.6
     relocate_local_fraction: 1.0

@@ -2,7 +2,9 @@
 // against full recomputation.
 #include <gtest/gtest.h>
 
+#include "centibots/spare/annealer.hpp"
 #include "centibots/spare/costs.hpp"
+#include "centibots/spare/spare_config.hpp"
 #include "centibots/common/rng.hpp"
 
 namespace centibots::spare {
@@ -104,6 +106,39 @@ TEST_F(Costs, RobotCount) {
   EXPECT_EQ(cost(10, {}), 2.0);  // |N* - N_R|
   EXPECT_EQ(cost(10, {0, 1}), 0.0);
   EXPECT_EQ(cost(10, {0, 1, 2, 3}), 2.0);
+}
+
+// Coverage (issue 3: search placements must see the floor): with the search preset and the
+// default parameters, a dead-end room that only its own vertex sees is worth a robot even
+// when N_R* is already placed, so no placement leaves it unsearched. The room's vertex is
+// beyond R from the others, so c5's spacing intervals are neutral and the trade is the
+// unseen vertex against c10 and c8 alone.
+TEST(CostsDefaults, SearchSendsARobotToAnUnseenDeadEndRoomBeyondTheCount) {
+  TopoGraph g;  // a corridor 0-1-2 and a room 3 off vertex 1, 6 m away
+  for (int i = 0; i < 4; ++i) {
+    TgVertex v;
+    v.position_m = i < 3 ? Eigen::Vector2d(2.0 * i, 0) : Eigen::Vector2d(2, 6);
+    v.type = i < 3 ? AreaType::kCorridor : AreaType::kRoom;
+    g.add_vertex(v);
+  }
+  for (const auto& [a, b, len] : {std::tuple{0, 1, 2.0}, {1, 2, 2.0}, {1, 3, 6.0}}) {
+    TgEdge e;
+    e.a = a;
+    e.b = b;
+    e.length_m = len;
+    g.add_edge(e);
+  }
+  const GraphFacts facts(g);
+  CostParams p;  // the defaults: R = 5 m
+  p.desired_robots = 1;
+  const std::vector<std::vector<int>> sees = {{1, 2}, {0, 2}, {0, 1}, {}};  // the room is seen by none
+  MissionFacts mf;
+  mf.sees = &sees;
+  const CostModel m(g, facts, kSearchWeights, p, mf);
+  Allocation a(m, alloc_of({1}, 4));  // N_R* reached; the corridor seen, the room not
+  EXPECT_LT(a.delta_toggle(3), 0.0);
+  EXPECT_EQ(greedy_baseline(m).alloc[3], 1);
+  EXPECT_EQ(anneal(m, AnnealOptions{}, 1)->alloc[3], 1);
 }
 
 TEST_F(Costs, IncrementalDeltasMatchFullRecomputation) {

@@ -27,10 +27,15 @@ struct AnnealOptions {
   int cooling_steps = 60;  ///< temperature levels from T0 down to 0
   /// picks per level are max(picks_per_vertex x n, min_moves / cooling_steps): small TGs get
   /// more picks
-  int min_moves = 20000;
-  /// the paper picks n vertices per level (1.0); less leaves time for the local search at
-  /// the end (it only matters when n > min_moves / cooling_steps / picks_per_vertex)
-  double picks_per_vertex = 0.5;
+  int min_moves = 5000;
+  /// the paper picks n vertices per level (1.0). We depart: 0.2 n, and the time saved goes to
+  /// the local search at the end (kicks_per_robot 3 instead of 1). On the benchmark maps
+  /// (scripts/bench/spare), at about the same CPU time, this put the seed-1 search cost
+  /// within 2 % of the best of 20 long runs on 8 of 12 maps instead of 5 (the sum of the
+  /// median gaps over 7 seeds fell from 0.55 to 0.38): the annealing finds the basin, the
+  /// kicks shift robots in chains, which single picks at a low temperature rarely do. The
+  /// schedule (linear, T0 from the start's uphill moves) and the picks are the paper's.
+  double picks_per_vertex = 0.2;
   /// T0; when absent it is estimated so that an average uphill move is first accepted with
   /// probability initial_acceptance
   std::optional<double> initial_temperature;
@@ -52,8 +57,9 @@ struct AnnealOptions {
   /// the window descent and the local search off
   int window_size = 4;
   int window_passes = 3;
-  /// then kicks_per_robot x N_R iterations of the local search (see above); 0: none
-  double kicks_per_robot = 1.0;
+  /// then kicks_per_robot x N_R iterations of the local search (see above and
+  /// picks_per_vertex); 0: none
+  double kicks_per_robot = 3.0;
 };
 
 void read_config(ConfigReader& reader, AnnealOptions& options);

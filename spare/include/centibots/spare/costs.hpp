@@ -47,7 +47,9 @@ struct CostParams {
   std::vector<C5Interval> c5_intervals = {{-0.6, 4.0}, {-0.3, 1.0}, {0.0, -2.0}, {0.5, 0.0}};
   double c5_far_cost = 0.0;
   /// deallocate value of c5: an unallocated vertex that no allocated vertex sees
-  double c5_uncovered_cost = 3.0;
+  /// (more than one robot beyond N_R* costs: w10 + w8 (N_Emax - 1) with the search weights,
+  /// else a dead-end room that only its own vertex sees is left unsearched)
+  double c5_uncovered_cost = 4.5;
   double ooi_threshold_m = 6.0;  ///< c7, path distance
   int desired_robots = 10;       ///< N_R*
 };
