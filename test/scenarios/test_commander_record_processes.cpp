@@ -15,18 +15,15 @@
 
 #include "centibots/common/map_io.hpp"
 #include "centibots/twin/mission_record.hpp"
-#include "dds_test_support.hpp"
-#include "process_test_support.hpp"
+#include "launched_run.hpp"
 
 namespace centibots {
 namespace {
 
 using testing_support::eventually;
+using testing_support::kSource;
 using testing_support::run_command;
 using testing_support::slurp;
-
-const std::string kSource = CENTIBOTS_SOURCE_DIR;
-const std::string kBin = CENTIBOTS_BIN_DIR;
 constexpr int kRobots = 8;
 
 bool has_event(const std::vector<twin::MissionEvent>& events, twin::EventKind kind, const std::string& detail = "") {
@@ -36,25 +33,17 @@ bool has_event(const std::vector<twin::MissionEvent>& events, twin::EventKind ki
 }
 
 TEST(CommanderRecord, AKilledCommanderLeavesItsRecordIntact) {
-  const std::string dir = testing_support::temp_path("commander_record");
-  std::filesystem::remove_all(dir);
-  const int domain = testing_support::private_domain();
-  const std::string build_dir = std::filesystem::path(kBin).parent_path().string();
-  const std::string record = dir + "/record";
-  const auto launch = run_command(
-      kSource + "/scripts/launch --robots " + std::to_string(kRobots) + " --run-dir " + dir + " --build-dir " +
-      build_dir + " --ds-port " + std::to_string(testing_support::private_ds_port(27000)) + " --domain " +
-      std::to_string(domain) + " --seed 11 --config " + kSource + "/config/missions/default.yaml" +
-      " --set mission.wait_for_robots=" + std::to_string(kRobots) + " --set mission.protect=false" +
-      " --set mission.record_dir=" + record + " --set sim_world.real_time_factor=4");
-  struct Stop {
-    std::string dir;
-    ~Stop() { run_command(kSource + "/scripts/stop " + dir); }
-  } stop{dir};
-  ASSERT_EQ(launch.status, 0) << launch.err;
+  const std::string record = testing_support::temp_path("commander_record") + "/record";
+  const testing_support::LaunchedRun run(
+      "commander_record", 27000,
+      "--robots " + std::to_string(kRobots) + " --seed 11 --config " + kSource + "/config/missions/default.yaml" +
+          " --set mission.wait_for_robots=" + std::to_string(kRobots) + " --set mission.protect=false" +
+          " --set mission.record_dir=" + record + " --set sim_world.real_time_factor=4");
+  ASSERT_TRUE(run.launched()) << run.launch_error();
+  const std::string& dir = run.dir();
 
   // Bounded wait for the search to start and one job to be done, read from the streamed file.
-  const auto pause = [] { std::this_thread::sleep_for(std::chrono::seconds(1)); };
+  const auto pause = testing_support::LaunchedRun::pause;
   const bool started = eventually([&] {
     auto r = twin::read_record_jsonl(record + "/events.jsonl");
     return r && has_event(r->events, twin::EventKind::kStageChange, "search") &&

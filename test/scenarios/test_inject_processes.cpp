@@ -13,18 +13,13 @@
 
 #include "centibots/services/dds_clock.hpp"
 #include "centibots/services/participant.hpp"
-#include "dds_test_support.hpp"
-#include "process_test_support.hpp"
+#include "launched_run.hpp"
 
 namespace centibots {
 namespace {
 
 using testing_support::eventually;
-using testing_support::run_command;
 using testing_support::slurp;
-
-const std::string kSource = CENTIBOTS_SOURCE_DIR;
-const std::string kBin = CENTIBOTS_BIN_DIR;
 
 struct Row {
   std::map<std::string, std::string> f;
@@ -50,34 +45,19 @@ std::vector<Row> read_tsv(const std::string& path) {
   return rows;
 }
 
-/// scripts/stop when the test ends, whatever its outcome.
-struct RunGuard {
-  std::string run_dir;
-  int domain = 0;
-  ~RunGuard() {
-    run_command(kSource + "/scripts/stop " + run_dir);
-    testing_support::clean_domain_shm(domain);
-  }
-};
-
 TEST(InjectProcesses, RobotsDieAtTheirSimTimeAndKillsTsvSaysSo) {
-  const int domain = testing_support::private_domain();
-  const int ds_port = testing_support::private_ds_port(21000);
-  const std::string run_dir = testing_support::temp_path("inject_run");
-  std::filesystem::remove_all(run_dir);
-  std::filesystem::create_directories(run_dir);
-  const std::string config = run_dir + ".yaml";
+  const std::string config = testing_support::temp_path("inject_run.yaml");
   constexpr double kFirstAt = 6.0, kSecondAt = 9.0;
   std::ofstream(config) << "mission:\n  failures:\n"
                         << "    - {at_s: " << kFirstAt << ", kill: {role: robot_agent, ids: [1, 4]}}\n"
                         << "    - {at_s: " << kSecondAt << ", kill: {role: robot_agent, ids: [2]}}\n"
                         << "    - {at_s: 7, radio_blackout: {x_m: 0, y_m: 0, radius_m: 3, for_s: 5}}\n";
-  const std::string build_dir = std::filesystem::path(kBin).parent_path().string();
-  RunGuard guard{run_dir, domain};
-  auto r = run_command(kSource + "/scripts/launch --robots 6 --run-dir " + run_dir + " --build-dir " + build_dir +
-                       " --ds-port " + std::to_string(ds_port) + " --domain " + std::to_string(domain) +
-                       " --seed 5 --batch 6 --config " + config + " --inject --set robot_agent.behaviour=idle");
-  ASSERT_EQ(r.status, 0) << r.err;
+  const testing_support::LaunchedRun run("inject_run", 21000,
+                                         "--robots 6 --seed 5 --batch 6 --config " + config +
+                                             " --inject --set robot_agent.behaviour=idle");
+  ASSERT_TRUE(run.launched()) << run.launch_error();
+  const std::string& run_dir = run.dir();
+  const int ds_port = run.ds_port();
 
   std::map<int, int> robot_pid;
   for (const auto& row : read_tsv(run_dir + "/pids.tsv"))

@@ -21,18 +21,14 @@
 #include "centibots/services/participant.hpp"
 #include "centibots/services/topic_names.hpp"
 #include "centibots/world/command_center.hpp"
-#include "dds_test_support.hpp"
-#include "process_test_support.hpp"
+#include "launched_run.hpp"
 
 namespace centibots {
 namespace {
 
 using testing_support::eventually;
-using testing_support::run_command;
+using testing_support::kSource;
 using testing_support::slurp;
-
-const std::string kSource = CENTIBOTS_SOURCE_DIR;
-const std::string kBin = CENTIBOTS_BIN_DIR;
 
 constexpr int kMappers = 4;
 /// Mappers only: an explorer idling near the command center during mapping is a wall on the
@@ -58,45 +54,19 @@ constexpr double kMinMappedFraction = 0.85;
 constexpr double kMaxWrongFraction = 0.01;
 constexpr double kWallTimeoutS = 240.0;
 
-class LaunchedMappingRun {
+/// The mapping mission, launched; stopped by pid whatever the test's outcome.
+class LaunchedMappingRun : public testing_support::LaunchedRun {
  public:
   LaunchedMappingRun()
-      : dir_(testing_support::temp_path("mapping_mission")), domain_(testing_support::private_domain()) {
-    std::filesystem::remove_all(dir_);
-    ds_port_ = testing_support::private_ds_port(25000);
-    const int ds_port = ds_port_;
-    const std::string build_dir = std::filesystem::path(kBin).parent_path().string();
-    std::string cmd = kSource + "/scripts/launch --robots " + std::to_string(kRobots) + " --mappers " +
-                      std::to_string(kMappers) + " --dispatchers 1 --run-dir " + dir_ + " --build-dir " + build_dir +
-                      " --ds-port " + std::to_string(ds_port) + " --domain " + std::to_string(domain_) +
-                      " --seed 5 --config " + kSource + "/config/missions/mapping.yaml" +
-                      " --set mission.wait_for_robots=" + std::to_string(kRobots) +
-                      " --set mission.protect=false --set mission.record_dir=" + dir_ + "/record" +
-                      " --set mission.max_sim_s=3000" +
-                      " --set map_publisher.max_mapping_s=" + std::to_string(kMaxMappingS) +
-                      " --set mapper.time_budget_s=" + std::to_string(kMapperBudgetS) +
-                      " --set sim_world.real_time_factor=" + std::to_string(kRealTimeFactor);
-    const auto r = run_command(cmd);
-    launched_ = r.status == 0;
-    launch_error_ = r.err;
-  }
-  ~LaunchedMappingRun() { run_command(kSource + "/scripts/stop " + dir_); }
-  [[nodiscard]] bool launched() const { return launched_; }
-  [[nodiscard]] const std::string& launch_error() const { return launch_error_; }
-  [[nodiscard]] const std::string& dir() const { return dir_; }
-  [[nodiscard]] int ds_port() const { return ds_port_; }
-  [[nodiscard]] std::string log(const std::string& name) const { return slurp(dir_ + "/logs/" + name + ".log"); }
-  bool wait_for_log(const std::string& name, const std::string& text, double timeout_s) const {
-    return eventually([&] { return log(name).find(text) != std::string::npos; }, timeout_s,
-                      [] { std::this_thread::sleep_for(std::chrono::seconds(1)); });
-  }
-
- private:
-  std::string dir_;
-  int domain_;
-  int ds_port_ = 0;
-  bool launched_ = false;
-  std::string launch_error_;
+      : LaunchedRun("mapping_mission", 25000,
+                    "--robots " + std::to_string(kRobots) + " --mappers " + std::to_string(kMappers) +
+                        " --dispatchers 1 --seed 5 --config " + kSource + "/config/missions/mapping.yaml" +
+                        " --set mission.wait_for_robots=" + std::to_string(kRobots) +
+                        " --set mission.protect=false --set mission.record_dir=" +
+                        testing_support::temp_path("mapping_mission") + "/record --set mission.max_sim_s=3000" +
+                        " --set map_publisher.max_mapping_s=" + std::to_string(kMaxMappingS) +
+                        " --set mapper.time_budget_s=" + std::to_string(kMapperBudgetS) +
+                        " --set sim_world.real_time_factor=" + std::to_string(kRealTimeFactor)) {}
 };
 
 /// A viewer joining after the map was published: the topic's durability hands it the

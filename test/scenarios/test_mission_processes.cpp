@@ -17,18 +17,15 @@
 #include <regex>
 #include <thread>
 
-#include "dds_test_support.hpp"
-#include "process_test_support.hpp"
+#include "launched_run.hpp"
 
 namespace centibots {
 namespace {
 
 using testing_support::eventually;
+using testing_support::kSource;
 using testing_support::run_command;
 using testing_support::slurp;
-
-const std::string kSource = CENTIBOTS_SOURCE_DIR;
-const std::string kBin = CENTIBOTS_BIN_DIR;
 
 int scenario_robots() {
   const char* v = std::getenv("CENTIBOTS_SCENARIO_ROBOTS");
@@ -42,32 +39,19 @@ std::string scenario_rtf() {
   return v != nullptr && std::atof(v) > 0 ? std::string(v) : std::string("4");
 }
 
-/// A launched run, stopped (by pid, through scripts/stop) whatever the test's outcome.
-class LaunchedRun {
+/// A launched mission, stopped (by pid, through scripts/stop) whatever the test's outcome.
+class LaunchedRun : public testing_support::LaunchedRun {
  public:
   LaunchedRun(const std::string& name, int robots, int dispatchers, bool protect, int port_offset)
-      : dir_(testing_support::temp_path("mission_" + name)), domain_(testing_support::private_domain()) {
-    std::filesystem::remove_all(dir_);
-    const int ds_port = testing_support::private_ds_port(21000 + port_offset * 1000);
-    const std::string build_dir = std::filesystem::path(kBin).parent_path().string();
-    std::string cmd = kSource + "/scripts/launch --robots " + std::to_string(robots) + " --dispatchers " +
-                      std::to_string(dispatchers) + " --run-dir " + dir_ + " --build-dir " + build_dir +
-                      " --ds-port " + std::to_string(ds_port) + " --domain " + std::to_string(domain_) +
-                      " --seed 5 --config " + kSource + "/config/missions/default.yaml" +
-                      " --set mission.wait_for_robots=" + std::to_string(robots) +
-                      " --set mission.dispatchers=" + std::to_string(dispatchers) +
-                      " --set mission.protect=" + (protect ? "true" : "false") +
-                      " --set mission.record_dir=" + dir_ + "/record --set mission.max_sim_s=3000" +
-                      " --set sim_world.real_time_factor=" + scenario_rtf();
-    const auto r = run_command(cmd);
-    launched_ = r.status == 0;
-    launch_error_ = r.err;
-  }
-  ~LaunchedRun() { run_command(kSource + "/scripts/stop " + dir_); }
-  [[nodiscard]] bool launched() const { return launched_; }
-  [[nodiscard]] const std::string& launch_error() const { return launch_error_; }
-  [[nodiscard]] const std::string& dir() const { return dir_; }
-  [[nodiscard]] std::string log(const std::string& name) const { return slurp(dir_ + "/logs/" + name + ".log"); }
+      : testing_support::LaunchedRun(
+            "mission_" + name, 21000 + port_offset * 1000,
+            "--robots " + std::to_string(robots) + " --dispatchers " + std::to_string(dispatchers) +
+                " --seed 5 --config " + kSource + "/config/missions/default.yaml" +
+                " --set mission.wait_for_robots=" + std::to_string(robots) +
+                " --set mission.dispatchers=" + std::to_string(dispatchers) +
+                " --set mission.protect=" + (protect ? "true" : "false") + " --set mission.record_dir=" +
+                testing_support::temp_path("mission_" + name) + "/record --set mission.max_sim_s=3000" +
+                " --set sim_world.real_time_factor=" + scenario_rtf()) {}
 
   /// Search jobs done and total from the commander's latest progress line.
   [[nodiscard]] std::pair<int, int> search_progress() const {
@@ -80,14 +64,12 @@ class LaunchedRun {
   }
   /// The summary the commander writes when the mission ends.
   [[nodiscard]] std::optional<nlohmann::json> summary() const {
-    const std::string text = slurp(dir_ + "/record/summary.json");
+    const std::string text = slurp(dir() + "/record/summary.json");
     if (text.empty()) return std::nullopt;
     auto j = nlohmann::json::parse(text, nullptr, false);
     if (j.is_discarded()) return std::nullopt;
     return j;
   }
-  /// Polling reads whole log files: once a second is plenty.
-  static void pause() { std::this_thread::sleep_for(std::chrono::seconds(1)); }
   std::optional<nlohmann::json> wait_for_summary(double timeout_s) const {
     std::optional<nlohmann::json> s;
     eventually([&] { return (s = summary()).has_value(); }, timeout_s, pause);
@@ -99,12 +81,6 @@ class LaunchedRun {
       return total > 0 && done >= fraction * total;
     }, timeout_s, pause);
   }
-
- private:
-  std::string dir_;
-  int domain_;
-  bool launched_ = false;
-  std::string launch_error_;
 };
 
 /// Wall time a mission may take: an hour of sim time (mission.max_sim_s is 3000 s).

@@ -13,6 +13,7 @@
 #include "centibots/services/dds_clock.hpp"
 #include "centibots/services/participant.hpp"
 #include "dds_test_support.hpp"
+#include "launched_run.hpp"
 #include "process_test_support.hpp"
 
 namespace centibots {
@@ -22,7 +23,7 @@ using testing_support::eventually;
 using testing_support::run_command;
 using testing_support::slurp;
 
-const std::string kBin = CENTIBOTS_BIN_DIR;
+using testing_support::kBin;
 
 using testing_support::Spawned;
 

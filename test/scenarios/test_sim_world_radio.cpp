@@ -22,6 +22,7 @@
 #include "centibots/services/participant.hpp"
 #include "centibots/services/topic_names.hpp"
 #include "dds_test_support.hpp"
+#include "launched_run.hpp"
 #include "process_test_support.hpp"
 
 namespace centibots {
@@ -30,7 +31,7 @@ namespace {
 using testing_support::eventually;
 using testing_support::slurp;
 
-const std::string kBin = CENTIBOTS_BIN_DIR;
+using testing_support::kBin;
 
 using testing_support::Spawned;
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "dds_test_support.hpp"
+#include "launched_run.hpp"
 #include "process_test_support.hpp"
 
 namespace centibots {
@@ -19,8 +20,8 @@ using testing_support::eventually;
 using testing_support::run_command;
 using testing_support::slurp;
 
-const std::string kSource = CENTIBOTS_SOURCE_DIR;
-const std::string kBin = CENTIBOTS_BIN_DIR;
+using testing_support::kBin;
+using testing_support::kSource;
 
 std::set<std::string> listed(const std::string& ds, int domain) {
   const auto r = run_command(kBin + "/centibots_list --json --listen 2 --log-level warn --discovery-server " + ds +
@@ -41,7 +42,7 @@ TEST(LaunchIntegration, TwentyProcessesFindEachOtherAndKilledOnesLeave) {
   const std::string ds = "127.0.0.1:" + std::to_string(ds_port);
   const std::string run_dir = testing_support::temp_path("launch_run");
   std::filesystem::remove_all(run_dir);
-  const std::string build_dir = std::filesystem::path(kBin).parent_path().string();
+  const std::string build_dir = testing_support::build_dir();
 
   // 15 robots + sim_world, map_publisher, spare, commander, one dispatcher = 20 processes.
   auto r = run_command(kSource + "/scripts/launch --robots 15 --run-dir " + run_dir + " --build-dir " + build_dir +
