@@ -18,8 +18,18 @@ PlanningView build_planning_view(const OccupancyGrid& map, const MapperParams& p
   // in the unknown is seen by the laser metres before the robot gets there.
   InflationOptions opt;
   opt.unknown_is_obstacle = false;
-  view.inflated =
-      inflate_obstacles(view.coarse, params.robot_radius_m + params.clearance_margin_m, opt);
+  const double hard_m = params.robot_radius_m + params.clearance_margin_m;
+  view.inflated = inflate_obstacles(view.coarse, hard_m, opt);
+  const std::vector<float> distance_m = obstacle_distance_m(view.coarse, opt);
+  view.weight.assign(distance_m.size(), 1.0f);
+  if (params.preferred_clearance_m > 0.0) {
+    for (std::size_t i = 0; i < distance_m.size(); ++i) {
+      const double deficit = std::clamp(
+          (hard_m + params.preferred_clearance_m - distance_m[i]) / params.preferred_clearance_m,
+          0.0, 1.0);
+      view.weight[i] = static_cast<float>(1.0 + params.clearance_weight * deficit);
+    }
+  }
   const int min_cells = std::max(
       1, static_cast<int>(std::ceil(params.min_frontier_length_m / view.coarse.resolution_m())));
   view.frontiers = find_frontiers(view.coarse, min_cells);
@@ -44,6 +54,7 @@ bool MapperBehaviour::needs_goal(double now_s, const MapperPose& pose, bool wayp
   if (waypoints_done) {
     // Reached: whatever is still unknown here cannot be seen from here.
     blacklist_.push_back(*goal_);
+    committed_.reset();
     return true;
   }
   if ((p - progress_pos_).norm() >= params_.stuck_distance_m) {
@@ -51,6 +62,7 @@ bool MapperBehaviour::needs_goal(double now_s, const MapperPose& pose, bool wayp
     progress_time_s_ = now_s;
   } else if (now_s - progress_time_s_ > params_.stuck_period_s) {
     blacklist_.push_back(*goal_);
+    committed_.reset();
     return true;
   }
   if (coarse != nullptr) {
@@ -74,11 +86,14 @@ MapperDecision MapperBehaviour::decide(const PlanningView& view, const MapperPos
   if (params_.time_budget_s && now_s - start_time_s_ >= *params_.time_budget_s) {
     status_ = MapperStatus::kBudgetSpent;
     goal_.reset();
+    committed_.reset();
     out.status = status_;
     return out;
   }
   const OccupancyGrid& grid = view.inflated;
   const Eigen::Vector2d p(pose.x_m, pose.y_m);
+  // The goal still being driven to, if any (not one reached or given up as stuck).
+  const std::optional<Eigen::Vector2d> previous = committed_;
   std::vector<double> utility(view.frontiers.size());
   for (std::size_t i = 0; i < utility.size(); ++i) {
     utility[i] = frontier_utility(view.frontiers[i], grid.resolution_m(), params_.assignment);
@@ -94,49 +109,78 @@ MapperDecision MapperBehaviour::decide(const PlanningView& view, const MapperPos
       utility.empty() ? 0.0 : *std::max_element(utility.begin(), utility.end());
   double best = -std::numeric_limits<double>::infinity();
   std::optional<CellIndex> best_cell;
+  std::optional<std::vector<Eigen::Vector2d>> path;
   auto select = [&](const CostField& field) {
     best = -std::numeric_limits<double>::infinity();
     best_cell.reset();
     for (std::size_t i = 0; i < view.frontiers.size(); ++i) {
       // The frontier's cheapest reachable cell (or one within two cells of it: frontier cells
-      // hugging a wall are inflated away, the robot stops short and still sees them).
+      // hugging a wall are inflated away, the robot stops short and still sees them) that is
+      // not blacklisted: a long frontier, a room seen through its door, is not given up
+      // because the robot already stood at its near end.
       float cost = std::numeric_limits<float>::infinity();
       CellIndex cell;
       for (const CellIndex& fc : view.frontiers[i].cells) {
         for (int dy = -2; dy <= 2; ++dy) {
           for (int dx = -2; dx <= 2; ++dx) {
             const CellIndex c{fc.x + dx, fc.y + dy};
-            if (field.reachable(grid, c) && field.at(grid, c) < cost) {
+            if (field.reachable(grid, c) && field.at(grid, c) < cost &&
+                !blacklisted(grid.cell_center(c))) {
               cost = field.at(grid, c);
               cell = c;
             }
           }
         }
       }
-      if (!std::isfinite(cost) || blacklisted(grid.cell_center(cell))) continue;
-      const double score = utility[i] - params_.assignment.cost_weight * cost;
+      if (!std::isfinite(cost)) continue;
+      double score = utility[i] - params_.assignment.cost_weight * cost;
+      if (previous && (grid.cell_center(cell) - *previous).norm() < params_.commitment_radius_m) {
+        score += params_.goal_commitment_m;
+      }
       if (score > best) {
         best = score;
         best_cell = cell;
       }
     }
   };
-  select(cost_field(grid, grid.cell_at(p), 5,
-                    static_cast<float>(max_utility / params_.assignment.cost_weight)));
-  if (!best_cell || best < 0.0) select(cost_field(grid, grid.cell_at(p), 5));
-  std::optional<std::vector<Eigen::Vector2d>> path;
-  if (best_cell) path = astar(grid, grid.cell_at(p), *best_cell, 5);
+  const double bound_m = max_utility + (previous ? params_.goal_commitment_m : 0.0);
+  // Plans from the robot's cell (snapped half a metre). A robot that ended up where the
+  // inflation closed in around it (between chairs and table legs that the laser resolved
+  // after it drove in, or in a room whose door jambs, fully mapped now, leave less than the
+  // clearance it came in with) plans once more with the body's own radius only, to squeeze
+  // back out, rather than ending its mapping where it stands.
+  auto plan_from = [&](const OccupancyGrid& g) {
+    const CellIndex from = g.cell_at(p);
+    select(cost_field(g, from, 5, static_cast<float>(bound_m / params_.assignment.cost_weight),
+                      view.weight));
+    if (!best_cell || best < 0.0) {
+      select(cost_field(g, from, 5, std::numeric_limits<float>::infinity(), view.weight));
+    }
+    if (best_cell) path = astar(g, from, *best_cell, 5, view.weight);
+  };
+  plan_from(grid);
+  if (!path) {
+    InflationOptions opt;
+    opt.unknown_is_obstacle = false;
+    plan_from(inflate_obstacles(view.coarse, params_.robot_radius_m + 0.5 * grid.resolution_m(), opt));
+  }
   if (!path) {
     if (best_cell) blacklist_.push_back(grid.cell_center(*best_cell));
     status_ = MapperStatus::kNoFrontier;
     goal_.reset();
+    committed_.reset();
     out.status = status_;
     return out;
   }
   status_ = MapperStatus::kExploring;
   goal_ = grid.cell_center(*best_cell);
-  progress_pos_ = p;
-  progress_time_s_ = now_s;
+  // Progress is measured from when the robot took this frontier on: a periodic re-plan that
+  // keeps it must not reset the stuck clock, or a wedged robot re-plans the same goal forever.
+  if (!previous || (*goal_ - *previous).norm() >= params_.commitment_radius_m) {
+    progress_pos_ = p;
+    progress_time_s_ = now_s;
+  }
+  committed_ = goal_;
   out.status = status_;
   out.goal_m = *goal_;
   out.waypoints_m = thin_path(*path, params_.waypoint_stride_m);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <stdexcept>
+#include <string>
 
 namespace centibots::mapping {
 namespace {
@@ -26,6 +28,16 @@ struct Node {
   bool operator>(const Node& o) const { return key > o.key; }
 };
 using MinQueue = std::priority_queue<Node, std::vector<Node>, std::greater<>>;
+
+/// Weights >= 1 keep the octile heuristic admissible.
+float weight_of(std::span<const float> w, std::size_t i) { return w.empty() ? 1.0f : w[i]; }
+
+void check_weights(const OccupancyGrid& grid, std::span<const float> w, const char* who) {
+  if (!w.empty() && w.size() != grid.cell_count()) {
+    throw std::invalid_argument(std::string(who) + ": cell_weight has " + std::to_string(w.size()) +
+                                " values for " + std::to_string(grid.cell_count()) + " cells");
+  }
+}
 
 }  // namespace
 
@@ -50,7 +62,8 @@ std::optional<CellIndex> snap_to_free(const OccupancyGrid& grid, CellIndex c, in
 }
 
 CostField cost_field(const OccupancyGrid& grid, CellIndex start, int snap_radius_cells,
-                     float max_cost_m) {
+                     float max_cost_m, std::span<const float> cell_weight) {
+  check_weights(grid, cell_weight, "cost_field");
   CostField field{std::vector<float>(grid.cell_count(), kInf)};
   const auto s = snap_to_free(grid, start, snap_radius_cells);
   if (!s) return field;
@@ -68,7 +81,7 @@ CostField cost_field(const OccupancyGrid& grid, CellIndex start, int snap_radius
     for (int k = 0; k < 8; ++k) {
       if (!can_move(grid, c, k)) continue;
       const std::size_t j = grid.index({c.x + kDx[k], c.y + kDy[k]});
-      const float nd = n.key + step[k];
+      const float nd = n.key + step[k] * weight_of(cell_weight, j);
       if (nd < field.cost_m[j] && nd <= max_cost_m) {
         field.cost_m[j] = nd;
         q.push({nd, j});
@@ -79,7 +92,9 @@ CostField cost_field(const OccupancyGrid& grid, CellIndex start, int snap_radius
 }
 
 std::optional<std::vector<Eigen::Vector2d>> astar(const OccupancyGrid& grid, CellIndex start,
-                                                  CellIndex goal, int snap_radius_cells) {
+                                                  CellIndex goal, int snap_radius_cells,
+                                                  std::span<const float> cell_weight) {
+  check_weights(grid, cell_weight, "astar");
   const auto s = snap_to_free(grid, start, snap_radius_cells);
   if (!s || !grid.is_free(goal)) return std::nullopt;
   const std::size_t n = grid.cell_count();
@@ -106,7 +121,7 @@ std::optional<std::vector<Eigen::Vector2d>> astar(const OccupancyGrid& grid, Cel
       if (!can_move(grid, c, k)) continue;
       const CellIndex m{c.x + kDx[k], c.y + kDy[k]};
       const std::size_t j = grid.index(m);
-      const float ng = g[nd.index] + (k < 4 ? res : res * 1.41421356f);
+      const float ng = g[nd.index] + (k < 4 ? res : res * 1.41421356f) * weight_of(cell_weight, j);
       if (ng < g[j]) {
         g[j] = ng;
         parent[j] = static_cast<std::uint32_t>(nd.index);

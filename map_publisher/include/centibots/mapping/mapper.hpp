@@ -17,9 +17,16 @@ namespace centibots::mapping {
 struct MapperParams {
   /// Pioneer 2 body disc (sim_world's pioneer2())
   double robot_radius_m = 0.25;
-  /// extra clearance kept from walls when planning (inflation is measured between cell
-  /// centres, so half a cell of it is eaten by the wall cell itself)
-  double clearance_margin_m = 0.15;
+  /// clearance every planned path keeps from walls (inflation is measured between cell
+  /// centres, so half a cell of it is eaten by the wall cell itself). Small, so that a
+  /// 0.8 m office door stays open on the 0.1 m planning grid: rooms behind doors are most
+  /// of a building (willow_garage, ipa_office_a).
+  double clearance_margin_m = 0.1;
+  /// beyond the hard clearance, paths prefer this much more: a cell closer to a wall costs
+  /// up to 1 + clearance_weight times its length (a soft costmap), so robots keep to the
+  /// middle of corridors and doors where there is room
+  double preferred_clearance_m = 0.3;
+  double clearance_weight = 3.0;
   /// planning grid edge; the map is downsampled to about this (never finer than the map)
   double planning_resolution_m = 0.1;
   /// frontiers shorter than this are ignored (sensor speckle, unreachable slivers)
@@ -29,10 +36,20 @@ struct MapperParams {
   /// a goal that stopped being a frontier is replaced no sooner than this after choosing it
   /// (the planning view lags the map by up to its rebuild period)
   double min_replan_interval_s = 2.0;
+  /// goal commitment (hysteresis): at a re-plan the frontier the robot is already driving to
+  /// scores this many metres more, so it is not dropped for one that is barely better (a
+  /// mapper abandoning its frontier at every re-plan zig-zags between far ones)
+  double goal_commitment_m = 4.0;
+  /// a frontier counts as the current goal when its chosen cell is within this of it (the
+  /// frontier shrinks and shifts as the robot approaches)
+  double commitment_radius_m = 1.5;
   /// claims older than this are forgotten (the claimer died or moved on)
   double claim_ttl_s = 60.0;
   double waypoint_stride_m = 0.4;
-  /// a goal the robot reached (or could not reach) is not chosen again within this radius
+  /// no frontier cell within this radius of a goal the robot reached (or could not reach)
+  /// is chosen again: unknown still bordering it there is what the laser cannot resolve
+  /// from there. A frontier's farther cells stay candidates (a room seen through its door).
+  /// (1.5 m ended mapping early: every frontier behind a door the robot once stalled in.)
   double blacklist_radius_m = 0.6;
   /// no progress of this much in stuck_period_s while moving: the goal is dropped
   double stuck_distance_m = 0.2;
@@ -47,10 +64,12 @@ struct MapperParams {
 };
 
 /// What every mapper plans on, built once per map update and shared by robots that plan at
-/// the same moment: the downsampled map, its inflated copy and the frontiers.
+/// the same moment: the downsampled map, its inflated copy, the per-cell path weight (>= 1,
+/// higher near walls) and the frontiers.
 struct PlanningView {
   OccupancyGrid coarse;
   OccupancyGrid inflated;
+  std::vector<float> weight;
   std::vector<Frontier> frontiers;
 };
 PlanningView build_planning_view(const OccupancyGrid& map, const MapperParams& params);
@@ -105,6 +124,8 @@ class MapperBehaviour {
   double start_time_s_;
   MapperStatus status_ = MapperStatus::kExploring;
   std::optional<Eigen::Vector2d> goal_;
+  /// the goal a re-plan favours (goal_commitment_m): unset once reached or given up
+  std::optional<Eigen::Vector2d> committed_;
   double goal_time_s_ = -1e18;
   Eigen::Vector2d progress_pos_ = Eigen::Vector2d::Zero();
   double progress_time_s_ = 0.0;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "centibots/common/occupancy_grid.hpp"
@@ -21,14 +22,18 @@ struct CostField {
 /// Dijkstra over the free cells of `grid` from `start` (snapped to the nearest free cell
 /// within `snap_radius_cells` when the start itself is not free, e.g. inflated away).
 /// Cells costlier than `max_cost_m` are left unexpanded (infinite): a bounded search for
-/// when only nearby goals can win.
+/// when only nearby goals can win. `cell_weight` (empty, or one value >= 1 per cell)
+/// multiplies the length of each move into a cell: a soft cost that keeps paths off walls
+/// where there is room and still lets them through a narrow door (PlanningView::weight).
 CostField cost_field(const OccupancyGrid& grid, CellIndex start, int snap_radius_cells = 3,
-                     float max_cost_m = std::numeric_limits<float>::infinity());
+                     float max_cost_m = std::numeric_limits<float>::infinity(),
+                     std::span<const float> cell_weight = {});
 
-/// A* path of cell centres from start to goal over free cells (start snapped as above);
-/// nullopt when unreachable.
+/// A* path of cell centres from start to goal over free cells (start snapped as above),
+/// with the same `cell_weight`; nullopt when unreachable.
 std::optional<std::vector<Eigen::Vector2d>> astar(const OccupancyGrid& grid, CellIndex start,
-                                                  CellIndex goal, int snap_radius_cells = 3);
+                                                  CellIndex goal, int snap_radius_cells = 3,
+                                                  std::span<const float> cell_weight = {});
 
 /// Keeps every `stride_m`-th point of a dense path (and its last point): the waypoints a
 /// robot is given.
