@@ -269,7 +269,7 @@ void SimLoop::run() {
         std::chrono::duration<double>(wall_now - last_clock).count() >= config_.clock_period_wall_s) {
       // Paused, the measured factor is 0 (followers then do not extrapolate, they see paused).
       const double rtf = world_->paused() ? 0.0 : (measured_rtf > 0 ? measured_rtf : std::max(target, 1.0));
-      clock_.publish(now, rtf, target, world_->paused(), world_->tick());
+      clock_.post({now, rtf, target, world_->paused(), world_->tick()});
       last_clock = wall_now;
     }
     phases_.lap(PhaseTimer::kClock);

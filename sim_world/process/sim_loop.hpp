@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "body_server.hpp"
+#include "clock_writer.hpp"
 #include "phase_timer.hpp"
 #include "centibots/services/dds_clock.hpp"
 #include "centibots/services/process.hpp"
@@ -61,7 +62,7 @@ class SimLoop {
   BodyServer bodies_;
   StatePublisher states_{bodies_};
   RadioRelay relay_;
-  SimClockPublisher clock_;
+  ClockWriter clock_;
   std::map<int, BodyBook> books_;
   PhaseTimer phases_;
   void handle_departures();

@@ -8,8 +8,15 @@
 namespace centibots::world {
 
 namespace {
-/// Trees kept per rebuild; beyond this the cache is dropped (bounded memory at 10k nodes).
-constexpr std::size_t kMaxCachedTrees = 64;
+/// Trees kept per rebuild; beyond this the cache is dropped. At least 64, and as many as fit
+/// in about 8 MB (a tree is two ints per node): 200 robots each sending to another keep all
+/// 200 trees instead of recomputing a BFS for most frames (the cache thrashed at 64), while
+/// 10k nodes keep 100 trees, 8 MB.
+constexpr std::size_t kMinCachedTrees = 64;
+constexpr std::size_t kCachedTreeBytes = std::size_t{8} << 20;
+std::size_t max_cached_trees(std::size_t nodes) {
+  return std::max(kMinCachedTrees, kCachedTreeBytes / (2 * sizeof(int) * std::max<std::size_t>(nodes, 1)));
+}
 }  // namespace
 
 Connectivity::Connectivity(const WallMap& walls, const RadioConfig& config)
@@ -187,8 +194,12 @@ void Connectivity::rebuild(const std::vector<Eigen::Vector2d>& positions,
   for (std::size_t a = 0; a < slots; ++a) {
     const int cell = occupied_[a];
     const int first_a = sorted_nodes_[static_cast<std::size_t>(occupied_start_[a])];
-    for (const CellLink& l : cell_links(cell)) {
-      if (l.cell < cell) continue;
+    // Each cell pair once, from its lower cell: the list is sorted by cell, so start there.
+    const auto& links = cell_links(cell);
+    const auto from = std::lower_bound(links.begin(), links.end(), cell,
+                                       [](const CellLink& l, int c) { return l.cell < c; });
+    for (auto it = from; it != links.end(); ++it) {
+      const CellLink& l = *it;
       const int b = cell_slot_[static_cast<std::size_t>(l.cell)];
       if (b < 0) continue;
       const auto bs = static_cast<std::size_t>(b);
@@ -287,7 +298,7 @@ std::vector<std::pair<int, int>> Connectivity::links() const {
 
 const Connectivity::Tree& Connectivity::bfs(int root) {
   if (const auto it = trees_.find(root); it != trees_.end()) return it->second;
-  if (trees_.size() >= kMaxCachedTrees) trees_.clear();
+  if (trees_.size() >= max_cached_trees(positions_.size())) trees_.clear();
   Tree& t = trees_[root];
   const std::size_t n = positions_.size();
   t.hops.assign(n, -1);
@@ -303,6 +314,15 @@ const Connectivity::Tree& Connectivity::bfs(int root) {
     t.parent[static_cast<std::size_t>(v)] = from;
     queue.push_back(v);
   };
+  // A cell flooded over a full link has every node reached at once: later floods skip it
+  // (reach() would find each node done), so a BFS costs cell pairs, not node pairs.
+  std::vector<std::uint8_t> filled(occupied_.size(), 0);
+  const auto fill = [&](int u, int b) {
+    auto& f = filled[static_cast<std::size_t>(b)];
+    if (f) return;
+    f = 1;
+    for_each_node_in(b, [&](int v) { reach(u, v); });
+  };
   while (!queue.empty()) {
     const int u = queue.front();
     queue.pop_front();
@@ -310,10 +330,8 @@ const Connectivity::Tree& Connectivity::bfs(int root) {
     // BFS pops in hop order, so the first node of a cell reaches its full neighbours best.
     if (!flooded[static_cast<std::size_t>(a)]) {
       flooded[static_cast<std::size_t>(a)] = 1;
-      if (self_full_[static_cast<std::size_t>(a)]) for_each_node_in(a, [&](int v) { reach(u, v); });
-      for (const int b : full_adj_[static_cast<std::size_t>(a)]) {
-        for_each_node_in(b, [&](int v) { reach(u, v); });
-      }
+      if (self_full_[static_cast<std::size_t>(a)]) fill(u, a);
+      for (const int b : full_adj_[static_cast<std::size_t>(a)]) fill(u, b);
     }
     const auto us = static_cast<std::size_t>(u);
     for (int k = partial_start_[us]; k < partial_start_[us + 1]; ++k) {

@@ -22,26 +22,27 @@ Twist limit_twist(const Twist& command, const Twist& current, const DriveLimits&
 Pose2d integrate_pose(const Pose2d& p, const Twist& t, double dt) {
   const double dyaw = t.w_radps * dt;
   Pose2d out = p;
-  if (std::abs(dyaw) < 1e-9) {
-    const double mid = p.yaw_rad + 0.5 * dyaw;
-    out.x_m += t.v_mps * dt * std::cos(mid);
-    out.y_m += t.v_mps * dt * std::sin(mid);
-  } else {
-    const double r = t.v_mps / t.w_radps;
-    out.x_m += r * (std::sin(p.yaw_rad + dyaw) - std::sin(p.yaw_rad));
-    out.y_m -= r * (std::cos(p.yaw_rad + dyaw) - std::cos(p.yaw_rad));
-  }
+  // An arc of radius r = v / w turning by dyaw moves the robot along the chord
+  // 2 r sin(dyaw / 2), at the mean heading yaw + dyaw / 2: the same displacement as
+  // r (sin(yaw + dyaw) - sin yaw, cos yaw - cos(yaw + dyaw)), with one sin/cos pair instead
+  // of two (this runs for every robot every tick) and no cancellation for small turns.
+  const double chord =
+      std::abs(dyaw) < 1e-9 ? t.v_mps * dt : 2.0 * (t.v_mps / t.w_radps) * std::sin(0.5 * dyaw);
+  const double mid = p.yaw_rad + 0.5 * dyaw;
+  out.x_m += chord * std::cos(mid);
+  out.y_m += chord * std::sin(mid);
   out.yaw_rad = wrap_angle(p.yaw_rad + dyaw);
   return out;
 }
 
 Twist WaypointFollower::command(const Pose2d& pose, const DriveLimits& l) {
-  while (next_ < waypoints_.size() &&
-         (waypoints_[next_] - pose.position()).norm() <= tolerance_m_) {
+  const Eigen::Vector2d at = pose.position();
+  const double tolerance2 = tolerance_m_ * tolerance_m_;
+  while (next_ < waypoints_.size() && (waypoints_[next_] - at).squaredNorm() <= tolerance2) {
     ++next_;
   }
   if (done()) return {};
-  const Eigen::Vector2d to = waypoints_[next_] - pose.position();
+  const Eigen::Vector2d to = waypoints_[next_] - at;
   const double heading_error = wrap_angle(std::atan2(to.y(), to.x()) - pose.yaw_rad);
   // Proportional turn with a gain of 2/s, saturating at the turn-rate limit.
   const double w = std::clamp(2.0 * heading_error, -l.max_turn_rate_radps, l.max_turn_rate_radps);

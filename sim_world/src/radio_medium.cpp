@@ -133,15 +133,15 @@ SendOutcome RadioMedium::send(const RadioFrame& frame, double now_s) {
   // robots reporting to one base station then share a single BFS per connectivity update.
   const Connectivity::Tree& tree = graph_.bfs(dst ? *dst : s);
 
-  // Who transmits: the source and each relay on the way.
-  std::vector<int> receivers;
-  std::vector<int> relays;
+  // Who transmits: the source and each relay on the way. A unicast frame (nearly all the
+  // traffic) needs no list: one receiver, and its relays are read off the tree.
+  std::vector<int> receivers;  // broadcast only
+  std::vector<int> relays;     // broadcast only
   int unicast_hops = 0;
   if (dst) {
     unicast_hops = tree.hops[static_cast<std::size_t>(s)];
     if (*dst != s && unicast_hops < 0) return fail(DropReason::kNoRoute);
     unicast_hops = std::max(unicast_hops, 0);
-    receivers.push_back(*dst);
   } else {
     std::vector<std::uint8_t> is_relay(ids_.size(), 0);
     for (std::size_t v = 0; v < ids_.size(); ++v) {
@@ -166,29 +166,31 @@ SendOutcome RadioMedium::send(const RadioFrame& frame, double now_s) {
   const double air_s = static_cast<double>(bytes * transmissions) / config_.capacity_bytes_per_s;
   busy = start_s + air_s;
   st.bytes_sent += transmissions > 0 ? bytes : 0;
-  if (dst) {  // the relays of an accepted unicast frame: the route toward the destination
-    for (int v = tree.parent[static_cast<std::size_t>(s)]; v >= 0 && v != *dst;
-         v = tree.parent[static_cast<std::size_t>(v)]) {
-      relays.push_back(v);
-    }
-  }
-  for (const int r : relays) {
+  const auto count_relay = [&](int r) {
     auto& rs = stats_[static_cast<std::size_t>(r)];
     rs.frames_relayed += 1;
     rs.bytes_relayed += bytes;
+  };
+  if (dst) {  // the relays of an accepted unicast frame: the route toward the destination
+    for (int v = tree.parent[static_cast<std::size_t>(s)]; v >= 0 && v != *dst;
+         v = tree.parent[static_cast<std::size_t>(v)]) {
+      count_relay(v);
+    }
   }
+  for (const int r : relays) count_relay(r);
 
   auto shared = std::make_shared<const RadioFrame>(frame);
   SendOutcome out;
-  for (const int r : receivers) {
-    const int hops = dst ? unicast_hops : tree.hops[static_cast<std::size_t>(r)];
+  const auto schedule = [&](int r, int hops) {
     if (!survives(hops)) {
       drop(s, DropReason::kLoss);
-      continue;
+      return;
     }
     pending_.push({busy + hops * config_.latency_per_hop_s, seq_++, r, s, hops, shared});
     ++out.receivers;
-  }
+  };
+  if (dst) schedule(*dst, unicast_hops);
+  for (const int r : receivers) schedule(r, tree.hops[static_cast<std::size_t>(r)]);
   if (dst && out.receivers == 0) out.dropped = DropReason::kLoss;
   return out;
 }

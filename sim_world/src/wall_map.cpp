@@ -150,13 +150,21 @@ double WallMap::cast_ray(const Eigen::Vector2d& origin, const Eigen::Vector2d& d
   // clearance - res*sqrt(2) from every blocked square), then walk the last cells exactly
   // with the grid traversal, a few cells at a time.
   constexpr int kWalkCells = 16;
+  // cast_ray reads a cell's own clearance when its block bound allows less than this jump.
+  constexpr double kCellLookupBelowM = 1.0;
   double t = 0.0;
   while (t < max_range) {
     const Eigen::Vector2d p = origin + t * dir;
     const CellIndex c = grid_.cell_at(p);
     if (!grid_.in_bounds(c)) return t;
+    // The block bound is one cached lookup but only as large as the block's closest cell;
+    // short of a long jump, the cell's own clearance (often much larger along a room or a
+    // corridor) saves most of the small steps a ray otherwise takes beside a wall.
     double safe = block_bound_m(c);
-    if (safe <= 2.0 * res) safe = center_clearance_m(c) - res * M_SQRT2;
+    if (safe <= kCellLookupBelowM) {
+      safe = std::max(safe, 1e-3 * static_cast<double>(center_clearance_mm_[grid_.index(c)]) -
+                                res * M_SQRT2);
+    }
     if (safe > 2.0 * res) {
       t += safe;
       continue;

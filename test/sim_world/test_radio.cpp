@@ -129,7 +129,8 @@ TEST(WorldRadio, LinksAndRoutesMatchBruteForceInTheOpen) {
     }
   }
   EXPECT_EQ(radio.links().size(), link_count);
-  for (std::size_t root = 0; root < n; root += 7) {
+  // Every root: more trees than the 64 a rebuild once kept (the cache now holds them all).
+  for (std::size_t root = 0; root < n; ++root) {
     std::vector<int> hops(n, -1);
     std::deque<int> q{static_cast<int>(root)};
     hops[root] = 0;
