@@ -171,7 +171,7 @@ ServiceInfo ServiceAnnouncer::info() const {
 class ServiceRegistry::Listener final : public dds::DataReaderListener {
  public:
   explicit Listener(ServiceRegistry& r) : registry_(r) {}
-  void on_data_available(dds::DataReader*) override { registry_.on_data(); }
+  void on_data_available(dds::DataReader* reader) override { registry_.on_data(reader); }
 
  private:
   ServiceRegistry& registry_;
@@ -203,10 +203,10 @@ void ServiceRegistry::emit(const std::optional<RegistryChange>& c) {
   if (c && on_change_) on_change_(*c);
 }
 
-void ServiceRegistry::on_data() {
+void ServiceRegistry::on_data(dds::DataReader* reader) {
   msg::ServiceAnnouncement m;
   dds::SampleInfo info;
-  while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+  while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
     const double now = steady_now_s();
     std::optional<RegistryChange> change;
     if (info.valid_data) {
@@ -214,7 +214,7 @@ void ServiceRegistry::on_data() {
       change = table_.on_announcement(from_msg(m), now);
     } else if (info.instance_state != dds::ALIVE_INSTANCE_STATE) {
       msg::ServiceAnnouncement key_holder;
-      if (reader_->get_key_value(&key_holder, info.instance_handle) != ReturnCode_t::RETCODE_OK) continue;
+      if (reader->get_key_value(&key_holder, info.instance_handle) != ReturnCode_t::RETCODE_OK) continue;
       const char* reason = info.instance_state == dds::NOT_ALIVE_DISPOSED_INSTANCE_STATE ? "shut down" : "writer gone";
       std::lock_guard lock(mutex_);
       change = table_.on_gone(key_holder.service_key(), reason, now);

@@ -15,7 +15,7 @@ namespace centibots {
 class BodyServer::Listener final : public dds::DataReaderListener {
  public:
   explicit Listener(BodyServer& s) : s_(s) {}
-  void on_data_available(dds::DataReader*) override { s_.on_data(); }
+  void on_data_available(dds::DataReader* reader) override { s_.on_data(reader); }
 
  private:
   BodyServer& s_;
@@ -47,10 +47,10 @@ void BodyServer::open(int robot_id, bool with_laser) {
   if (with_laser) laser_.open(robot_id);
 }
 
-void BodyServer::on_data() {
+void BodyServer::on_data(dds::DataReader* commands) {
   msg::BodyCommand m;
   dds::SampleInfo info;
-  while (commands_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+  while (commands->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     BodyCommandIn c;
     c.robot_id = m.robot_id();

@@ -48,7 +48,9 @@ class BodyServer {
 
  private:
   class Listener;
-  void on_data();
+  /// The listener's reader: commands_ is not yet set when robots already send while
+  /// create_datareader runs (the listener may fire before it returns).
+  void on_data(dds::DataReader* commands);
 
   Participant& participant_;
   std::unique_ptr<Listener> listener_;

@@ -59,7 +59,7 @@ bool unpack_envelope(const std::vector<std::uint8_t>& payload, radio::Frame& out
 class RadioRelay::Listener final : public dds::DataReaderListener {
  public:
   explicit Listener(RadioRelay& r) : r_(r) {}
-  void on_data_available(dds::DataReader*) override { r_.on_data(); }
+  void on_data_available(dds::DataReader* reader) override { r_.on_data(reader); }
 
  private:
   RadioRelay& r_;
@@ -112,10 +112,10 @@ RadioRelay::~RadioRelay() {
   // downlink_'s writers go with it, after the writer thread: nobody writes any more.
 }
 
-void RadioRelay::on_data() {
+void RadioRelay::on_data(dds::DataReader* uplink) {
   msg::RadioFrame m;
   dds::SampleInfo info;
-  while (uplink_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+  while (uplink->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     auto f = from_dds_frame(m);
     std::lock_guard lock(mutex_);

@@ -49,7 +49,9 @@ class RadioRelay {
 
  private:
   class Listener;
-  void on_data();
+  /// The listener's reader: uplink_ is not yet set when radios already send while
+  /// create_datareader runs (the listener may fire before it returns).
+  void on_data(dds::DataReader* uplink);
 
   Participant& participant_;
   world::NodeId base_node_;

@@ -80,16 +80,18 @@ class DdsFrameTransport : public radio::Transport {
   class Listener final : public dds::DataReaderListener {
    public:
     explicit Listener(DdsFrameTransport& t) : t_(t) {}
-    void on_data_available(dds::DataReader*) override { t_.on_data(); }
+    void on_data_available(dds::DataReader* reader) override { t_.on_data(reader); }
 
    private:
     DdsFrameTransport& t_;
   };
 
-  void on_data() {
+  /// The listener's reader: reader_ is not yet set while create_datareader matches writers
+  /// that already send (the listener may fire before it returns).
+  void on_data(dds::DataReader* reader) {
     Msg m;
     dds::SampleInfo info;
-    while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       if (m.source() < 0 || m.destination() < radio::kAllBaseServices) {
         ++malformed_;

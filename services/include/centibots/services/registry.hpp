@@ -68,7 +68,9 @@ class ServiceRegistry {
 
  private:
   class Listener;
-  void on_data();
+  /// `reader` is the listener's: reader_ is not yet set while create_datareader matches
+  /// writers that already heartbeat (a listener may fire before it returns).
+  void on_data(dds::DataReader* reader);
   void sweep_loop();
   void emit(const std::optional<RegistryChange>& c);
 
