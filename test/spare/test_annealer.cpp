@@ -202,6 +202,36 @@ TEST_F(Annealer, LocalSearchNeverRaisesTheCost) {
   }
 }
 
+// A kick's descent stops when a window takes the allocation back to where the kick started
+// (baselines.cpp, Journal): whatever window size and however many kicks, the kicks keep the
+// tracked cost exact (the undo restores the allocation toggle for toggle), never end above
+// the annealing's (and the guard's) result they start from, and stay reproducible for a seed.
+TEST_F(Annealer, KicksStoppingAtTheirStartStayExactAndNeverRaiseTheCost) {
+  for (const char* mission : {"search", "protect"}) {
+    PlaceRequest r = request(mission);
+    r.robots = 40;
+    auto model = planner_->model_for(r);
+    ASSERT_TRUE(model);
+    const CostModel& m = **model;
+    for (const int window : {2, 3, 4, 5}) {
+      AnnealOptions none = planner_->config().annealing;
+      none.window_size = 0;  // no windows and no kicks: what the kicks start from
+      AnnealOptions many = none;
+      many.window_size = window;
+      many.kicks_per_robot = 12.0;
+      for (std::uint64_t seed : {5U, 6U}) {
+        const double c_none = anneal(m, none, seed)->cost;
+        auto a = anneal(m, many, seed);
+        auto b = anneal(m, many, seed);
+        ASSERT_TRUE(a && b);
+        EXPECT_LE(a->cost, c_none + 1e-9) << mission << " window " << window << " seed " << seed;
+        EXPECT_NEAR(a->cost, m.total(a->alloc), 1e-6);
+        EXPECT_EQ(a->alloc, b->alloc) << mission << " window " << window << " seed " << seed;
+      }
+    }
+  }
+}
+
 // The annealer ends with the window descent; run to convergence, it leaves no window (a
 // robot's vertex and its nearest vertices) with a cheaper subset: checked by brute force on
 // the full cost.
