@@ -16,6 +16,7 @@ struct World::Body {
         limits{type_in.max_speed_mps, type_in.max_accel_mps2, type_in.max_turn_rate_radps,
                type_in.max_angular_accel_radps2},
         pose(pose_in),
+        heading(heading_of(pose_in)),
         battery(type_in.battery),
         odometry(pose_in),
         seed_(seed) {}
@@ -31,6 +32,11 @@ struct World::Body {
   RobotTypeConfig type;
   DriveLimits limits;
   Pose2d pose;
+  /// heading_of(pose), turned along with the pose each step (see integrate_pose) and
+  /// recomputed every kHeadingAnchorSteps steps so rounding cannot build up.
+  Eigen::Vector2d heading;
+  static constexpr int kHeadingAnchorSteps = 256;
+  int heading_steps = 0;
   Twist velocity;
   Mode mode = Mode::kVelocity;
   Twist command;

@@ -119,7 +119,7 @@ void Connectivity::precompute() {
   }
 }
 
-int Connectivity::find(int i) {
+inline int Connectivity::find(int i) {
   while (uf_[static_cast<std::size_t>(i)] != i) {
     auto& p = uf_[static_cast<std::size_t>(i)];
     p = uf_[static_cast<std::size_t>(p)];
@@ -128,7 +128,7 @@ int Connectivity::find(int i) {
   return i;
 }
 
-void Connectivity::unite(int a, int b) {
+inline void Connectivity::unite(int a, int b) {
   a = find(a);
   b = find(b);
   if (a != b) uf_[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);

@@ -74,7 +74,8 @@ LaserScan simulate_laser(const WallMap& walls, const Pose2d& pose, const LaserCo
   const Eigen::Vector2d origin = pose.position();
   // Beam directions by rotating the first one (one sin/cos pair per scan, not per beam);
   // re-anchored every 32 beams so rounding cannot accumulate.
-  const Eigen::Rotation2Dd step(scan.angle_increment_rad);
+  // As a matrix: Rotation2D's own product takes a sin/cos pair on every use.
+  const Eigen::Matrix2d step = Eigen::Rotation2Dd(scan.angle_increment_rad).toRotationMatrix();
   std::vector<Eigen::Vector2d> dirs(un);
   std::vector<double> range(un);
   for (int i = 0; i < n; ++i) {

@@ -38,8 +38,13 @@ bool World::disc_free(const Eigen::Vector2d& p, double r, std::size_t index,
 
 void World::move_body(std::size_t index) {
   Body& b = *bodies_[index];
-  const Twist command =
-      b.mode == Body::Mode::kWaypoints ? b.follower.command(b.pose, b.limits) : b.command;
+  if (++b.heading_steps >= Body::kHeadingAnchorSteps) {
+    b.heading = heading_of(b.pose);
+    b.heading_steps = 0;
+  }
+  const Twist command = b.mode == Body::Mode::kWaypoints
+                            ? b.follower.command(b.pose, b.heading, b.limits)
+                            : b.command;
   b.velocity = limit_twist(command, b.velocity, b.limits, dt_s_);
   b.bumped = false;
   b.bumped_wall = false;
@@ -53,13 +58,15 @@ void World::move_body(std::size_t index) {
   const int substeps = std::max(1, static_cast<int>(std::ceil(travel / b.type.radius_m)));
   const double sub_dt = dt_s_ / substeps;
   for (int k = 0; k < substeps; ++k) {
-    const Pose2d next = integrate_pose(b.pose, b.velocity, sub_dt);
+    Eigen::Vector2d next_heading = b.heading;
+    const Pose2d next = integrate_pose(b.pose, b.velocity, sub_dt, next_heading);
     std::optional<RobotId> hit_robot;
     bool hit_wall = false;
     // Turning in place never collides for a disc.
     const bool moves = next.x_m != b.pose.x_m || next.y_m != b.pose.y_m;
     if (!moves || disc_free(next.position(), b.type.radius_m, index, &hit_robot, &hit_wall)) {
       b.pose = next;
+      b.heading = next_heading;
       continue;
     }
     // Blocked: go as far as possible along this sub-step (bisection on the translation; the
@@ -86,6 +93,7 @@ void World::move_body(std::size_t index) {
     b.pose.x_m = from.x() + lo * delta.x();
     b.pose.y_m = from.y() + lo * delta.y();
     b.pose.yaw_rad = next.yaw_rad;
+    b.heading = next_heading;
     b.bumped = true;
     b.bumped_wall = hit_wall;
     b.bumped_robot = hit_robot;

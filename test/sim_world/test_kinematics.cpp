@@ -1,6 +1,9 @@
 // Differential-drive limits and the waypoint follower.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "centibots/world/kinematics.hpp"
 #include "helpers.hpp"
 
@@ -39,6 +42,43 @@ TEST(WorldKinematics, ArcIntegrationMatchesManySmallSteps) {
   const Pose2d circle = integrate_pose(start, {0.5, 1.0}, 2.0 * M_PI);
   EXPECT_NEAR(circle.x_m, start.x_m, 1e-9);
   EXPECT_NEAR(circle.y_m, start.y_m, 1e-9);
+}
+
+TEST(WorldKinematics, CarriedHeadingMatchesTheYawOverManySteps) {
+  // The world turns a heading vector along with the pose instead of taking sin/cos of the
+  // yaw each step; over a thousand mixed turns it must agree with the pose it carries and
+  // give the same positions as the yaw-based integration.
+  Pose2d carried{1.0, 2.0, 3.0};
+  Pose2d fresh = carried;
+  Eigen::Vector2d heading = heading_of(carried);
+  for (int k = 0; k < 1000; ++k) {
+    // Small turns (the series path), large ones (libm) and straight runs.
+    const Twist t{0.5, k % 7 == 0 ? 0.0 : (k % 5 == 0 ? 4.0 : 1.2 * std::sin(0.01 * k))};
+    carried = integrate_pose(carried, t, 0.1, heading);
+    fresh = integrate_pose(fresh, t, 0.1);
+    ASSERT_NEAR(heading.x(), std::cos(carried.yaw_rad), 1e-12) << k;
+    ASSERT_NEAR(heading.y(), std::sin(carried.yaw_rad), 1e-12) << k;
+  }
+  EXPECT_NEAR(carried.x_m, fresh.x_m, 1e-9);
+  EXPECT_NEAR(carried.y_m, fresh.y_m, 1e-9);
+  EXPECT_NEAR(wrap_angle(carried.yaw_rad - fresh.yaw_rad), 0.0, 1e-12);
+}
+
+TEST(WorldKinematics, FollowerSteersByTheWaypointBearing) {
+  // Waypoints all around a robot facing +x: the turn is 2/s times the bearing (saturated at
+  // the limit), the speed the limit times its cosine inside the drive cone, else 0.
+  const DriveLimits l{0.75, 0.5, 1.75, 1.75};
+  const Pose2d pose{1.0, 1.0, 0.4};
+  for (const double bearing : {0.0, 0.03, -0.2, 0.3, -0.9, 1.2, 2.5, -3.0}) {
+    const Eigen::Vector2d goal =
+        pose.position() + 5.0 * Eigen::Vector2d(std::cos(pose.yaw_rad + bearing),
+                                                std::sin(pose.yaw_rad + bearing));
+    WaypointFollower f({goal, goal + Eigen::Vector2d(10.0, 0.0)}, 0.1);
+    const Twist c = f.command(pose, l);
+    EXPECT_NEAR(c.w_radps, std::clamp(2.0 * bearing, -1.75, 1.75), 1e-12) << bearing;
+    const double v = std::abs(bearing) > M_PI / 3.0 ? 0.0 : 0.75 * std::cos(bearing);
+    EXPECT_NEAR(c.v_mps, v, 1e-12) << bearing;
+  }
 }
 
 TEST(WorldKinematics, WorldRespectsTypeLimitsAndReachesWaypoints) {

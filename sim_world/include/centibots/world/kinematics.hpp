@@ -22,8 +22,16 @@ struct DriveLimits {
 Twist limit_twist(const Twist& command, const Twist& current, const DriveLimits& limits,
                   double dt_s);
 
+/// (cos yaw, sin yaw): the heading as a unit vector.
+Eigen::Vector2d heading_of(const Pose2d& pose);
+
 /// Exact integration of a constant twist over dt (a circular arc, or a line when w = 0).
 Pose2d integrate_pose(const Pose2d& pose, const Twist& twist, double dt_s);
+/// The same, given `heading` = heading_of(pose) and turning it to the new pose's heading;
+/// no trigonometric call for the small turns of a tick. A caller that carries the heading
+/// from step to step should re-anchor it now and then (rounding accumulates, ~1e-16 a step).
+Pose2d integrate_pose(const Pose2d& pose, const Twist& twist, double dt_s,
+                      Eigen::Vector2d& heading);
 
 /// Follows a list of waypoints; produces velocity commands for limit_twist.
 class WaypointFollower {
@@ -34,6 +42,8 @@ class WaypointFollower {
 
   /// The command toward the current waypoint; advances past waypoints within tolerance.
   Twist command(const Pose2d& pose, const DriveLimits& limits);
+  /// The same with `heading` = heading_of(pose) already at hand.
+  Twist command(const Pose2d& pose, const Eigen::Vector2d& heading, const DriveLimits& limits);
   [[nodiscard]] bool done() const { return next_ >= waypoints_.size(); }
   [[nodiscard]] std::size_t next_index() const { return next_; }
   [[nodiscard]] const std::vector<Eigen::Vector2d>& waypoints() const { return waypoints_; }
