@@ -36,13 +36,70 @@ PlanningView build_planning_view(const OccupancyGrid& map, const MapperParams& p
   return view;
 }
 
+namespace {
+/// backoff_m straight away from the occupied cell of `coarse` nearest to p (within
+/// 2 backoff_m), if that point and the way there are not occupied; nullopt otherwise
+std::optional<Eigen::Vector2d> escape_point(const OccupancyGrid& coarse, const Eigen::Vector2d& p,
+                                            double backoff_m) {
+  const CellIndex c = coarse.cell_at(p);
+  const int r = static_cast<int>(std::ceil(2.0 * backoff_m / coarse.resolution_m()));
+  std::optional<Eigen::Vector2d> nearest;
+  double best = std::numeric_limits<double>::infinity();
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const CellIndex o{c.x + dx, c.y + dy};
+      if (!coarse.is_occupied(o)) continue;
+      const double d = (coarse.cell_center(o) - p).norm();
+      if (d < best && d > 1e-6) {
+        best = d;
+        nearest = coarse.cell_center(o);
+      }
+    }
+  }
+  if (!nearest) return std::nullopt;
+  const Eigen::Vector2d dir = (p - *nearest).normalized();
+  for (double s = coarse.resolution_m(); s <= backoff_m + 1e-9; s += coarse.resolution_m()) {
+    if (coarse.is_occupied(coarse.cell_at(p + s * dir))) return std::nullopt;
+  }
+  return p + backoff_m * dir;
+}
+}  // namespace
+
 MapperBehaviour::MapperBehaviour(std::uint32_t robot_id, MapperParams params, double start_time_s)
     : id_(robot_id), params_(std::move(params)), start_time_s_(start_time_s) {}
 
 bool MapperBehaviour::blacklisted(const Eigen::Vector2d& p) const {
-  return std::any_of(blacklist_.begin(), blacklist_.end(), [&](const Eigen::Vector2d& b) {
-    return (b - p).norm() < params_.blacklist_radius_m;
-  });
+  auto near = [&](const Eigen::Vector2d& b) { return (b - p).norm() < params_.blacklist_radius_m; };
+  return std::any_of(blacklist_.begin(), blacklist_.end(), near) ||
+         std::any_of(stuck_list_.begin(), stuck_list_.end(),
+                     [&](const GivenUp& g) { return g.active && near(g.at); });
+}
+
+void MapperBehaviour::give_up_stuck(const Eigen::Vector2d& goal) {
+  for (GivenUp& g : stuck_list_) {
+    if ((g.at - goal).norm() >= params_.blacklist_radius_m) continue;
+    if (++g.tries >= params_.max_stuck_tries) {
+      blacklist_.push_back(goal);
+    }
+    g.active = true;
+    return;
+  }
+  if (params_.max_stuck_tries <= 1) {
+    blacklist_.push_back(goal);
+  } else {
+    stuck_list_.push_back({goal});
+  }
+}
+
+bool MapperBehaviour::retry_stuck() {
+  bool any = false;
+  for (GivenUp& g : stuck_list_) {
+    if (g.active && g.tries < params_.max_stuck_tries) {
+      g.active = false;
+      any = true;
+    }
+  }
+  return any;
 }
 
 bool MapperBehaviour::needs_goal(double now_s, const MapperPose& pose, bool waypoints_done,
@@ -52,8 +109,10 @@ bool MapperBehaviour::needs_goal(double now_s, const MapperPose& pose, bool wayp
   if (!goal_) return periodic || status_ == MapperStatus::kExploring;
   const Eigen::Vector2d p(pose.x_m, pose.y_m);
   if (waypoints_done) {
-    // Reached: whatever is still unknown here cannot be seen from here.
+    // Reached: whatever is still unknown here cannot be seen from here. The robot moves
+    // freely again, so goals it gave up while stuck are worth another try.
     blacklist_.push_back(*goal_);
+    retry_stuck();
     committed_.reset();
     return true;
   }
@@ -61,7 +120,8 @@ bool MapperBehaviour::needs_goal(double now_s, const MapperPose& pose, bool wayp
     progress_pos_ = p;
     progress_time_s_ = now_s;
   } else if (now_s - progress_time_s_ > params_.stuck_period_s) {
-    blacklist_.push_back(*goal_);
+    give_up_stuck(*goal_);
+    escape_ = true;
     committed_.reset();
     return true;
   }
@@ -81,17 +141,29 @@ bool MapperBehaviour::needs_goal(double now_s, const MapperPose& pose, bool wayp
 
 MapperDecision MapperBehaviour::decide(const PlanningView& view, const MapperPose& pose,
                                        double now_s, const std::vector<FrontierClaim>& heard) {
-  MapperDecision out;
   goal_time_s_ = now_s;
   if (params_.time_budget_s && now_s - start_time_s_ >= *params_.time_budget_s) {
     status_ = MapperStatus::kBudgetSpent;
     goal_.reset();
     committed_.reset();
+    MapperDecision out;
     out.status = status_;
     return out;
   }
-  const OccupancyGrid& grid = view.inflated;
   const Eigen::Vector2d p(pose.x_m, pose.y_m);
+  MapperDecision out = choose(view, p, now_s, heard);
+  // Mapping ends only when no frontier is reachable, not because every reachable one was
+  // once given up from a place the robot has since left (or is wedged in).
+  if (out.status == MapperStatus::kNoFrontier && retry_stuck()) {
+    out = choose(view, p, now_s, heard);
+  }
+  return out;
+}
+
+MapperDecision MapperBehaviour::choose(const PlanningView& view, const Eigen::Vector2d& p,
+                                       double now_s, const std::vector<FrontierClaim>& heard) {
+  MapperDecision out;
+  const OccupancyGrid& grid = view.inflated;
   // The goal still being driven to, if any (not one reached or given up as stuck).
   const std::optional<Eigen::Vector2d> previous = committed_;
   std::vector<double> utility(view.frontiers.size());
@@ -165,7 +237,7 @@ MapperDecision MapperBehaviour::decide(const PlanningView& view, const MapperPos
     plan_from(inflate_obstacles(view.coarse, params_.robot_radius_m + 0.5 * grid.resolution_m(), opt));
   }
   if (!path) {
-    if (best_cell) blacklist_.push_back(grid.cell_center(*best_cell));
+    if (best_cell) give_up_stuck(grid.cell_center(*best_cell));
     status_ = MapperStatus::kNoFrontier;
     goal_.reset();
     committed_.reset();
@@ -185,8 +257,20 @@ MapperDecision MapperBehaviour::decide(const PlanningView& view, const MapperPos
   out.goal_m = *goal_;
   out.waypoints_m = thin_path(*path, params_.waypoint_stride_m);
   // The path starts at the start cell snapped into inflated free space: go there first, so a
-  // robot pressed against a wall backs off before heading out (no corner cutting).
-  if ((path->front() - p).norm() > 0.1) out.waypoints_m.insert(out.waypoints_m.begin(), path->front());
+  // robot pressed against a wall backs off before heading out (no corner cutting), and far
+  // enough that the follower does not count the back-off as done before it moved (backoff_m).
+  const Eigen::Vector2d to_free = path->front() - p;
+  if (escape_) {
+    escape_ = false;
+    if (auto away = escape_point(view.coarse, p, params_.backoff_m)) {
+      out.waypoints_m.insert(out.waypoints_m.begin(), *away);
+    }
+  } else if (to_free.norm() > 1e-6 && !grid.is_free(grid.cell_at(p))) {
+    const Eigen::Vector2d back =
+        p + to_free.normalized() * std::max(to_free.norm(), params_.backoff_m);
+    out.waypoints_m.insert(out.waypoints_m.begin(),
+                           grid.is_free(grid.cell_at(back)) ? back : path->front());
+  }
   out.claim = FrontierClaim{id_, goal_->x(), goal_->y(), now_s};
   return out;
 }

@@ -12,6 +12,7 @@ centibots_add_test(mapping_tests
     fusion_core_test.cpp
     scan_sync_test.cpp
     planning_view_test.cpp
+    give_up_test.cpp
   DEPS centibots::mapping centibots::mapping_sim
   LABELS mapping
   TIMEOUT 120)

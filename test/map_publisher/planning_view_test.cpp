@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "centibots/mapping/mapper.hpp"
+#include "test_grids.hpp"
 #include "centibots/mapping/planner.hpp"
 
 namespace centibots::mapping {
@@ -82,14 +83,7 @@ TEST(Planner, CellWeightPullsThePathOffAHeavyBand) {
   EXPECT_THROW(cost_field(g, {10, 5}, 3, 1.0f, std::vector<float>(7, 1.0f)), std::invalid_argument);
 }
 
-/// A corridor along x at 0.1 m, free from x = 2 m to 8 m and unknown beyond both ends.
-OccupancyGrid corridor() {
-  OccupancyGrid g(100, 14, kRes, Eigen::Vector2d::Zero(), OccupancyGrid::kOccupied);
-  for (int x = 1; x < 99; ++x)
-    for (int y = 1; y < 13; ++y)
-      g.set({x, y}, x >= 20 && x < 80 ? OccupancyGrid::kFree : OccupancyGrid::kUnknown);
-  return g;
-}
+using testing::corridor;
 
 TEST(MapperBehaviour, KeepsItsFrontierAtReplanUnlessAnotherIsMuchBetter) {
   MapperParams p;

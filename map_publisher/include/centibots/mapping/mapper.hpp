@@ -4,6 +4,7 @@
 // waypoints to it, or that it is done (no reachable frontier left, or its budget is spent).
 // The robot_agent process feeds it from DDS/radio; the in-process explorer from the World.
 #include <Eigen/Core>
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -54,6 +55,15 @@ struct MapperParams {
   /// no progress of this much in stuck_period_s while moving: the goal is dropped
   double stuck_distance_m = 0.2;
   double stuck_period_s = 12.0;
+  /// a robot off the inflated free space (pressed against a wall corner) is first sent at
+  /// least this far towards the free cell nearest to it: a waypoint follower counts a
+  /// waypoint within its tolerance (0.15 m on a Pioneer) as reached and would steer straight
+  /// for the next one, into the corner it touches, and stall there for good
+  double backoff_m = 0.3;
+  /// a goal given up as stuck (or unplannable) is tried again after the robot reached
+  /// another goal, or before the mapper would end on it, until it was given up this often;
+  /// then it is blacklisted for good (a gap the map shows open that the body cannot pass)
+  int max_stuck_tries = 2;
   /// end of mapping for this robot after this much time since start; unset: no budget
   std::optional<double> time_budget_s;
   /// keyframes: a scan is sent after this much motion (or turn, or time)
@@ -105,6 +115,13 @@ class MapperBehaviour {
   /// Chooses the next goal (Burgard et al. 2005 utility with claims heard from others).
   MapperDecision decide(const PlanningView& view, const MapperPose& pose, double now_s,
                         const std::vector<FrontierClaim>& heard_claims);
+  /// goals not chosen again: reached, or given up as stuck max_stuck_tries times
+  [[nodiscard]] std::size_t blacklist_size() const { return blacklist_.size(); }
+  /// goals given up as stuck that are not chosen until the robot reaches a goal
+  [[nodiscard]] std::size_t stuck_list_size() const {
+    return static_cast<std::size_t>(std::count_if(stuck_list_.begin(), stuck_list_.end(),
+                                                  [](const GivenUp& g) { return g.active; }));
+  }
 
   /// Keyframe rule: whether a scan taken at this pose should be sent.
   [[nodiscard]] bool wants_scan(const MapperPose& pose, double stamp_s) const;
@@ -119,6 +136,8 @@ class MapperBehaviour {
 
  private:
   bool blacklisted(const Eigen::Vector2d& p) const;
+  MapperDecision choose(const PlanningView& view, const Eigen::Vector2d& p, double now_s,
+                        const std::vector<FrontierClaim>& heard);
   std::uint32_t id_;
   MapperParams params_;
   double start_time_s_;
@@ -129,7 +148,25 @@ class MapperBehaviour {
   double goal_time_s_ = -1e18;
   Eigen::Vector2d progress_pos_ = Eigen::Vector2d::Zero();
   double progress_time_s_ = 0.0;
+  /// goals reached (the unknown left there cannot be seen from there) or given up as stuck
+  /// max_stuck_tries times: kept for good
   std::vector<Eigen::Vector2d> blacklist_;
+  /// goals given up as stuck or unplannable: the cause may be where the robot was, not the
+  /// goal, so these stop counting (active = false) when the robot reaches a goal, and before
+  /// it would end its mapping on them (a mapper ends only when no frontier is reachable),
+  /// until max_stuck_tries
+  struct GivenUp {
+    Eigen::Vector2d at;
+    int tries = 1;
+    bool active = true;
+  };
+  std::vector<GivenUp> stuck_list_;
+  /// set when a goal was given up as stuck: the next path starts by backing straight away
+  /// from the nearest wall (a disc can always move off the point it touches)
+  bool escape_ = false;
+  void give_up_stuck(const Eigen::Vector2d& goal);
+  /// makes every stuck goal a candidate again; false when there was none
+  bool retry_stuck();
   std::uint32_t next_sequence_ = 0;
   std::optional<MapperPose> last_scan_pose_;
   double last_scan_s_ = -1e18;
