@@ -29,6 +29,12 @@ map_publisher:
   max_mapping_s: 1800.0
 mapper:
   done_after_s: 20.0
+  # Out of the base's radio range a mapper keeps its scans until it comes back; with 94
+  # explorers waiting in the start room nobody relays them, and map_publisher's
+  # max_mapping_s then cut mapping with what had reached it (0.54 of the office at 1800 s
+  # in a 100-robot run, 2026-12-17). After this budget each mapper drives home and hands
+  # every scan over before the cut. In-process, 6 mappers map the office in ~800-1400 s.
+  time_budget_s: 1200.0
   battery_reserve: 0.2
   return_home: true
   # when the map is final each mapper becomes an explorer and searches with the others
