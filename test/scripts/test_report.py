@@ -129,6 +129,7 @@ class ReportTest(unittest.TestCase):
             md = (out / "summary.md").read_text()
             self.assertIn("robot 2", md)
             self.assertIn("| search | 30.0 | 60.0 | 2/2 done", md)
+            self.assertIn("50.0 s: job 1 taken back from robot 1 (team 0)", md)
 
     def test_a_run_folder_without_its_inputs_still_gets_a_summary(self):
         with tempfile.TemporaryDirectory() as tmp:

@@ -96,8 +96,8 @@ def build(inp: RunInputs) -> dict:
                   "position_m": list(truth["ooi"]) if truth and truth.get("ooi") else None}
     deaths = [{"sim_s": e["time_s"], "robot": e.get("robot"), "detail": e.get("detail", "")}
               for e in ev if e["kind"] == "robot_death"]
-    requeues = [{"sim_s": e["time_s"], "team": e.get("team"), "detail": e.get("detail", "")}
-                for e in ev if e["kind"] == "job_requeued"]
+    requeues = [{"sim_s": e["time_s"], "team": e.get("team"), "robot": e.get("robot"), "job": e.get("job"),
+                 "detail": e.get("detail", "")} for e in ev if e["kind"] == "job_requeued"]
     dead_at_end = None
     if truth is not None:
         import numpy as np
@@ -178,7 +178,7 @@ def markdown(summary: dict, figures: list[tuple[str, str]], missing: list[str], 
           f"- processes killed by failure injection (kills.tsv): {len(f['kills'])}"
           + (" — " + ", ".join(f"{k.get('role')} {k.get('id')}" for k in f["kills"][:20]) if f["kills"] else ""),
           f"- failure-spec events: {len(f['failures_fired'])}; dispatchers lost: {_fmt(f['dispatchers_lost'])}",
-          f"- jobs re-queued: {len(f['jobs_requeued'])}" + "".join(f"\n  - {r['sim_s']:.1f} s: {r['detail']}" for r in f["jobs_requeued"][:10]),
+          f"- jobs re-queued: {len(f['jobs_requeued'])}" + "".join(f"\n  - {r['sim_s']:.1f} s: {_requeue_text(r)}" for r in f["jobs_requeued"][:10]),
           f"- replacements: {f['replacements']}; duplicate completions: {_fmt(f['duplicate_completions'])}"]
     if f["robot_deaths"]:
         L.append("- robot deaths: " + ", ".join(f"{d['robot']} at {d['sim_s']:.0f} s" for d in f["robot_deaths"][:30])
@@ -207,3 +207,11 @@ def write(out_dir: Path, summary: dict, figures, missing, failed) -> None:
     doc["failed_steps"] = list(failed)
     (out_dir / "summary.json").write_text(json.dumps(doc, indent=1, default=str) + "\n")
     (out_dir / "summary.md").write_text(markdown(summary, figures, missing, failed))
+
+
+def _requeue_text(r: dict) -> str:
+    """A re-queue as the summary lists it: the commander's say why (a dispatcher died), a
+    dispatcher's which job it took back from which robot."""
+    if r.get("detail"):
+        return r["detail"]
+    return f"job {r.get('job')} taken back from robot {r.get('robot')} (team {r.get('team')})"
