@@ -1,6 +1,7 @@
 // The radio medium: links, multi-hop routes, partitions, walls, capacity, loss.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
 #include <random>
 
@@ -101,19 +102,9 @@ TEST(WorldRadio, WallsShortenOrCutLinks) {
   EXPECT_FALSE(c.linked(0, 1));
 }
 
-TEST(WorldRadio, LinksAndRoutesMatchBruteForceInTheOpen) {
-  const WallMap walls(test::box_grid(300, 300, 0.1));  // 30 m x 30 m, no inner walls
-  RadioConfig cfg = small_radio();
-  cfg.cell_size_m = 2.0;
-  RadioMedium radio(walls, cfg, 1);
-  Rng rng(9);
-  std::uniform_real_distribution<double> u(0.2, 29.8);
-  std::vector<Eigen::Vector2d> p;
-  for (NodeId id = 0; id < 150; ++id) {
-    p.emplace_back(u(rng), u(rng));
-    radio.add_node(id, p.back());
-  }
-  radio.update_connectivity(0.0);
+/// Links are exactly the pairs within range, and routes are BFS hop counts (open map).
+void expect_links_and_routes_match_brute_force(RadioMedium& radio, const RadioConfig& cfg,
+                                               const std::vector<Eigen::Vector2d>& p) {
   const std::size_t n = p.size();
   std::vector<std::vector<int>> adj(n);
   std::size_t link_count = 0;
@@ -149,6 +140,51 @@ TEST(WorldRadio, LinksAndRoutesMatchBruteForceInTheOpen) {
       ASSERT_EQ(h.value_or(-1), hops[t]) << root << " -> " << t;
     }
   }
+}
+
+RadioConfig open_radio() {
+  RadioConfig cfg = small_radio();
+  cfg.cell_size_m = 2.0;
+  return cfg;
+}
+
+TEST(WorldRadio, LinksAndRoutesMatchBruteForceInTheOpen) {
+  const WallMap walls(test::box_grid(300, 300, 0.1));  // 30 m x 30 m, no inner walls
+  const RadioConfig cfg = open_radio();
+  RadioMedium radio(walls, cfg, 1);
+  Rng rng(9);
+  std::uniform_real_distribution<double> u(0.2, 29.8);
+  std::vector<Eigen::Vector2d> p;
+  for (NodeId id = 0; id < 150; ++id) {
+    p.emplace_back(u(rng), u(rng));
+    radio.add_node(id, p.back());
+  }
+  radio.update_connectivity(0.0);
+  expect_links_and_routes_match_brute_force(radio, cfg, p);
+}
+
+TEST(WorldRadio, LinksMatchBruteForceWhenFewCellsAreOccupied) {
+  // Nodes in small clusters leave most cells in range empty, and clusters near the map's
+  // edges and on rows above and below each other: the rebuild skips empty cells, not links.
+  const WallMap walls(test::box_grid(400, 300, 0.1));  // 40 m x 30 m
+  const RadioConfig cfg = open_radio();
+  RadioMedium radio(walls, cfg, 1);
+  Rng rng(4);
+  std::uniform_real_distribution<double> centre_x(0.5, 39.5);
+  std::uniform_real_distribution<double> centre_y(0.5, 29.5);
+  std::uniform_real_distribution<double> spread(-0.4, 0.4);
+  std::vector<Eigen::Vector2d> p;
+  for (int cluster = 0; cluster < 25; ++cluster) {
+    const Eigen::Vector2d c(centre_x(rng), centre_y(rng));
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector2d q(std::clamp(c.x() + spread(rng), 0.2, 39.8),
+                              std::clamp(c.y() + spread(rng), 0.2, 29.8));
+      radio.add_node(static_cast<NodeId>(p.size()), q);
+      p.push_back(q);
+    }
+  }
+  radio.update_connectivity(0.0);
+  expect_links_and_routes_match_brute_force(radio, cfg, p);
 }
 
 TEST(WorldRadio, AFloodSaturatesTheChannelAndDrops) {
