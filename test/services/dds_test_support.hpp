@@ -11,7 +11,11 @@
 #include <string>
 #include <thread>
 
+#include <memory>
+#include <stdexcept>
+
 #include "centibots/services/dds_config.hpp"
+#include "centibots/services/participant.hpp"
 
 namespace centibots::testing_support {
 
@@ -39,6 +43,13 @@ inline DdsConfig private_dds_config() {
   DdsConfig c;
   c.domain_id = private_domain();
   return c;
+}
+
+/// A participant on the test's private domain; a test cannot go on without it.
+inline std::unique_ptr<Participant> private_participant(const std::string& name) {
+  auto p = Participant::create(private_dds_config(), name);
+  if (!p) throw std::runtime_error(p.error());
+  return std::move(p).value();
 }
 
 /// Polls `done` until true or `timeout_s` passes; a bounded wait, not a timing assertion.

@@ -32,9 +32,7 @@ struct Node {
   std::vector<std::pair<radio::Envelope, Status>> inbox;
 
   Node(int address, WallClock& clock) {
-    auto p = Participant::create(testing_support::private_dds_config(), "radio-" + std::to_string(address));
-    if (!p) throw std::runtime_error(p.error());
-    participant = std::move(p).value();
+    participant = testing_support::private_participant("radio-" + std::to_string(address));
     transport = std::make_unique<DirectRadioTransport>(*participant, address);
     radio = std::make_unique<radio::Radio>(*transport, radio::RadioLimits{}, [&clock] { return clock.now_s(); });
     radio->on<Status>([this](const radio::Envelope& e, const Status& s) {

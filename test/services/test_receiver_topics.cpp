@@ -22,12 +22,7 @@ namespace centibots {
 namespace {
 
 using testing_support::eventually;
-
-std::unique_ptr<Participant> make_participant(const std::string& name) {
-  auto p = Participant::create(testing_support::private_dds_config(), name);
-  if (!p) throw std::runtime_error(p.error());
-  return std::move(p).value();
-}
+using testing_support::private_participant;
 
 int matched_readers(dds::DataWriter* w) {
   dds::PublicationMatchedStatus status;
@@ -40,7 +35,7 @@ struct Robot {
   std::unique_ptr<BodyLink> body;
   std::mutex mutex;
   std::vector<double> stamps;  // of the states received
-  explicit Robot(int id) : participant(make_participant("robot-" + std::to_string(id))) {
+  explicit Robot(int id) : participant(private_participant("robot-" + std::to_string(id))) {
     BodyLink::Handlers h;
     h.on_state = [this](const BodyStateSample& s) {
       std::lock_guard lock(mutex);
@@ -62,7 +57,7 @@ void write_state(ReceiverWriters<msg::BodyStatePubSubType>& writers, int robot, 
 }
 
 TEST(ReceiverTopics, EachRobotMatchesOnlyItsOwnBodyWriter) {
-  auto sim = make_participant("sim");
+  auto sim = private_participant("sim");
   ReceiverWriters<msg::BodyStatePubSubType> states(*sim, topics::kBodyState, "body_state_writer");
   Robot one(1), two(2);
   auto* to_one = states.open(1);
@@ -81,7 +76,7 @@ TEST(ReceiverTopics, EachRobotMatchesOnlyItsOwnBodyWriter) {
 }
 
 TEST(ReceiverTopics, ARobotLeavingWhileStatesGoOutCostsTheOthersNothing) {
-  auto sim = make_participant("sim");
+  auto sim = private_participant("sim");
   ReceiverWriters<msg::BodyStatePubSubType> states(*sim, topics::kBodyState, "body_state_writer");
   auto one = std::make_unique<Robot>(1);
   Robot two(2);
@@ -110,10 +105,10 @@ TEST(ReceiverTopics, ARobotLeavingWhileStatesGoOutCostsTheOthersNothing) {
 }
 
 TEST(ReceiverTopics, ABaseServiceHearsItsOwnDeliveriesAndTheCommandCentersBroadcasts) {
-  auto sim = make_participant("sim");
+  auto sim = private_participant("sim");
   ReceiverWriters<msg::RadioDeliveryPubSubType> down(*sim, topics::kRadioDownlink, "radio_writer");
-  auto base_p = make_participant("commander");
-  auto robot_p = make_participant("robot-3");
+  auto base_p = private_participant("commander");
+  auto robot_p = private_participant("robot-3");
   SimRadioTransport base(*base_p, radio::kCommanderAddress);
   SimRadioTransport robot(*robot_p, 3);
   std::mutex mutex;

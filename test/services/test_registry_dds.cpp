@@ -15,12 +15,7 @@ namespace centibots {
 namespace {
 
 using testing_support::eventually;
-
-std::unique_ptr<Participant> make(const std::string& name) {
-  auto p = Participant::create(testing_support::private_dds_config(), name);
-  if (!p) throw std::runtime_error(p.error());
-  return std::move(p).value();
-}
+using testing_support::private_participant;
 
 RegistryConfig fast_config() {
   RegistryConfig c;
@@ -47,15 +42,15 @@ ServiceInfo robot(int id) {
 }
 
 TEST(RegistryOverDds, ViewSeesAnnouncersJoinWithTheirDetailsAndLeaveOnGoodbye) {
-  auto base = make("base");
+  auto base = private_participant("base");
   std::mutex m;
   std::vector<RegistryChange> changes;
   ServiceRegistry registry(*base, fast_config(), [&](const RegistryChange& c) {
     std::lock_guard lock(m);
     changes.push_back(c);
   });
-  auto p1 = make("r1");
-  auto p2 = make("r2");
+  auto p1 = private_participant("r1");
+  auto p2 = private_participant("r2");
   auto a1 = std::make_unique<ServiceAnnouncer>(*p1, robot(1), fast_config());
   auto a2 = std::make_unique<ServiceAnnouncer>(*p2, robot(2), fast_config());
   ASSERT_TRUE(eventually([&] { return registry.size() == 2; }));
@@ -74,7 +69,7 @@ TEST(RegistryOverDds, ViewSeesAnnouncersJoinWithTheirDetailsAndLeaveOnGoodbye) {
 }
 
 TEST(RegistryOverDds, SilentServiceLeavesAfterItsLeaseWhileItsParticipantLives) {
-  auto base = make("base");
+  auto base = private_participant("base");
   std::mutex m;
   std::vector<RegistryChange> changes;
   ServiceRegistry registry(*base, fast_config(), [&](const RegistryChange& c) {
@@ -83,7 +78,7 @@ TEST(RegistryOverDds, SilentServiceLeavesAfterItsLeaseWhileItsParticipantLives) 
   });
   // A hung process: its participant (and DDS lease) lives on, but it stopped heartbeating,
   // exactly what a SIGKILLed process looks like until the 20 s DDS lease runs out.
-  auto hung = make("hung");
+  auto hung = private_participant("hung");
   auto* topic = hung->topic<msg::ServiceAnnouncementPubSubType>(topics::kServiceAnnouncements);
   auto* writer = hung->make_writer(topic, "announcement_writer");
   msg::ServiceAnnouncement a;
@@ -108,10 +103,10 @@ TEST(RegistryOverDds, AViewThatComesLaterSeesAnAnnouncerBeforeItsNextHeartbeat) 
   slow.heartbeat_period_s = 60.0;
   slow.lease_s = 120.0;
   slow.startup_lease_s = 120.0;
-  auto p1 = make("r1");
+  auto p1 = private_participant("r1");
   ServiceAnnouncer announcer(*p1, robot(1), slow);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  auto base = make("base");
+  auto base = private_participant("base");
   ServiceRegistry registry(*base, slow);
   EXPECT_TRUE(eventually([&] { return registry.contains("robot_agent/1"); }, 20.0));
 }
