@@ -246,7 +246,7 @@ void Dispatcher::refresh_region(const RobotStatus& m, Out& out) {
   }
   if (!book_.reopen(job.id)) return;
   ++stats_.reassigned_jobs;
-  out.emplace_back(JobRevoked{m.robot, job.id});
+  out.emplace_back(JobRevoked{m.robot, job.id, RevokeReason::replanned});
   // The job is open again: its region's owners may have got their next jobs without it.
   if (const auto c = plan_.region_of(job.id)) {
     for (RobotId owner : plan_.owners_of(*c)) {
@@ -264,13 +264,15 @@ void Dispatcher::reclaim_disowned(const RobotStatus& m, double now_s, Out& out) 
       disowned_since_s_.erase(job);
       continue;
     }
-    // The status may predate the assignment still in flight: only a lasting omission counts.
-    const double since = disowned_since_s_.try_emplace(job, now_s).first->second;
-    if (now_s - since < config_.reclaim_unclaimed_after_s) continue;
+    // The status may predate the assignment still in flight: only a lasting omission counts,
+    // timed per holder (an earlier holder's omission says nothing about this one).
+    auto [it, fresh] = disowned_since_s_.try_emplace(job, m.robot, now_s);
+    if (!fresh && it->second.first != m.robot) it->second = {m.robot, now_s};
+    if (now_s - it->second.second < config_.reclaim_unclaimed_after_s) continue;
     disowned_since_s_.erase(job);
     if (book_.reopen(job)) {
       ++stats_.reclaimed_jobs;
-      out.emplace_back(JobRevoked{m.robot, job});
+      out.emplace_back(JobRevoked{m.robot, job, RevokeReason::disowned});
     }
   }
 }
@@ -290,7 +292,7 @@ void Dispatcher::on_status(const RobotStatus& m, double now_s, Out& out) {
   const bool someone_else = (state == JobState::assigned || state == JobState::done) &&
                             book_.holder(*m.current_job) != m.robot;
   if (someone_else) {
-    out.emplace_back(JobRevoked{m.robot, *m.current_job});
+    out.emplace_back(JobRevoked{m.robot, *m.current_job, RevokeReason::reminder});
     return;
   }
   // A robot we gave up on is back and still on the job we re-queued: give it back to it if
@@ -335,7 +337,7 @@ void Dispatcher::on_request(const JobRequest& m, double now_s, Out& out) {
   if (const auto holder = book_.holder(choice->job);
       holder && *holder != m.robot && book_.reopen(choice->job)) {
     ++stats_.reassigned_jobs;
-    out.emplace_back(JobRevoked{*holder, choice->job});
+    out.emplace_back(JobRevoked{*holder, choice->job, RevokeReason::taken_over});
   }
   assign(m.robot, choice->job, out);
 }
@@ -375,7 +377,7 @@ void Dispatcher::on_done(const JobDone& m, double now_s, Out& out) {
     return;
   }
   if (RobotRecord* r = robots_.find(m.robot)) ++r->jobs_done;
-  if (holder && *holder != m.robot) out.emplace_back(JobRevoked{*holder, m.job});
+  if (holder && *holder != m.robot) out.emplace_back(JobRevoked{*holder, m.job, RevokeReason::done_by_other});
   if (config_.protect.enabled) {
     if (job->kind == JobKind::guard) roster_.post_taken(*job, m.robot);
     if (job->kind == JobKind::replace) {

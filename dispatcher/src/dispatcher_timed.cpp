@@ -95,7 +95,7 @@ void Dispatcher::requeue_silent(double now_s, Out& out) {
     for (JobId job : book_.held_by(id)) {
       if (book_.reopen(job)) {
         ++stats_.requeued_jobs;
-        out.emplace_back(JobRevoked{id, job});
+        out.emplace_back(JobRevoked{id, job, RevokeReason::silent});
       }
     }
     plan_.release(id);

@@ -226,6 +226,43 @@ TEST(Reclaim, AHeldJobItsHeardHolderNoLongerNamesGoesBackInTheQueue) {
   EXPECT_EQ(d.stats().reclaimed_jobs, 1U);
 }
 
+TEST(Reclaim, TheWaitStartsAgainForEachNewHolder) {
+  // Robot 1 holds job 1, and a status of its omits it; then robot 1 gives the job back. When
+  // robot 2 gets the job later, its first status predates the assignment, as any first status
+  // may: that starts robot 2's own wait, not robot 1's old one (a 100-robot run, 2026-12-17,
+  // lost jobs a few seconds after each assignment this way, 18-47 assignments per job).
+  Dispatcher d(managed(), testing::euclid());
+  d.add_jobs({job_at(1, 1, 0)});
+  ASSERT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 1U);
+  d.handle(status(1, 0, 0), 1.0);
+  d.handle(JobAbandoned{1, 1}, 2.0);
+  ASSERT_EQ(assigned(d.handle(request(2, 0, 0), 30.0)), 1U);
+  const double wait = managed().reclaim_unclaimed_after_s;
+  EXPECT_TRUE(of_type<JobRevoked>(d.handle(status(2, 0, 0), 30.5)).empty());
+  EXPECT_TRUE(of_type<JobRevoked>(d.handle(status(2, 0, 0), 30.5 + wait / 2)).empty());
+  EXPECT_EQ(d.jobs().holder(1), 2U);
+  const auto revoked = of_type<JobRevoked>(d.handle(status(2, 0, 0), 30.5 + wait));
+  ASSERT_EQ(revoked.size(), 1U);
+  EXPECT_EQ(revoked[0].reason, RevokeReason::disowned);
+}
+
+TEST(Reclaim, AReminderToARobotOnSomebodyElsesJobIsNotARequeue) {
+  // Robot 1 still works on job 1 after the job went to robot 2 (its JobRevoked was lost):
+  // the dispatcher tells it again, and the job stays robot 2's.
+  Dispatcher d(managed(), testing::euclid());
+  d.add_jobs({job_at(1, 1, 0)});
+  ASSERT_EQ(assigned(d.handle(request(1, 0, 0), 0.0)), 1U);
+  d.handle(JobAbandoned{1, 1}, 1.0);
+  ASSERT_EQ(assigned(d.handle(request(2, 0, 0), 2.0)), 1U);
+  RobotStatus stale = status(1, 0, 0, 1.0, TaskStatus::travelling);
+  stale.current_job = 1;
+  const auto revoked = of_type<JobRevoked>(d.handle(stale, 3.0));
+  ASSERT_EQ(revoked.size(), 1U);
+  EXPECT_EQ(revoked[0].robot, 1U);
+  EXPECT_EQ(revoked[0].reason, RevokeReason::reminder);
+  EXPECT_EQ(d.jobs().holder(1), 2U);
+}
+
 TEST(Partition, AGuardOwnsNoJobOfItsRegion) {
   // Regions {1, 2}, {5}, {8}. Robot 1 guards post 1, a metre from post 2 of its own region;
   // robot 3 has finished its region and is far from post 2. A guard never leaves its post,

@@ -59,7 +59,7 @@ def synthetic_run(d: Path) -> None:
     (rec / "dispatcher-0").mkdir()
     (rec / "dispatcher-0" / "events.jsonl").write_text("\n".join([
         event(35.0, "job_assigned", robot=2, job=0, team=0, detail="search_for"),
-        event(50.0, "job_requeued", robot=1, job=1, team=0, detail=""),
+        event(50.0, "job_requeued", robot=1, job=1, team=0, detail="silent"),
         event(75.0, "replacement", robot=0, job=100000, team=0, detail="by 2")]) + "\n")
     (rec / "summary.json").write_text(json.dumps({
         "reason": "protect held", "end_s": 95.0, "search_jobs": 2, "search_jobs_done": 2, "guard_posts": 1,
@@ -129,7 +129,7 @@ class ReportTest(unittest.TestCase):
             md = (out / "summary.md").read_text()
             self.assertIn("robot 2", md)
             self.assertIn("| search | 30.0 | 60.0 | 2/2 done", md)
-            self.assertIn("50.0 s: job 1 taken back from robot 1 (team 0)", md)
+            self.assertIn("50.0 s: job 1 taken back from robot 1 (team 0): silent", md)
 
     def test_a_run_folder_without_its_inputs_still_gets_a_summary(self):
         with tempfile.TemporaryDirectory() as tmp:

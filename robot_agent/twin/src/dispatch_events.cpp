@@ -19,7 +19,10 @@ void DispatchEventRecorder::record(MissionRecord& record, double now_s, dispatch
       last_assigned_[ca->robot] = ca->job;
       record.add({now_s, EventKind::kJobAssigned, ca->robot, ca->job, team, "claim"});
     } else if (const auto* rv = std::get_if<dispatch::JobRevoked>(&o)) {
-      record.add({now_s, EventKind::kJobRequeued, rv->robot, rv->job, team, ""});
+      // A reminder leaves the job book as it was: the job is somebody else's already.
+      if (rv->reason == dispatch::RevokeReason::reminder) continue;
+      record.add({now_s, EventKind::kJobRequeued, rv->robot, rv->job, team,
+                  std::string(dispatch::to_string(rv->reason))});
     } else if (const auto* rl = std::get_if<dispatch::Relieve>(&o)) {
       record.add({now_s, EventKind::kReplacement, rl->robot, rl->post, team, "by " + std::to_string(rl->replaced_by)});
     }

@@ -211,7 +211,8 @@ def write(out_dir: Path, summary: dict, figures, missing, failed) -> None:
 
 def _requeue_text(r: dict) -> str:
     """A re-queue as the summary lists it: the commander's say why (a dispatcher died), a
-    dispatcher's which job it took back from which robot."""
-    if r.get("detail"):
-        return r["detail"]
-    return f"job {r.get('job')} taken back from robot {r.get('robot')} (team {r.get('team')})"
+    dispatcher's which job it took back from which robot, and why (silent, disowned, ...)."""
+    if r.get("job") is None:
+        return r.get("detail") or "jobs re-queued"
+    why = f": {r['detail']}" if r.get("detail") else ""
+    return f"job {r.get('job')} taken back from robot {r.get('robot')} (team {r.get('team')}){why}"

@@ -130,7 +130,8 @@ class Dispatcher {
   std::optional<AuctionRound> round_;
   RoundId last_round_ = 0;  ///< ids start at 1
   DispatchStats stats_;
-  std::map<JobId, double> disowned_since_s_;  ///< held jobs their holder's status omits
+  /// Held jobs their holder's status omits: since when, and for which holder.
+  std::map<JobId, std::pair<RobotId, double>> disowned_since_s_;
 };
 
 }  // namespace centibots::dispatch

@@ -3,6 +3,7 @@
 // in-process twin moves them over the radio; the dispatcher only sees them with a time).
 #include <cstdint>
 #include <optional>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -132,10 +133,23 @@ struct ClaimRejected {
   std::optional<RobotId> holder;  ///< who holds the job, when taken
 };
 
+/// Why a job was taken back from a robot. Only the dispatcher's record uses it: on the radio
+/// a JobRevoked says just robot and job.
+enum class RevokeReason : std::uint8_t {
+  silent,      ///< its holder was not heard for requeue_after_s (paper 4.2)
+  disowned,    ///< its heard holder's statuses stopped naming it
+  replanned,   ///< the partition plan changed: the job goes back to its region
+  taken_over,  ///< a clearly closer robot got it
+  done_by_other,  ///< another robot reported it done
+  reminder,    ///< not a re-queue: the robot still works on a job that is somebody else's
+};
+std::string_view to_string(RevokeReason reason);
+
 /// The job was taken back (the robot was silent too long, or another robot took it over).
 struct JobRevoked {
   RobotId robot = 0;
   JobId job = 0;
+  RevokeReason reason = RevokeReason::silent;
 };
 
 /// Protect stage: the replacement has arrived; the relieved guard may head home.
