@@ -178,7 +178,7 @@ void SimLoop::publish_bodies(bool force_all) {
     const bool still = std::abs(op.x_m - book.last_pose.x_m) < 1e-3 && std::abs(op.y_m - book.last_pose.y_m) < 1e-3 &&
                        std::abs(op.yaw_rad - book.last_pose.yaw_rad) < 1e-3;
     if (force_all || event || periodic_due) {
-      states_.post(*state, now, book.last_command);
+      states_.post(state->id, {*state, now, book.last_command});
       phases_.count_state();
       book.next_state_s = now + (still && !event ? config_.state_still_period_s : config_.state_period_s);
       book.last_pose = op;
@@ -269,7 +269,7 @@ void SimLoop::run() {
         std::chrono::duration<double>(wall_now - last_clock).count() >= config_.clock_period_wall_s) {
       // Paused, the measured factor is 0 (followers then do not extrapolate, they see paused).
       const double rtf = world_->paused() ? 0.0 : (measured_rtf > 0 ? measured_rtf : std::max(target, 1.0));
-      clock_.post({now, rtf, target, world_->paused(), world_->tick()});
+      clock_writer_.post(0, {now, rtf, target, world_->paused(), world_->tick()});
       last_clock = wall_now;
     }
     phases_.lap(PhaseTimer::kClock);

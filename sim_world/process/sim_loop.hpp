@@ -11,12 +11,11 @@
 #include <optional>
 
 #include "body_server.hpp"
-#include "clock_writer.hpp"
 #include "phase_timer.hpp"
+#include "centibots/common/newest_per_key_writer.hpp"
 #include "centibots/services/dds_clock.hpp"
 #include "centibots/services/process.hpp"
 #include "radio_relay.hpp"
-#include "state_publisher.hpp"
 #include "sim_world_config.hpp"
 
 namespace centibots {
@@ -60,9 +59,22 @@ class SimLoop {
   SimWorldConfig config_;
   std::unique_ptr<world::World> world_;
   BodyServer bodies_;
-  StatePublisher states_{bodies_};
+  /// A robot's newest state, written off the loop's thread (newest_per_key_writer.hpp).
+  struct OutgoingState {
+    world::RobotState state;
+    double stamp_s = 0.0;
+    std::uint32_t last_command_sequence = 0;
+  };
+  NewestPerKeyWriter<world::RobotId, OutgoingState> states_{
+      [this](world::RobotId, const OutgoingState& s) {
+        bodies_.publish_state(s.state, s.stamp_s, s.last_command_sequence);
+      }};
   RadioRelay relay_;
-  ClockWriter clock_;
+  SimClockPublisher clock_;
+  /// The clock too: only its newest sample matters (the topic keeps one).
+  NewestPerKeyWriter<int, SimClockSample> clock_writer_{[this](int, const SimClockSample& s) {
+    clock_.publish(s.sim_time_s, s.real_time_factor, s.target_factor, s.paused, s.tick);
+  }};
   std::map<int, BodyBook> books_;
   PhaseTimer phases_;
   void handle_departures();
