@@ -33,6 +33,10 @@ MapPublisherConfig read_map_publisher_config(const YAML::Node& root, const twin:
   r.get("relay", c.relay);
   r.get("progress_period_s", c.progress_period_s);
   r.require(c.progress_period_s > 0, "progress_period_s", "must be > 0");
+  r.get("explorer_radius_m", c.explorer_radius_m);
+  r.require(c.explorer_radius_m >= 0, "explorer_radius_m", "must be >= 0");
+  r.get("mapper_radius_m", c.mapper_radius_m);
+  r.require(c.mapper_radius_m >= 0, "mapper_radius_m", "must be >= 0");
   if (c.mode == MapPublisherMode::kFuse && !c.state_dir) {
     if (mission.record_dir) c.state_dir = *mission.record_dir + "/map_publisher";
     else r.require(false, "state_dir", "required in fuse mode when mission.record_dir is not set");

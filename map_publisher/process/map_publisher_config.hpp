@@ -33,6 +33,12 @@ struct MapPublisherConfig {
   bool relay = true;
   /// progress line period, wall seconds
   double progress_period_s = 10.0;
+  /// fuse: the ground under every robot it hears of is free for good (LogOddsMap::
+  /// mark_stood_on), out to the robot's radius plus half a cell: explorers from their status
+  /// reports, mappers from their scans' poses. The defaults are the bodies' radii
+  /// (config/robots/amigobot.yaml, pioneer2.yaml); 0 turns it off.
+  double explorer_radius_m = 0.14;
+  double mapper_radius_m = 0.25;
 };
 
 /// Reads and validates the section (every error with its key path). `mission` gives the

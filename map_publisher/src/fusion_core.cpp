@@ -36,6 +36,12 @@ void FusionCore::refresh_complete(std::uint32_t robot) {
   m.complete = all;
 }
 
+bool FusionCore::on_robot_at(const Eigen::Vector2d& position_m, double radius_m) {
+  if (over_ || map_.mark_stood_on(position_m, radius_m) == 0) return false;
+  ++changes_;
+  return true;
+}
+
 MapperDoneAck FusionCore::on_done(const MapperDone& done, double now_s) {
   MapperRecord& m = mappers_[done.robot];
   m.last_heard_s = now_s;

@@ -26,7 +26,8 @@ LogOddsMap::LogOddsMap(int width, int height, double resolution_m, Eigen::Vector
                        LogOddsParams params)
     : geometry_(width, height, resolution_m, origin_m),
       params_(params),
-      cells_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0f) {
+      cells_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0f),
+      stood_on_(cells_.size(), 0) {
   // geometry_ carries the frame only; the log-odds are the state, so drop its cell buffer.
   geometry_.data().clear();
   geometry_.data().shrink_to_fit();
@@ -83,11 +84,30 @@ OccupancyGrid LogOddsMap::to_grid() const {
   auto& data = out.data();
   for (std::size_t i = 0; i < cells_.size(); ++i) {
     const float l = cells_[i];
-    data[i] = l > params_.occupied_threshold  ? OccupancyGrid::kOccupied
+    data[i] = stood_on_[i] != 0               ? OccupancyGrid::kFree
+              : l > params_.occupied_threshold  ? OccupancyGrid::kOccupied
               : l < params_.free_threshold    ? OccupancyGrid::kFree
                                               : OccupancyGrid::kUnknown;
   }
   return out;
+}
+
+std::size_t LogOddsMap::mark_stood_on(const Eigen::Vector2d& center_m, double radius_m) {
+  if (!(radius_m > 0.0)) return 0;
+  const double res = geometry_.resolution_m();
+  const CellIndex lo = geometry_.cell_at(center_m - Eigen::Vector2d(radius_m, radius_m));
+  const CellIndex hi = geometry_.cell_at(center_m + Eigen::Vector2d(radius_m, radius_m));
+  std::size_t marked = 0;
+  for (int y = std::max(lo.y, 0); y <= std::min(hi.y, geometry_.height() - 1); ++y) {
+    for (int x = std::max(lo.x, 0); x <= std::min(hi.x, geometry_.width() - 1); ++x) {
+      const Eigen::Vector2d c = geometry_.origin_m() + Eigen::Vector2d((x + 0.5) * res, (y + 0.5) * res);
+      if ((c - center_m).norm() >= radius_m) continue;  // strict: see the header
+      auto& flag = stood_on_[geometry_.index({x, y})];
+      if (flag == 0) ++marked;
+      flag = 1;
+    }
+  }
+  return marked;
 }
 
 std::size_t LogOddsMap::fused_count_of(std::uint32_t robot) const {

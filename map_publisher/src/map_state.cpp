@@ -15,7 +15,8 @@ namespace centibots::mapping {
 namespace {
 
 constexpr char kMagic[8] = {'C', 'B', 'L', 'O', 'G', 'O', 'D', 'D'};
-constexpr std::uint32_t kVersion = 1;
+// Version 2 appends the stood-on mask (one byte a cell); version 1 states load without it.
+constexpr std::uint32_t kVersion = 2;
 
 std::uint64_t fnv1a(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ULL;
@@ -71,6 +72,7 @@ Expected<bool, MappingError> LogOddsMap::save_state(const std::string& path) con
     put(out, id.sequence);
   }
   out.append(reinterpret_cast<const char*>(cells_.data()), cells_.size() * sizeof(float));
+  out.append(reinterpret_cast<const char*>(stood_on_.data()), stood_on_.size());
   put(out, fnv1a(out));
   const std::string tmp = path + ".tmp";
   {
@@ -105,7 +107,9 @@ Expected<bool, MappingError> LogOddsMap::load_state(const std::string& path) {
       !r.get(ox) || !r.get(oy) || !r.get(count)) {
     return unexpected(corrupt(path, "header truncated"));
   }
-  if (version != kVersion) return unexpected(corrupt(path, "unsupported version " + std::to_string(version)));
+  if (version != 1 && version != kVersion) {
+    return unexpected(corrupt(path, "unsupported version " + std::to_string(version)));
+  }
   if (width != geometry_.width() || height != geometry_.height() ||
       std::abs(res - geometry_.resolution_m()) > 1e-9 ||
       std::abs(ox - geometry_.origin_m().x()) > 1e-9 || std::abs(oy - geometry_.origin_m().y()) > 1e-9) {
@@ -113,7 +117,7 @@ Expected<bool, MappingError> LogOddsMap::load_state(const std::string& path) {
                                    "state grid " + std::to_string(width) + "x" + std::to_string(height) +
                                        " does not match the configured map grid"});
   }
-  const std::size_t cell_bytes = cells_.size() * sizeof(float);
+  const std::size_t cell_bytes = cells_.size() * sizeof(float) + (version >= 2 ? stood_on_.size() : 0);
   if (count > r.remaining() / 8 || r.remaining() != count * 8 + cell_bytes) {
     return unexpected(corrupt(path, "size does not match its header"));
   }
@@ -129,7 +133,15 @@ Expected<bool, MappingError> LogOddsMap::load_state(const std::string& path) {
     r.get(c);
     if (!std::isfinite(c)) return unexpected(corrupt(path, "non-finite log-odds"));
   }
+  std::vector<std::uint8_t> stood(stood_on_.size(), 0);
+  if (version >= 2) {
+    for (auto& b : stood) {
+      r.get(b);
+      if (b > 1) return unexpected(corrupt(path, "stood-on mask value " + std::to_string(b)));
+    }
+  }
   cells_ = std::move(cells);
+  stood_on_ = std::move(stood);
   fused_ = std::move(ids);
   return true;
 }

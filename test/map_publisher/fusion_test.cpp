@@ -53,6 +53,55 @@ TEST(Fusion, BadScanIsATypedError) {
   EXPECT_EQ(r.error().kind, MappingError::Kind::kBadScan);
 }
 
+/// box_scan from (x, y) with a robot's body, a disc, in the way of the beams that meet it.
+ScanMessage scan_with_robot(std::uint32_t seq, double x, double y, const Eigen::Vector2d& body, double radius) {
+  ScanMessage s = testing::box_scan(1, seq, x, y, 4.0);
+  for (std::size_t i = 0; i < s.ranges_mm.size(); ++i) {
+    const double a = s.angle_min_rad + static_cast<double>(i) * s.angle_increment_rad;
+    const Eigen::Vector2d d(std::cos(a), std::sin(a));
+    const Eigen::Vector2d m = Eigen::Vector2d(x, y) - body;
+    const double b = m.dot(d), k = m.squaredNorm() - radius * radius;
+    if (b >= 0.0 || b * b - k < 0.0) continue;
+    const double t = -b - std::sqrt(b * b - k);
+    s.ranges_mm[i] = std::min<std::uint16_t>(s.ranges_mm[i], static_cast<std::uint16_t>(std::lround(t * 1000.0)));
+  }
+  return s;
+}
+
+TEST(Fusion, GroundARobotStoodOnIsFreeWhateverTheLasersSawOfItsBody) {
+  // An explorer (radius 0.14 m) waits at (3, 2) while a mapper scans the room from three
+  // places: its outline becomes a little wall. Its status says where it stands.
+  const Eigen::Vector2d body(3.0, 2.0);
+  const double radius = 0.14;
+  LogOddsMap map = room_map();
+  for (std::uint32_t k = 0; k < 3; ++k) ASSERT_TRUE(map.fuse(scan_with_robot(k, 1.0, 1.5 + 0.5 * k, body, radius)));
+  const auto occupied_near_body = [&](const OccupancyGrid& g) {
+    int n = 0;
+    for (int y = 0; y < g.height(); ++y) {
+      for (int x = 0; x < g.width(); ++x) {
+        const Eigen::Vector2d c = g.origin_m() + Eigen::Vector2d((x + 0.5) * 0.1, (y + 0.5) * 0.1);
+        if ((c - body).norm() < radius + 0.1 && g.is_occupied({x, y})) ++n;
+      }
+    }
+    return n;
+  };
+  ASSERT_GT(occupied_near_body(map.to_grid()), 0);
+  EXPECT_GT(map.mark_stood_on(body, radius + 0.05), 0U);
+  OccupancyGrid g = map.to_grid();
+  EXPECT_EQ(occupied_near_body(g), 0);
+  EXPECT_TRUE(g.is_free(g.cell_at(body)));
+  EXPECT_TRUE(g.is_occupied(g.cell_at({4.01, 2.0})));  // the east wall is still there
+  // Fused scans do not bring the body back: a stood-on cell stays free.
+  ASSERT_TRUE(map.fuse(scan_with_robot(9, 1.0, 2.0, body, radius)));
+  EXPECT_EQ(occupied_near_body(map.to_grid()), 0);
+  // A robot touching the east wall clears nothing of it: the wall cells' centres lie half a
+  // cell behind its surface, just outside radius plus half a cell.
+  EXPECT_GE(map.mark_stood_on({4.0 - radius - 1e-3, 2.0}, radius + 0.05), 1U);
+  g = map.to_grid();
+  for (double y = 1.5; y <= 2.5; y += 0.1) EXPECT_TRUE(g.is_occupied(g.cell_at({4.05, y}))) << y;
+  EXPECT_EQ(map.mark_stood_on(body, radius + 0.05), 0U);  // nothing new
+}
+
 TEST(Fusion, NoisyPosesStillGiveAMostlyRightMap) {
   // Poses jittered by a few centimetres and ~1 degree: the evidence of many scans outvotes
   // the smear, so the room is still mostly right against its ground truth.

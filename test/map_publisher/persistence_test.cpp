@@ -35,6 +35,21 @@ TEST(Persistence, RestartKeepsMapAndFusedIds) {
   std::filesystem::remove(path);
 }
 
+TEST(Persistence, RestartKeepsTheGroundRobotsStoodOn) {
+  const std::string path = temp_path("stood.bin");
+  LogOddsMap before = blank();
+  ASSERT_TRUE(before.fuse(testing::box_scan(2, 0, 1.0, 2.0, 4.0)));
+  ASSERT_GT(before.mark_stood_on({3.0, 2.0}, 0.19), 0U);
+  ASSERT_TRUE(before.save_state(path));
+  LogOddsMap after = blank();
+  auto loaded = after.load_state(path);
+  ASSERT_TRUE(loaded) << loaded.error().to_string();
+  EXPECT_TRUE(after.stood_on(after.geometry().cell_at({3.0, 2.0})));
+  EXPECT_FALSE(after.stood_on(after.geometry().cell_at({2.0, 2.0})));
+  EXPECT_EQ(after.to_grid().data(), before.to_grid().data());
+  std::filesystem::remove(path);
+}
+
 TEST(Persistence, CorruptFileIsAClearError) {
   const std::string path = temp_path("corrupt.bin");
   LogOddsMap map = blank();

@@ -60,8 +60,17 @@ class LogOddsMap {
   Expected<FuseResult, MappingError> fuse_at(const ScanMessage& scan, double x_m, double y_m,
                                              double yaw_rad);
 
-  /// -1 unknown / 0 free / 100 occupied per the thresholds.
+  /// -1 unknown / 0 free / 100 occupied per the thresholds; a cell a robot stood on is free.
   [[nodiscard]] OccupancyGrid to_grid() const;
+  /// Ground a teammate stood on is free for good, whatever the lasers returned from its body:
+  /// robots waiting in the start room during mapping are seen by every mapper passing by and
+  /// would otherwise stay in the map as walls (ours; seen in a 100-robot run, 2026-12-17).
+  /// Marks the cells whose centres lie strictly within `radius_m` of `center_m`; with the
+  /// robot's radius plus half a cell that covers the cells its outline's returns fall in,
+  /// and no wall cell (a body never overlaps a wall, so a wall cell's centre is at least its
+  /// radius plus half a cell away). Returns how many cells were newly marked.
+  std::size_t mark_stood_on(const Eigen::Vector2d& center_m, double radius_m);
+  [[nodiscard]] bool stood_on(CellIndex c) const { return stood_on_[geometry_.index(c)] != 0; }
   [[nodiscard]] float log_odds(CellIndex c) const { return cells_[geometry_.index(c)]; }
   [[nodiscard]] const OccupancyGrid& geometry() const { return geometry_; }
   [[nodiscard]] std::size_t fused_count() const { return fused_.size(); }
@@ -84,6 +93,7 @@ class LogOddsMap {
   OccupancyGrid geometry_;
   LogOddsParams params_;
   std::vector<float> cells_;
+  std::vector<std::uint8_t> stood_on_;  ///< 1: a robot stood on the cell (mark_stood_on)
   std::set<ScanId> fused_;
 };
 
