@@ -370,7 +370,7 @@ void Dispatcher::on_done(const JobDone& m, double now_s, Out& out) {
       // Our earlier answer did not reach it, or it has had none since (a guard never asks
       // again): acknowledge, or it keeps re-sending the report forever.
       ++stats_.repeated_reports;
-      out.emplace_back(ClaimAccepted{m.robot, m.job});
+      out.emplace_back(ClaimAccepted{m.robot, m.job, /*acknowledges_done=*/true});
     } else {
       ++stats_.duplicate_completions;
     }

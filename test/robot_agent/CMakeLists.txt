@@ -11,3 +11,6 @@ centibots_add_test(robot_agent_twin_record_tests
   SOURCES test_twin_record.cpp
   DEPS centibots::twin LABELS robot_agent TIMEOUT 180)
 add_dependencies(robot_agent_twin_record_tests centibots_twin_app)
+centibots_add_test(robot_agent_dispatch_events_tests
+  SOURCES test_dispatch_events.cpp
+  DEPS centibots::twin LABELS robot_agent TIMEOUT 60)

@@ -16,6 +16,7 @@ void DispatchEventRecorder::record(MissionRecord& record, double now_s, dispatch
                     std::string(dispatch::to_string(a->job.kind))});
       }
     } else if (const auto* ca = std::get_if<dispatch::ClaimAccepted>(&o)) {
+      if (ca->acknowledges_done) continue;  // the job is done; nothing changed hands
       last_assigned_[ca->robot] = ca->job;
       record.add({now_s, EventKind::kJobAssigned, ca->robot, ca->job, team, "claim"});
     } else if (const auto* rv = std::get_if<dispatch::JobRevoked>(&o)) {

@@ -125,6 +125,9 @@ enum class ClaimRejectReason : std::uint8_t { unknown_job, already_done, taken }
 struct ClaimAccepted {
   RobotId robot = 0;
   JobId job = 0;
+  /// Only in the dispatcher's record, not on the radio: this answers a completion reported
+  /// again (the robot did not hear the first answer), it hands out nothing.
+  bool acknowledges_done = false;
 };
 struct ClaimRejected {
   RobotId robot = 0;
