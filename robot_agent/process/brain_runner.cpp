@@ -16,6 +16,10 @@ namespace {
 constexpr double kStepPeriodS = 0.2;
 /// Path-planning inflation: the AmigoBot's radius plus a margin (as in the twin).
 constexpr double kInflationM = 0.14 + 0.06;
+/// While mapping goes on, a newer fused map replaces the planner's at most this often (sim
+/// seconds): the robots only wait then, and a hundred of them re-inflating every published
+/// map would cost a core. The final map replaces it at once.
+constexpr double kGrowingMapPeriodS = 30.0;
 
 }  // namespace
 
@@ -28,7 +32,7 @@ BrainSetup read_brain_setup(const YAML::Node& root, ConfigErrors& errors) {
 }
 
 int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, LinkedBody& body,
-              radio::Transport& transport, std::optional<Eigen::Vector2d> home_m) {
+              radio::Transport& transport, std::optional<Eigen::Vector2d> home_m, GridFollower* fused_map) {
   const BrainSetup* setup = &setup_in;
   const std::string map_file = twin::mission_map_file(setup->mission);
   auto grid = load_map_server(map_file);
@@ -36,7 +40,23 @@ int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, Lin
     ctx.log().error("{}: {}", map_file, grid.error().message);
     return 2;
   }
-  robot::PathPlanner planner(inflate_obstacles(*grid, kInflationM));
+  // From an unknown building the robot knows nothing yet: it plans on the fused map as
+  // map_publisher grows it, never on the building's file (which only gives the extent).
+  robot::PathPlanner planner(fused_map != nullptr
+                                 ? OccupancyGrid(grid->width(), grid->height(), grid->resolution_m(), grid->origin_m())
+                                 : inflate_obstacles(*grid, kInflationM));
+  double next_map_s = 0.0;
+  bool have_final_map = false;
+  const auto follow_map = [&](double now_s) {
+    if (fused_map == nullptr || have_final_map) return;
+    auto u = fused_map->take_newer();
+    if (!u) return;
+    if (!u->final && now_s < next_map_s) return;
+    next_map_s = now_s + kGrowingMapPeriodS;
+    planner = robot::PathPlanner(inflate_obstacles(u->grid, kInflationM));
+    have_final_map = u->final;
+    if (u->final) ctx.log().info("planning on the final fused map (version {})", u->version);
+  };
   // Managed robots never rank jobs: straight-line costs are enough for the dispatcher
   // chooser, and a robot process stays small. Bidders rank on the TG like the dispatcher.
   std::unique_ptr<spare::Planner> tg;
@@ -85,6 +105,7 @@ int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, Lin
   PeriodicTimer timer(ctx.clock(), kStepPeriodS);
   while (timer.wait(ctx.stop_flag())) {
     queued.pump();
+    follow_map(ctx.clock().now_s());
     const auto s = body.latest();
     if (s && !s->alive) {
       ctx.log().info("body dead (battery {:.2f}): the brain stops", s->battery_level);

@@ -9,6 +9,7 @@
 #include "centibots/dispatch/dispatcher_config.hpp"
 #include "centibots/twin/mission_config.hpp"
 #include "centibots/services/process.hpp"
+#include "grid_follower.hpp"
 #include "linked_body.hpp"
 
 namespace centibots {
@@ -23,7 +24,10 @@ BrainSetup read_brain_setup(const YAML::Node& root, ConfigErrors& errors);
 
 /// Runs until stop; returns the exit status (2 for a map error, logged). `home_m`: where
 /// the robot started, when it is not where it is now (a mapper turned explorer).
+/// `fused_map`: set in a mission that starts from an unknown building (mission.mapping); the
+/// brain then plans on map_publisher's fused map, not on the building's file.
 int run_brain(ProcessContext& ctx, const BrainSetup& setup, int robot_id, LinkedBody& body,
-              radio::Transport& transport, std::optional<Eigen::Vector2d> home_m = std::nullopt);
+              radio::Transport& transport, std::optional<Eigen::Vector2d> home_m = std::nullopt,
+              GridFollower* fused_map = nullptr);
 
 }  // namespace centibots

@@ -104,14 +104,22 @@ int main(int argc, char** argv) {
       ctx.log().info("robot {} up as {} (no body)", id, role);
     }
     if (!config.script && config.behaviour == RobotBehaviour::kMission && body && !ctx.stop_requested()) {
-      if (role != "mapper") return run_brain(ctx, brain_setup, id, *body, *transport);
+      std::unique_ptr<GridFollower> fused_map;
+      if (brain_setup.mission.mapping) {
+        fused_map = std::make_unique<GridFollower>(ctx.participant());
+        if (!fused_map->ok()) {
+          ctx.log().error("no reader for the fused map's topic: cannot plan in a mission that maps first");
+          return 2;
+        }
+      }
+      if (role != "mapper") return run_brain(ctx, brain_setup, id, *body, *transport, std::nullopt, fused_map.get());
       const MapperExit mapped = run_mapper(ctx, brain_setup.mission, id, *body, *transport);
       if (!mapped.explore_next || ctx.stop_requested()) return mapped.status;
       // Mapping is over: the same robot searches (paper: agent roles change with the stage),
       // so a 100-robot mission searches with all 100; the registry says so from now on.
       announcer.update([](ServiceInfo& i) { i.capabilities = {"role:explorer", "laser", "camera"}; });
       ctx.log().info("robot {} switches from mapper to explorer", id);
-      return run_brain(ctx, brain_setup, id, *body, *transport, mapped.home_m);
+      return run_brain(ctx, brain_setup, id, *body, *transport, mapped.home_m, fused_map.get());
     }
     // Idle or scripted: the radio answers nothing but logs the probes it hears.
     auto logger = ctx.logger();

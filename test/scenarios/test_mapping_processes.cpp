@@ -6,7 +6,7 @@
 // the test sets to bound its length), the fused map saved by map_publisher covers at least
 // kMinMappedFraction of the office's reachable free space with few wrong cells, spare builds
 // its TG on that map and places the search, the commander starts the search stage with
-// every robot counted, and the mappers, turned explorers, search.
+// every robot counted, and the mappers, turned explorers, search on the fused map.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -150,6 +150,9 @@ TEST(MappingScenario, FourMappersMapTheOfficeAndTheSearchStartsOnTheFusedMap) {
   for (int id = 0; id < kMappers; ++id) {
     const std::string name = "robot_agent-" + std::to_string(id);
     EXPECT_TRUE(run.wait_for_log(name, "switches from mapper to explorer", 30.0))
+        << testing_support::last_lines(run.log(name), 10);
+    // It plans on the map the team built (the OccupancyGrid topic), not the building's file.
+    EXPECT_TRUE(run.wait_for_log(name, "planning on the final fused map", 30.0))
         << testing_support::last_lines(run.log(name), 10);
   }
   EXPECT_TRUE(run.wait_for_log("robot_agent-0", "mode working", 60.0))
