@@ -400,7 +400,7 @@ void RobotBrain::ask_way() {
   m.robot = config_.robot;
   for (const auto& p : way_ahead(path, state_.odometry_pose.position(), config_.make_way))
     m.way_m.push_back({p.x(), p.y()});
-  radio_.send(radio::kBroadcast, m);
+  radio_.send(radio::kNeighbours, m);  // the robots in the way are next to us
 }
 
 void RobotBrain::make_way(const MakeWay& m) {

@@ -18,7 +18,7 @@ msg::RadioFrame to_dds_frame(const radio::Frame& f) {
 std::optional<radio::Frame> from_dds_frame(const msg::RadioFrame& m) {
   // kAllBaseServices: a frame for every base-station service (robot status, paper 4.2:
   // the dispatchers overhear it); anything below is not an address.
-  if (m.source() < 0 || m.destination() < radio::kAllBaseServices) return std::nullopt;
+  if (m.source() < 0 || !radio::is_destination(m.destination())) return std::nullopt;
   radio::Frame f;
   f.source = m.source();
   f.destination = m.destination();

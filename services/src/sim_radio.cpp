@@ -67,7 +67,7 @@ void SimRadioTransport::on_data(dds::DataReader* reader) {
     if (!info.valid_data) continue;
     const bool for_us = m.receiver() == address_ ||
                         (m.receiver() == radio::kAllBaseServices && radio::is_base_station(address_));
-    if (!for_us || m.source() < 0 || m.destination() < radio::kAllBaseServices) {
+    if (!for_us || m.source() < 0 || !radio::is_destination(m.destination())) {
       ++malformed_;
       continue;
     }

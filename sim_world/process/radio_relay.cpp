@@ -142,7 +142,8 @@ void RadioRelay::push_uplink(world::World& world) {
     world::RadioFrame wf;
     wf.source = node_of(f.source);
     if (f.destination == radio::kAllBaseServices) wf.destination = base_node_;
-    else if (f.destination != radio::kBroadcast) wf.destination = node_of(f.destination);
+    else if (!radio::is_broadcast(f.destination)) wf.destination = node_of(f.destination);
+    if (f.destination == radio::kNeighbours) wf.max_hops = 1;
     wf.kind = f.kind;
     wf.payload = pack_envelope(f);
     if (wf.destination && *wf.destination == wf.source) {
@@ -163,7 +164,7 @@ void RadioRelay::deliver(world::World& world) {
     if (!unpack_envelope(d.frame->payload, f)) continue;
     int receiver = static_cast<int>(d.receiver);
     if (d.receiver == base_node_) {
-      const bool every_service = f.destination == radio::kBroadcast || f.destination == radio::kAllBaseServices;
+      const bool every_service = radio::is_broadcast(f.destination) || f.destination == radio::kAllBaseServices;
       receiver = every_service ? radio::kAllBaseServices : f.destination;
     }
     if (receiver == f.source) continue;

@@ -14,3 +14,6 @@ add_dependencies(robot_agent_twin_record_tests centibots_twin_app)
 centibots_add_test(robot_agent_dispatch_events_tests
   SOURCES test_dispatch_events.cpp
   DEPS centibots::twin LABELS robot_agent TIMEOUT 60)
+centibots_add_test(robot_agent_world_radio_tests
+  SOURCES test_world_radio.cpp
+  DEPS centibots::twin LABELS robot_agent TIMEOUT 60)

@@ -40,7 +40,7 @@ class QueueBus {
       for (auto& [a, e] : ends) {
         const bool base = radio::is_base_station(a);
         if (a == f.source || !e->rx) continue;
-        if (f.destination == a || f.destination == radio::kBroadcast ||
+        if (f.destination == a || radio::is_broadcast(f.destination) ||
             (base && f.destination == radio::kAllBaseServices))
           e->rx(f);
       }

@@ -59,6 +59,7 @@ bool WorldRadioHub::transmit(const radio::Frame& frame) {
   out.source = from_base ? base_node_ : static_cast<world::NodeId>(frame.source);
   if (to_base) out.destination = base_node_;
   else if (frame.destination >= 0) out.destination = static_cast<world::NodeId>(frame.destination);
+  if (frame.destination == radio::kNeighbours) out.max_hops = 1;
   out.kind = frame.kind;
   const Header h{frame.source, frame.destination, frame.sequence_number, frame.sent_time_s};
   out.payload.resize(sizeof(Header) + frame.body.size());
@@ -81,7 +82,7 @@ void WorldRadioHub::pump() {
     f.sent_time_s = h.sent_time_s;
     f.body.assign(p.begin() + static_cast<std::ptrdiff_t>(sizeof(Header)), p.end());
     if (d.receiver == base_node_) {
-      if (h.destination == radio::kAllBaseServices || h.destination == radio::kBroadcast) {
+      if (h.destination == radio::kAllBaseServices || radio::is_broadcast(h.destination)) {
         for (auto& [a, e] : std::map<int, Endpoint*>(endpoints_))
           if (radio::is_base_station(a)) deliver(a, f);
       } else {

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "centibots/common/radio.hpp"
+#include "centibots/common/radio_addresses.hpp"
 
 namespace centibots::radio {
 
@@ -50,7 +51,7 @@ class InMemoryBus {
       std::lock_guard lock(mutex_);
       for (auto& [addr, e] : endpoints_) {
         if (addr == frame.source || !e->receiver_) continue;
-        if (frame.destination == kBroadcast || frame.destination == addr) targets.push_back(e->receiver_);
+        if (is_broadcast(frame.destination) || frame.destination == addr) targets.push_back(e->receiver_);
       }
     }
     for (auto& t : targets) t(frame);

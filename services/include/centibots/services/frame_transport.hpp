@@ -37,7 +37,7 @@ class DdsFrameTransport : public radio::Transport {
     auto* topic = participant_.topic<PubSub>(spec.topic);
     writer_ = participant_.make_writer(topic, spec.writer_profile);
     // Base-station services also take frames for all of them (robot status).
-    std::vector<std::int32_t> accepted{address, radio::kBroadcast};
+    std::vector<std::int32_t> accepted{address, radio::kBroadcast, radio::kNeighbours};
     if (radio::is_base_station(address)) accepted.push_back(radio::kAllBaseServices);
     if (spec.filter_at_writer) {
       filtered_ = participant_.filtered_topic(topic, std::string(spec.topic) + "/to_" + std::to_string(address),
@@ -93,14 +93,14 @@ class DdsFrameTransport : public radio::Transport {
     dds::SampleInfo info;
     while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (m.source() < 0 || m.destination() < radio::kAllBaseServices) {
+      if (m.source() < 0 || !radio::is_destination(m.destination())) {
         ++malformed_;
         continue;
       }
       // Without writer-side filtering (or from a writer without our filter factory: another
       // vendor, a tool) we get every frame: keep ours.
       const bool for_all_base = m.destination() == radio::kAllBaseServices && radio::is_base_station(address_);
-      if (m.destination() != address_ && m.destination() != radio::kBroadcast && !for_all_base) continue;
+      if (m.destination() != address_ && !radio::is_broadcast(m.destination()) && !for_all_base) continue;
       radio::Frame f;
       f.source = m.source();
       f.destination = m.destination();
