@@ -1,6 +1,6 @@
 // SPARE benchmark (issue 3, item 2): per map, TG build time, annealing times, costs against
 // random and best-of-20, and camera coverage. A row per map, then one JSON line.
-//   bench_spare [--config FILE] MAP.yaml...
+//   bench_spare [--config FILE] [--quick] [--mission search|protect] MAP.yaml...
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -49,10 +49,19 @@ int main(int argc, char** argv) {
   SpareConfig cfg;
   std::vector<std::string> maps;
   bool quick = false;  // --quick: skip the 20 long runs (best_of_20 = the short run)
+  // --mission NAME: anneal only that mission (for a profiler: callgrind --toggle-collect on
+  // anneal then counts one mission's instructions; the other's columns show 0)
+  std::vector<std::string> missions = {"search", "protect"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") {
       quick = true;
+    } else if (a == "--mission" && i + 1 < argc) {
+      missions = {argv[++i]};
+      if (missions[0] != "search" && missions[0] != "protect") {
+        std::fprintf(stderr, "bench_spare: --mission must be search or protect, got %s\n", missions[0].c_str());
+        return 2;
+      }
     } else if (a == "--config" && i + 1 < argc) {
       auto c = load_spare_config(argv[++i]);
       if (!c) {
@@ -116,6 +125,20 @@ int main(int argc, char** argv) {
     extra["robots"] = rq.robots;
     extra["visibility_ms"] = planner->visibility_ms();
     for (const std::string mission : {"search", "protect"}) {
+      if (std::find(missions.begin(), missions.end(), mission) == missions.end()) {
+        for (const std::string& k : {"sa_" + mission + "_ms", mission + "_cost", mission + "_random_cost"}) row[k] = 0.0;
+        for (const std::string& k : {"sa_" + mission + "_wall_ms", mission + "_greedy_cost", mission + "_median7_cost",
+                                    mission + "_worst7_cost"}) {
+          extra[k] = 0.0;
+        }
+        extra[mission + "_placed"] = 0;
+        if (mission == "search") {
+          row["best_of_20_search_cost"] = 0.0;
+          row["coverage"] = 0.0;
+          extra["tg_coverage"] = 0.0;
+        }
+        continue;
+      }
       rq.mission = mission;
       auto model = planner->model_for(rq);
       if (!model) {

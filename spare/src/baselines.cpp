@@ -31,19 +31,12 @@ std::vector<std::uint8_t> random_allocation(const CostModel& m, Fast& f, bool re
 
 long greedy_fill(const CostModel& m, Tracked& t) {
   // The greedy rule (add the vertex with the best delta while it is negative) with each
-  // vertex's delta cached: adding b changes only the deltas of vertices that have b or one of
-  // b's neighbouring robots within c5's horizon, or that see what b sees (reverse lists
-  // below), and the c10 term, which is the same for every vertex and changes only when the
-  // count crosses N_R*. The cached values are the ones a full scan would compute, so the
-  // allocation is that of the plain rescanning greedy, at a fraction of the evaluations.
+  // vertex's delta cached: adding b changes only the deltas for_each_affected lists, and the
+  // c10 term, which is the same for every vertex and changes only when the count crosses
+  // N_R*. The cached values are the ones a full scan would compute, so the allocation is that
+  // of the plain rescanning greedy, at a fraction of the evaluations.
   const int n = m.size();
   const auto sn = static_cast<std::size_t>(n);
-  std::vector<std::vector<int>> near_rev(sn);
-  std::vector<std::vector<int>> seen_rev(sn);
-  for (int v = 0; v < n; ++v) {
-    for (const CostModel::Near& nb : m.near(v)) near_rev[static_cast<std::size_t>(nb.v)].push_back(v);
-    for (const int u : m.sees(v)) seen_rev[static_cast<std::size_t>(u)].push_back(v);
-  }
   std::vector<double> delta(sn, 0.0);
   std::vector<std::uint32_t> mark(sn, 0);
   std::uint32_t stamp = 0;
@@ -53,9 +46,10 @@ long greedy_fill(const CostModel& m, Tracked& t) {
     delta[static_cast<std::size_t>(v)] = t.a.delta_toggle(v);
     ++moves;
   };
-  const auto c10_step = [&] { return std::abs(m.desired_robots() - (t.a.count() + 1)) - std::abs(m.desired_robots() - t.a.count()); };
+  // Only additions: the c10 term of an addition changes when the count reaches N_R*.
+  const auto c10_step = [&] { return t.a.count() < m.desired_robots(); };
   for (int v = 0; v < n; ++v) refresh(v);
-  int step = c10_step();
+  bool step = c10_step();
   while (true) {
     int best = -1;
     double best_d = -1e-9;
@@ -67,60 +61,85 @@ long greedy_fill(const CostModel& m, Tracked& t) {
     }
     if (best < 0) break;
     t.toggle(best);
-    if (c10_step() != step) {  // crossed N_R*: every delta's c10 term changed
+    if (c10_step() != step) {  // reached N_R*: every delta's c10 term changed
       step = c10_step();
       for (int v = 0; v < n; ++v) refresh(v);
       continue;
     }
     ++stamp;
-    const auto touch = [&](int v) {
+    for_each_affected(m, t, best, [&](int v) {
       if (mark[static_cast<std::size_t>(v)] == stamp) return;
       mark[static_cast<std::size_t>(v)] = stamp;
       refresh(v);
-    };
-    const auto sb = static_cast<std::size_t>(best);
-    for (const int v : near_rev[sb]) touch(v);
-    for (const CostModel::Near& nb : m.near(best)) {
-      if (!t.a.allocated(nb.v)) continue;
-      for (const int v : near_rev[static_cast<std::size_t>(nb.v)]) touch(v);
-    }
-    for (const int v : seen_rev[sb]) touch(v);
-    for (const int u : m.sees(best)) {
-      touch(u);
-      for (const int v : seen_rev[static_cast<std::size_t>(u)]) touch(v);
-    }
+    });
   }
   return moves;
 }
 
 long polish(const CostModel& m, Tracked& t, int max_passes) {
+  // Incremental bookkeeping: changed[y] is the clock of the last toggle that could change y's
+  // toggle delta (for_each_affected), or of the count crossing N_R*; a vertex evaluated since
+  // then would give the same, not improving, delta and is skipped, and so is a robot none of
+  // whose relocation targets (near it) nor itself changed since its last scan. The moves
+  // taken are those of the full rescan, in the same order.
+  const auto sn = static_cast<std::size_t>(m.size());
+  std::vector<long> changed(sn, 0);
+  std::vector<long> toggle_seen(sn, -1);
+  std::vector<long> reloc_seen(sn, -1);
+  long clock = 0;
+  long regime_at = 0;
+  int regime = count_regime(m, t);
+  const auto apply = [&](int x) {
+    t.toggle(x);
+    ++clock;
+    for_each_affected(m, t, x, [&](int y) { changed[static_cast<std::size_t>(y)] = clock; });
+    if (count_regime(m, t) != regime) {
+      regime = count_regime(m, t);
+      regime_at = clock;
+    }
+  };
   long moves = 0;
   std::vector<int> robots;
   for (int pass = 0; pass < max_passes; ++pass) {
     bool improved = false;
-    for (int v = 0; v < m.size(); ++v, ++moves) {
+    for (int v = 0; v < m.size(); ++v) {
+      const auto sv = static_cast<std::size_t>(v);
+      if (toggle_seen[sv] >= std::max(changed[sv], regime_at)) continue;
+      toggle_seen[sv] = clock;
+      ++moves;
       if (t.a.delta_toggle(v) < -1e-9) {
-        t.toggle(v);
+        apply(v);
         improved = true;
       }
     }
     robots = t.allocated_list();  // a copy: relocations reorder the list
     for (const int u : robots) {
+      const auto su = static_cast<std::size_t>(u);
       if (!t.a.allocated(u)) continue;
+      // A relocation's delta reads what the toggles of u and of its target read (no c10).
+      bool stale = reloc_seen[su] < changed[su];
+      for (const CostModel::Near& nb : m.near(u)) stale = stale || reloc_seen[su] < changed[static_cast<std::size_t>(nb.v)];
+      if (!stale) continue;
+      reloc_seen[su] = clock;
+      // u out, then each target's toggle delta, then u back: the deltas of delta_relocate at
+      // about a third of its cost (one walk of each target's neighbourhood instead of two).
+      // Allocation's own toggle, not Tracked's, so the robot list keeps its order.
       int best = -1;
       double best_d = -1e-9;
+      const double out = t.a.toggle(u);
       for (const CostModel::Near& nb : m.near(u)) {
-        if (t.a.allocated(nb.v)) continue;
+        if (nb.v == u || t.a.allocated(nb.v)) continue;
         ++moves;
-        const double d = t.a.delta_relocate(u, nb.v);
+        const double d = out + t.a.delta_toggle(nb.v);
         if (d < best_d) {
           best_d = d;
           best = nb.v;
         }
       }
+      t.a.toggle(u);
       if (best >= 0) {
-        t.toggle(u);
-        t.toggle(best);
+        apply(u);
+        apply(best);
         improved = true;
       }
     }

@@ -50,6 +50,7 @@ CostModel::CostModel(const TopoGraph& g, const GraphFacts& facts, const CostWeig
   // c5's horizon: past the last interval whose cost differs from the far cost, the nearest
   // robot's distance no longer matters, so only vertices within it need tracking.
   horizon_m_ = 0.0;
+  far_c5_ = static_cast<float>(c5_of(std::numeric_limits<double>::infinity()));
   for (const C5Interval& iv : params.c5_intervals) {
     if (iv.cost != params.c5_far_cost) horizon_m_ = R * (1.0 + iv.max_ratio);
   }
@@ -95,6 +96,13 @@ CostModel::CostModel(const TopoGraph& g, const GraphFacts& facts, const CostWeig
         }
       }
     }
+  }
+  // Who reaches whom: the vertices whose local delta a toggle can change (detail::for_each_affected).
+  near_rev_.assign(n, {});
+  seen_from_.assign(n, {});
+  for (int v = 0; v < n_; ++v) {
+    for (const Near& nb : near_[static_cast<std::size_t>(v)]) near_rev_[static_cast<std::size_t>(nb.v)].push_back(v);
+    for (const int u : sees_[static_cast<std::size_t>(v)]) seen_from_[static_cast<std::size_t>(u)].push_back(v);
   }
 }
 
@@ -153,30 +161,26 @@ Allocation::Allocation(const CostModel& model, std::vector<std::uint8_t> alloc)
   on_.resize(n, 0);
   nn_.assign(n, -1);
   nn_d_.assign(n, std::numeric_limits<float>::infinity());
-  nn_c5_.assign(n, static_cast<float>(model.c5_of(std::numeric_limits<double>::infinity())));
+  nn_c5_.assign(n, model.far_c5());
   seen_by_.assign(n, 0);
   for (int v = 0; v < model.size(); ++v) {
     if (!allocated(v)) continue;
     ++count_;
     for (const int u : model.sees(v)) ++seen_by_[static_cast<std::size_t>(u)];
-    const auto [u, d] = nearest(v, -1);
-    nn_[static_cast<std::size_t>(v)] = u;
-    nn_d_[static_cast<std::size_t>(v)] = d;
-    nn_c5_[static_cast<std::size_t>(v)] = static_cast<float>(model.c5_of(d));
+    if (const CostModel::Near* nb = nearest(v, -1)) {
+      nn_[static_cast<std::size_t>(v)] = nb->v;
+      nn_d_[static_cast<std::size_t>(v)] = nb->d;
+      nn_c5_[static_cast<std::size_t>(v)] = nb->c5;
+    }
   }
   cost_ = model.total(on_);
 }
 
-std::pair<int, float> Allocation::nearest(int v, int except) const {
+const CostModel::Near* Allocation::nearest(int v, int except) const {
   for (const CostModel::Near& nb : m_->near(v)) {
-    if (nb.v != except && on_[static_cast<std::size_t>(nb.v)] != 0) return {nb.v, nb.d};
+    if (nb.v != except && on_[static_cast<std::size_t>(nb.v)] != 0) return &nb;
   }
-  return {-1, std::numeric_limits<float>::infinity()};
-}
-
-double Allocation::c10_delta(int change) const {
-  const int want = m_->desired_robots();
-  return std::abs(want - (count_ + change)) - std::abs(want - count_);
+  return nullptr;
 }
 
 double Allocation::delta_toggle(int v) const {
@@ -195,7 +199,7 @@ double Allocation::delta_toggle(int v) const {
       }
       if (nb.d < nn_d_[su]) c5 += nb.c5 - nn_c5_[su];
     }
-    if (!own) c5 += m_->c5_of(std::numeric_limits<double>::infinity());
+    if (!own) c5 += m_->far_c5();
     // Coverage: v and the vertices only v will see stop being charged.
     if (seen_by_[sv] == 0) c5 -= m_->uncovered_cost();
     for (const int u : m_->sees(v)) {
@@ -208,9 +212,8 @@ double Allocation::delta_toggle(int v) const {
     for (const CostModel::Near& nb : m_->near(v)) {
       const auto su = static_cast<std::size_t>(nb.v);
       if (on_[su] == 0 || nn_[su] != v) continue;
-      const auto [u2, d2] = nearest(nb.v, v);
-      c5 += m_->c5_of(d2) - nn_c5_[su];
-      (void)u2;
+      const CostModel::Near* next = nearest(nb.v, v);
+      c5 += (next != nullptr ? next->c5 : m_->far_c5()) - nn_c5_[su];
     }
     if (seen_by_[sv] == 0) c5 += m_->uncovered_cost();
     for (const int u : m_->sees(v)) {
@@ -234,7 +237,7 @@ double Allocation::toggle(int v) {
     on_[sv] = 1;
     nn_[sv] = -1;
     nn_d_[sv] = std::numeric_limits<float>::infinity();
-    nn_c5_[sv] = static_cast<float>(m_->c5_of(std::numeric_limits<double>::infinity()));
+    nn_c5_[sv] = m_->far_c5();
     bool own = false;
     for (const CostModel::Near& nb : m_->near(v)) {
       const auto su = static_cast<std::size_t>(nb.v);
@@ -267,14 +270,8 @@ double Allocation::toggle(int v) {
     for (const CostModel::Near& nb : m_->near(v)) {
       const auto su = static_cast<std::size_t>(nb.v);
       if (on_[su] == 0 || nn_[su] != v) continue;
-      const CostModel::Near* best = nullptr;
-      for (const CostModel::Near& nb2 : m_->near(nb.v)) {
-        if (on_[static_cast<std::size_t>(nb2.v)] != 0) {
-          best = &nb2;
-          break;
-        }
-      }
-      const float nc5 = best != nullptr ? best->c5 : static_cast<float>(m_->c5_of(std::numeric_limits<double>::infinity()));
+      const CostModel::Near* best = nearest(nb.v, -1);  // v is off already
+      const float nc5 = best != nullptr ? best->c5 : m_->far_c5();
       c5 += nc5 - nn_c5_[su];
       nn_[su] = best != nullptr ? best->v : -1;
       nn_d_[su] = best != nullptr ? best->d : std::numeric_limits<float>::infinity();

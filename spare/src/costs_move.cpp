@@ -24,7 +24,7 @@ double Allocation::delta_relocate(int u, int v) const {
   }
   const auto su = static_cast<std::size_t>(u);
   const auto sv = static_cast<std::size_t>(v);
-  const float far = static_cast<float>(m_->c5_of(std::numeric_limits<double>::infinity()));
+  const float far = m_->far_c5();
   double c5 = -nn_c5_[su];  // u's own term goes
   // v's own nearest robot (u excluded), and robots for which v becomes the nearest.
   bool own = false;

@@ -57,12 +57,42 @@ class Tracked {
   std::vector<int> list_;
 };
 
+/// Calls fn(y) for every vertex y whose toggle delta (Allocation::delta_toggle) can differ
+/// after x was toggled in t: x itself and, as y's delta reads the robots near y, the nearest
+/// robot of each of them and the seen counts of y and of what y sees, the vertices with x
+/// near them, those with a robot near them that has x near it, those that see x or that x
+/// sees, and those that see what x sees (y may come more than once). Not included: the c10
+/// term, which changes for every vertex when the count crosses N_R*.
+template <class Fn>
+void for_each_affected(const CostModel& m, const Tracked& t, int x, Fn&& fn) {
+  fn(x);
+  for (const int y : m.near_rev(x)) {
+    fn(y);
+    if (!t.a.allocated(y)) continue;
+    for (const int z : m.near_rev(y)) fn(z);
+  }
+  for (const int y : m.seen_from(x)) fn(y);
+  for (const int u : m.sees(x)) {
+    fn(u);
+    for (const int y : m.seen_from(u)) fn(y);
+  }
+}
+
+/// The count against N_R* (-1 below, 0 at, 1 above): the c10 term of every toggle delta
+/// (|N_R* - N_R| one robot more or less) depends on nothing else.
+inline int count_regime(const CostModel& m, const Tracked& t) {
+  const int c = t.a.count();
+  const int w = m.desired_robots();
+  return (c > w) - (c < w);
+}
+
 /// N_R* distinct random vertices when respect_count, else each vertex with probability 1/2.
 std::vector<std::uint8_t> random_allocation(const CostModel& m, Fast& f, bool respect_count);
 /// Greedy from t's state: adds the vertex with the best delta while that lowers the cost.
 long greedy_fill(const CostModel& m, Tracked& t);
 /// Deterministic descent to a local minimum of single toggles and of relocations of a robot
-/// to a vertex within c5's horizon (each pass takes every improving move it finds).
+/// to a vertex within c5's horizon (each pass takes every improving move it finds; a move
+/// whose neighbourhood has not changed since it was last found not improving is skipped).
 long polish(const CostModel& m, Tracked& t, int max_passes);
 /// Exhaustive descent over small windows: for each robot, the cheapest allocation of the
 /// robot's vertex and its window - 1 nearest neighbours (others fixed); never raises the cost.

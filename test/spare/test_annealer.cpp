@@ -27,6 +27,14 @@ class Annealer : public ::testing::Test {
     r.ooi_m = g.vertex(g.vertex_count() - 1).position_m;
     return r;
   }
+  // The cost model of request(mission) for `robots` robots (a failed request fails the test).
+  static std::shared_ptr<const CostModel> model_of(const std::string& mission, int robots) {
+    PlaceRequest r = request(mission);
+    r.robots = robots;
+    auto model = planner_->model_for(r);
+    EXPECT_TRUE(model) << mission;
+    return model ? *model : nullptr;
+  }
   static Planner* planner_;
 };
 Planner* Annealer::planner_ = nullptr;
@@ -144,11 +152,9 @@ TEST_F(Annealer, CancelAndDeadline) {
 TEST_F(Annealer, CachedGreedyEqualsRescanningGreedy) {
   for (const char* mission : {"search", "protect"}) {
     for (const int robots : {3, 30, 80}) {
-      PlaceRequest r = request(mission);
-      r.robots = robots;
-      auto model = planner_->model_for(r);
+      const auto model = model_of(mission, robots);
       ASSERT_TRUE(model);
-      const CostModel& m = **model;
+      const CostModel& m = *model;
       Allocation a(m, std::vector<std::uint8_t>(static_cast<std::size_t>(m.size()), 0));
       while (true) {
         int best = -1;
@@ -264,6 +270,45 @@ TEST_F(Annealer, WindowDescentLeavesNoCheaperWindow) {
     ++windows;
   }
   EXPECT_GT(windows, 0);
+}
+
+// The single-move descent (polish) re-evaluates a vertex, or a robot's relocations, only when
+// a move since their last evaluation reached them (or the count crossed N_R*); skipping the
+// others must not leave an improving move behind. Without windows the annealer ends on the
+// polished annealing or the polished greedy allocation: no toggle and no relocation of a
+// robot to a vertex near it lowers the full cost.
+TEST_F(Annealer, PolishLeavesNoImprovingToggleOrRelocation) {
+  for (const char* mission : {"search", "protect"}) {
+    for (const int robots : {10, 30, 80}) {
+      const auto model = model_of(mission, robots);
+      ASSERT_TRUE(model);
+      const CostModel& m = *model;
+      AnnealOptions o = planner_->config().annealing;
+      o.window_size = 0;  // no windows, no kicks: the result is a polished allocation
+      for (const bool guard : {true, false}) {
+        o.greedy_guard = guard;
+        auto res = anneal(m, o, 3);
+        ASSERT_TRUE(res);
+        const double base = m.total(res->alloc);
+        std::vector<std::uint8_t> alt = res->alloc;
+        for (int v = 0; v < m.size(); ++v) {
+          alt[static_cast<std::size_t>(v)] ^= 1;
+          EXPECT_GE(m.total(alt), base - 1e-6) << mission << " robots " << robots << " toggle " << v;
+          alt[static_cast<std::size_t>(v)] ^= 1;
+        }
+        for (const int u : res->placements) {
+          alt[static_cast<std::size_t>(u)] = 0;
+          for (const CostModel::Near& nb : m.near(u)) {
+            if (alt[static_cast<std::size_t>(nb.v)] != 0) continue;
+            alt[static_cast<std::size_t>(nb.v)] = 1;
+            EXPECT_GE(m.total(alt), base - 1e-6) << mission << " robots " << robots << " " << u << " -> " << nb.v;
+            alt[static_cast<std::size_t>(nb.v)] = 0;
+          }
+          alt[static_cast<std::size_t>(u)] = 1;
+        }
+      }
+    }
+  }
 }
 
 TEST_F(Annealer, BadRequestsAreTypedErrors) {

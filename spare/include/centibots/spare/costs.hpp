@@ -22,6 +22,7 @@
 //   c10 number of robots        see above
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,6 +79,8 @@ class CostModel {
   [[nodiscard]] double static_weighted(int v) const { return static_[static_cast<std::size_t>(v)]; }
   /// c5 for a nearest-robot distance d (metres; infinity when none)
   [[nodiscard]] double c5_of(double d) const;
+  /// c5 of a robot with no other within c5's horizon: c5_of(infinity), cached
+  [[nodiscard]] float far_c5() const { return far_c5_; }
   /// neighbours within c5's horizon, nearest first
   struct Near {
     float d;
@@ -87,6 +90,9 @@ class CostModel {
   [[nodiscard]] const std::vector<Near>& near(int v) const { return near_[static_cast<std::size_t>(v)]; }
   /// vertices an allocated v sees, v excluded
   [[nodiscard]] const std::vector<int>& sees(int v) const { return sees_[static_cast<std::size_t>(v)]; }
+  /// the reverse lists: vertices u with v in near(u), and vertices u with v in sees(u)
+  [[nodiscard]] const std::vector<int>& near_rev(int v) const { return near_rev_[static_cast<std::size_t>(v)]; }
+  [[nodiscard]] const std::vector<int>& seen_from(int v) const { return seen_from_[static_cast<std::size_t>(v)]; }
   [[nodiscard]] double uncovered_cost() const { return params_.c5_uncovered_cost; }
   [[nodiscard]] const CostWeights& weights() const { return w_; }
   [[nodiscard]] int desired_robots() const { return params_.desired_robots; }
@@ -101,10 +107,13 @@ class CostModel {
   CostWeights w_;
   CostParams params_;
   double horizon_m_;
+  float far_c5_ = 0.0F;
   std::vector<std::array<float, kCostCount>> c_;  // static c_i per vertex
   std::vector<double> static_;
   std::vector<std::vector<Near>> near_;
   std::vector<std::vector<int>> sees_;
+  std::vector<std::vector<int>> near_rev_;
+  std::vector<std::vector<int>> seen_from_;
 };
 
 /// An allocation with the bookkeeping for local deltas: toggling v touches only v and the
@@ -125,9 +134,13 @@ class Allocation {
   [[nodiscard]] double delta_relocate(int u, int v) const;
 
  private:
-  [[nodiscard]] double c10_delta(int change) const;
-  // nearest allocated vertex other than v and `except` (-1 none), its distance
-  [[nodiscard]] std::pair<int, float> nearest(int v, int except) const;
+  // Inline: the annealer's inner loop calls it on every pick.
+  [[nodiscard]] double c10_delta(int change) const {
+    const int want = m_->desired_robots();
+    return std::abs(want - (count_ + change)) - std::abs(want - count_);
+  }
+  // nearest allocated vertex other than v and `except` (null: none), from near(v)
+  [[nodiscard]] const CostModel::Near* nearest(int v, int except) const;
 
   const CostModel* m_;
   std::vector<std::uint8_t> on_;
