@@ -166,8 +166,11 @@ void Connectivity::rebuild(const std::vector<Eigen::Vector2d>& positions,
   });
   occupied_.clear();
   occupied_start_.clear();
+  sorted_positions_.resize(sorted_nodes_.size());
   for (std::size_t k = 0; k < sorted_nodes_.size(); ++k) {
-    const int c = node_cell_[static_cast<std::size_t>(sorted_nodes_[k])];
+    const auto node = static_cast<std::size_t>(sorted_nodes_[k]);
+    sorted_positions_[k] = positions_[node];
+    const int c = node_cell_[node];
     if (occupied_.empty() || occupied_.back() != c) {
       cell_slot_[static_cast<std::size_t>(c)] = static_cast<int>(occupied_.size());
       occupied_.push_back(c);
@@ -176,81 +179,92 @@ void Connectivity::rebuild(const std::vector<Eigen::Vector2d>& positions,
   }
   occupied_start_.push_back(static_cast<int>(sorted_nodes_.size()));
 
-  uf_.resize(n);
-  std::iota(uf_.begin(), uf_.end(), 0);
+  // Components over cells, not nodes: every cell is internally linked (cell_size_m *
+  // sqrt(2) <= range_m, validated with the config), so one link between two cells joins
+  // all their nodes. A cell pair is united once, not once per linked node pair.
   const std::size_t slots = occupied_.size();
+  uf_.resize(slots);
+  std::iota(uf_.begin(), uf_.end(), 0);
   if (full_adj_.size() < slots) full_adj_.resize(slots);
   for (std::size_t s = 0; s < slots; ++s) full_adj_[s].clear();
   self_full_.assign(slots, 0);
-  std::vector<std::pair<int, int>> partial;
+  partial_.clear();
+  partial_start_.assign(n + 1, 0);
 
-  const auto pair_check = [&](int u, int v, double r) {
-    if ((positions_[static_cast<std::size_t>(u)] - positions_[static_cast<std::size_t>(v)])
-            .squaredNorm() <= r * r) {
-      unite(u, v);
-      partial.emplace_back(u, v);
+  // Node-level checks of one partial cell pair; nodes of slot a are at positions [a0, a1)
+  // of the slot-sorted arrays. Returns whether any pair linked.
+  const int* nodes = sorted_nodes_.data();
+  const Eigen::Vector2d* pos = sorted_positions_.data();
+  int* degree = partial_start_.data() + 1;
+  const auto pair_checks = [&](int a0, int a1, int b0, int b1, bool same, double range_m) {
+    const double r2 = range_m * range_m;
+    bool any = false;
+    for (int i = a0; i < a1; ++i) {
+      const Eigen::Vector2d p = pos[i];
+      for (int j = same ? i + 1 : b0; j < b1; ++j) {
+        if ((p - pos[j]).squaredNorm() <= r2) {
+          const int u = nodes[i];
+          const int v = nodes[j];
+          partial_.emplace_back(u, v);
+          ++degree[u];
+          ++degree[v];
+          any = true;
+        }
+      }
     }
+    return any;
   };
   for (std::size_t a = 0; a < slots; ++a) {
     const int cell = occupied_[a];
-    const int first_a = sorted_nodes_[static_cast<std::size_t>(occupied_start_[a])];
+    const int a0 = occupied_start_[a];
+    const int a1 = occupied_start_[a + 1];
     // Each cell pair once, from its lower cell: the list is sorted by cell, so start there.
     const auto& links = cell_links(cell);
-    const auto from = std::lower_bound(links.begin(), links.end(), cell,
-                                       [](const CellLink& l, int c) { return l.cell < c; });
-    for (auto it = from; it != links.end(); ++it) {
+    auto it = std::lower_bound(links.begin(), links.end(), cell,
+                               [](const CellLink& l, int c) { return l.cell < c; });
+    if (it != links.end() && it->cell == cell) {  // the cell with itself
+      if (it->full) {
+        self_full_[a] = 1;
+      } else {
+        (void)pair_checks(a0, a1, a0, a1, true, it->range_m);
+      }
+      ++it;
+    }
+    for (; it != links.end(); ++it) {
       const CellLink& l = *it;
       const int b = cell_slot_[static_cast<std::size_t>(l.cell)];
       if (b < 0) continue;
       const auto bs = static_cast<std::size_t>(b);
-      if (l.cell == cell) {
-        if (l.full) {
-          self_full_[a] = 1;
-          for_each_node_in(static_cast<int>(a), [&](int u) { unite(first_a, u); });
-        } else {
-          for (int i = occupied_start_[a]; i < occupied_start_[a + 1]; ++i) {
-            for (int j = i + 1; j < occupied_start_[a + 1]; ++j) {
-              pair_check(sorted_nodes_[static_cast<std::size_t>(i)],
-                         sorted_nodes_[static_cast<std::size_t>(j)], l.range_m);
-            }
-          }
-        }
-      } else if (l.full) {
+      if (l.full) {
         full_adj_[a].push_back(b);
         full_adj_[bs].push_back(static_cast<int>(a));
-        // Every cell is internally linked (cell_size_m * sqrt(2) <= range_m), so uniting
-        // one node of each side unites both cells.
-        unite(first_a, sorted_nodes_[static_cast<std::size_t>(occupied_start_[bs])]);
-      } else {
-        for_each_node_in(static_cast<int>(a), [&](int u) {
-          for_each_node_in(b, [&](int v) { pair_check(u, v, l.range_m); });
-        });
+        unite(static_cast<int>(a), b);
+      } else if (pair_checks(a0, a1, occupied_start_[bs], occupied_start_[bs + 1], false,
+                             l.range_m)) {
+        unite(static_cast<int>(a), b);
       }
     }
   }
 
-  // Partial links as a CSR adjacency, both directions.
-  partial_start_.assign(n + 1, 0);
-  for (const auto& [u, v] : partial) {
-    ++partial_start_[static_cast<std::size_t>(u) + 1];
-    ++partial_start_[static_cast<std::size_t>(v) + 1];
-  }
+  // Partial links as a CSR adjacency, both directions, each node's in list order.
   for (std::size_t i = 0; i < n; ++i) partial_start_[i + 1] += partial_start_[i];
-  partial_adj_.assign(static_cast<std::size_t>(partial_start_[n]), 0);
-  std::vector<int> fill(partial_start_.begin(), partial_start_.end() - 1);
-  for (const auto& [u, v] : partial) {
-    partial_adj_[static_cast<std::size_t>(fill[static_cast<std::size_t>(u)]++)] = v;
-    partial_adj_[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = u;
+  partial_adj_.resize(static_cast<std::size_t>(partial_start_[n]));
+  partial_fill_.assign(partial_start_.begin(), partial_start_.end() - 1);
+  for (const auto& [u, v] : partial_) {
+    partial_adj_[static_cast<std::size_t>(partial_fill_[static_cast<std::size_t>(u)]++)] = v;
+    partial_adj_[static_cast<std::size_t>(partial_fill_[static_cast<std::size_t>(v)]++)] = u;
   }
 
+  // Numbered in order of each component's lowest node, as a node-level union-find would.
   component_.assign(n, -1);
-  std::vector<int> root_id(n, -1);
+  slot_component_.assign(slots, -1);
   component_count_ = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!alive_[i]) continue;
-    const auto r = static_cast<std::size_t>(find(static_cast<int>(i)));
-    if (root_id[r] < 0) root_id[r] = component_count_++;
-    component_[i] = root_id[r];
+    const int slot = cell_slot_[static_cast<std::size_t>(node_cell_[i])];
+    auto& id = slot_component_[static_cast<std::size_t>(find(slot))];
+    if (id < 0) id = component_count_++;
+    component_[i] = id;
   }
 }
 

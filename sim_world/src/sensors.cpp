@@ -21,19 +21,19 @@ double ray_disc(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& dir, con
 
 namespace {
 
-/// Lowers the ranges of the beams that can hit `disc`. Only the beams inside the disc's
-/// angular extent (bearing +- asin(r / d), one beam of margin each side) are tested, so a
-/// robot costs a few beams, not the whole sweep.
-void cast_disc(const LaserDisc& disc, const Eigen::Vector2d& origin, double first_beam_rad,
-               double increment_rad, bool full_circle, const std::vector<Eigen::Vector2d>& dirs,
-               std::vector<double>& range) {
+/// Lowers the ranges of the beams that can hit `disc`, whose centre is `to` from the origin
+/// at distance `dist`. Only the beams inside the disc's angular extent (bearing +- asin(r /
+/// d), one beam of margin each side) are tested, so a robot costs a few beams, not the whole
+/// sweep. Testing a beam that misses changes nothing (ray_disc is exact), so the extent only
+/// has to cover the beams that can hit.
+void cast_disc(const LaserDisc& disc, const Eigen::Vector2d& origin, const Eigen::Vector2d& to,
+               double dist, double first_beam_rad, double increment_rad, bool full_circle,
+               const std::vector<Eigen::Vector2d>& dirs, std::vector<double>& range) {
   const int n = static_cast<int>(range.size());
   const auto test = [&](int j) {
     const auto u = static_cast<std::size_t>(j);
     range[u] = std::min(range[u], ray_disc(origin, dirs[u], disc));
   };
-  const Eigen::Vector2d to = disc.center_m - origin;
-  const double dist = to.norm();
   if (dist <= disc.radius_m || increment_rad <= 0.0) {
     for (int j = 0; j < n; ++j) test(j);
     return;
@@ -45,14 +45,11 @@ void cast_disc(const LaserDisc& disc, const Eigen::Vector2d& origin, double firs
   for (const double centre : {rel, rel - 2.0 * M_PI, rel + 2.0 * M_PI}) {
     const int lo = static_cast<int>(std::floor((centre - half) / increment_rad)) - 1;
     const int hi = static_cast<int>(std::ceil((centre + half) / increment_rad)) + 1;
-    for (int i = lo; i <= hi; ++i) {
-      if (full_circle) {
-        test(((i % n) + n) % n);
-      } else if (i >= 0 && i < n) {
-        test(i);
-      }
+    if (full_circle) {
+      for (int i = lo; i <= hi; ++i) test(((i % n) + n) % n);
+      break;  // the modulo already covers the wrap
     }
-    if (full_circle) break;  // the modulo already covers the wrap
+    for (int i = std::max(lo, 0); i <= std::min(hi, n - 1); ++i) test(i);
   }
 }
 
@@ -88,10 +85,19 @@ LaserScan simulate_laser(const WallMap& walls, const Pose2d& pose, const LaserCo
     }
     range[u] = walls.cast_ray(origin, dirs[u], c.max_range_m);
   }
+  // A fan no wider than a half-turn (the LMS200's) sees nothing behind the line through the
+  // sensor square to its heading: such discs are skipped before any trigonometry. The
+  // margin dwarfs the beams' rounding (~1e-15 rad over at most max_range_m).
+  const bool half_plane = c.fov_rad <= M_PI;
+  const Eigen::Vector2d facing(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
+  constexpr double kBehindMarginM = 1e-9;
   for (const LaserDisc& d : discs) {
-    if ((d.center_m - origin).norm() - d.radius_m >= c.max_range_m) continue;
-    cast_disc(d, origin, pose.yaw_rad + scan.angle_min_rad, scan.angle_increment_rad, full_circle,
-              dirs, range);
+    const Eigen::Vector2d to = d.center_m - origin;
+    if (half_plane && to.dot(facing) + d.radius_m < -kBehindMarginM) continue;
+    const double dist = to.norm();
+    if (dist - d.radius_m >= c.max_range_m) continue;
+    cast_disc(d, origin, to, dist, pose.yaw_rad + scan.angle_min_rad, scan.angle_increment_rad,
+              full_circle, dirs, range);
   }
   std::normal_distribution<double> noise(0.0, c.range_noise_sigma_m);
   for (std::size_t u = 0; u < un; ++u) {

@@ -8,21 +8,20 @@
 
 namespace centibots::world {
 
-WallMap::WallMap(const OccupancyGrid& grid) : grid_(grid), blocked_(grid.cell_count(), 0) {
+WallMap::WallMap(const OccupancyGrid& grid)
+    : grid_(grid),
+      padded_width_(static_cast<std::size_t>(grid.width()) + 2),
+      blocked_(padded_width_ * (static_cast<std::size_t>(grid.height()) + 2), 1),
+      diagonal_m_(grid.resolution_m() * M_SQRT2) {
   const int w = grid_.width();
   const int h = grid_.height();
-  // Clearance to the nearest blocked cell, with a blocked border one cell outside the grid.
-  const int pw = w + 2;
-  std::vector<std::uint8_t> blocked_padded(static_cast<std::size_t>(pw) * static_cast<std::size_t>(h + 2), 1);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const bool is_free = grid_.is_free({x, y});
-      blocked_[grid_.index({x, y})] = is_free ? 0 : 1;
-      blocked_padded[static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(pw) + static_cast<std::size_t>(x + 1)] =
-          is_free ? 0 : 1;
-    }
+    std::uint8_t* row = &blocked_[padded_index({0, y})];
+    for (int x = 0; x < w; ++x) row[x] = grid_.is_free({x, y}) ? 0 : 1;
   }
-  const std::vector<float> dist = euclidean_distance_transform(pw, h + 2, blocked_padded);
+  // Clearance to the nearest blocked cell, the border ring one cell outside the grid included.
+  const int pw = w + 2;
+  const std::vector<float> dist = euclidean_distance_transform(pw, h + 2, blocked_);
   center_clearance_mm_.resize(grid_.cell_count());
   const double mm_per_cell = grid_.resolution_m() * 1000.0;
   for (int y = 0; y < h; ++y) {
@@ -63,11 +62,9 @@ double square_distance2(const Eigen::Vector2d& p, const Eigen::Vector2d& origin,
 }
 }  // namespace
 
-bool WallMap::disc_overlaps_wall(const Eigen::Vector2d& p, double r, CellIndex* hint) const {
+bool WallMap::disc_overlaps_wall_near(const Eigen::Vector2d& p, double r, CellIndex c,
+                                      CellIndex* hint) const {
   const double res = grid_.resolution_m();
-  const CellIndex c = grid_.cell_at(p);
-  if (!grid_.in_bounds(c)) return true;
-  if (block_bound_m(c) >= r) return false;  // open space: one cached lookup
   if (hint && blocked(*hint) &&
       square_distance2(p, grid_.origin_m(), res, hint->x, hint->y) < r * r) {
     return true;
@@ -89,9 +86,7 @@ bool WallMap::disc_overlaps_wall(const Eigen::Vector2d& p, double r, CellIndex* 
     const bool row_inside = y >= 0 && y < grid_.height();
     for (int x = lo.x; x <= hi.x; ++x) {
       const bool is_blocked =
-          !row_inside || x < 0 || x >= grid_.width() ||
-          blocked_[static_cast<std::size_t>(y) * static_cast<std::size_t>(grid_.width()) +
-                   static_cast<std::size_t>(x)] != 0;
+          !row_inside || x < 0 || x >= grid_.width() || blocked_[padded_index({x, y})] != 0;
       if (!is_blocked) continue;
       const double x0 = o.x() + x * res;
       const double dx = std::max({x0 - p.x(), 0.0, p.x() - (x0 + res)});
@@ -105,11 +100,12 @@ bool WallMap::disc_overlaps_wall(const Eigen::Vector2d& p, double r, CellIndex* 
 }
 
 template <class Visit>
-void WallMap::traverse(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit) const {
+void WallMap::traverse(const Eigen::Vector2d& a, const Eigen::Vector2d& b, CellIndex a_cell,
+                       Visit&& visit) const {
   const double res = grid_.resolution_m();
   const Eigen::Vector2d delta = b - a;
   const double len = delta.norm();
-  CellIndex c = grid_.cell_at(a);
+  CellIndex c = a_cell;
   if (!visit(c, 0.0) || len <= 0.0) return;
   const Eigen::Vector2d d = delta / len;
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -155,15 +151,15 @@ double WallMap::cast_ray(const Eigen::Vector2d& origin, const Eigen::Vector2d& d
   double t = 0.0;
   while (t < max_range) {
     const Eigen::Vector2d p = origin + t * dir;
-    const CellIndex c = grid_.cell_at(p);
-    if (!grid_.in_bounds(c)) return t;
+    CellIndex c;
+    if (!cell_on_grid(p, c)) return t;
     // The block bound is one cached lookup but only as large as the block's closest cell;
     // short of a long jump, the cell's own clearance (often much larger along a room or a
     // corridor) saves most of the small steps a ray otherwise takes beside a wall.
     double safe = block_bound_m(c);
     if (safe <= kCellLookupBelowM) {
       safe = std::max(safe, 1e-3 * static_cast<double>(center_clearance_mm_[grid_.index(c)]) -
-                                res * M_SQRT2);
+                                diagonal_m_);
     }
     if (safe > 2.0 * res) {
       t += safe;
@@ -171,8 +167,8 @@ double WallMap::cast_ray(const Eigen::Vector2d& origin, const Eigen::Vector2d& d
     }
     const double len = std::min(max_range - t, kWalkCells * res);
     double hit = -1.0;
-    traverse(p, p + len * dir, [&](CellIndex cell, double s) {
-      if (!blocked(cell)) return true;
+    traverse(p, p + len * dir, c, [&](CellIndex cell, double s) {
+      if (!blocked_near_grid(cell)) return true;
       hit = s;
       return false;
     });

@@ -30,15 +30,19 @@ World::World(Params params, std::unique_ptr<WallMap> walls)
 
 World::~World() = default;
 
-double World::time_s() const { return static_cast<double>(tick_) * dt_s_; }
+std::size_t World::index_of(RobotId id) const {
+  if (id < kDenseIds) return id < dense_index_.size() ? dense_index_[id] : kNoBody;
+  const auto it = index_.find(id);
+  return it == index_.end() ? kNoBody : it->second;
+}
 
 World::Body* World::find(RobotId id) {
-  const auto it = index_.find(id);
-  return it == index_.end() ? nullptr : bodies_[it->second].get();
+  const std::size_t i = index_of(id);
+  return i == kNoBody ? nullptr : bodies_[i].get();
 }
 const World::Body* World::find(RobotId id) const {
-  const auto it = index_.find(id);
-  return it == index_.end() ? nullptr : bodies_[it->second].get();
+  const std::size_t i = index_of(id);
+  return i == kNoBody ? nullptr : bodies_[i].get();
 }
 
 Expected<RobotId, WorldError> World::add_robot(RobotId id, const RobotTypeConfig& type,
@@ -47,7 +51,7 @@ Expected<RobotId, WorldError> World::add_robot(RobotId id, const RobotTypeConfig
   validate_robot_type(type, type.name, errors);
   if (!errors.empty())
     return unexpected(WorldError{WorldError::Kind::kBadConfig, errors.to_string()});
-  if (index_.contains(id) || radio_->index_of(id)) {
+  if (index_of(id) != kNoBody || radio_->index_of(id)) {
     return unexpected(WorldError{WorldError::Kind::kDuplicateId,
                                  "robot id " + std::to_string(id) + " is already taken"});
   }
@@ -67,7 +71,12 @@ Expected<RobotId, WorldError> World::add_robot(RobotId id, const RobotTypeConfig
   bodies_.push_back(std::make_unique<Body>(id, type, pose, master_seed_));
   Body& b = *bodies_.back();
   b.pose.yaw_rad = wrap_angle(pose.yaw_rad);
-  index_.emplace(id, index);
+  if (id < kDenseIds) {
+    if (dense_index_.size() <= id) dense_index_.resize(std::size_t{id} + 1, kNoBody);
+    dense_index_[id] = index;
+  } else {
+    index_.emplace(id, index);
+  }
   body_position_m_.push_back(b.pose.position());
   body_radius_m_.push_back(type.radius_m);
   body_id_.push_back(id);
@@ -204,7 +213,7 @@ void World::update_sensors(Body& b) {
     // yields only the bodies within laser range, never the whole team.
     laser_discs_.clear();
     if (config_.congestion) {
-      const std::size_t self = index_.at(b.id);
+      const std::size_t self = index_of(b.id);
       const Eigen::Vector2d p = b.pose.position();
       const double reach = b.type.laser.max_range_m + max_radius_m_;
       hash_->for_each_near(p, reach, [&](int j) {

@@ -22,18 +22,17 @@ bool World::disc_free(const Eigen::Vector2d& p, double r, std::size_t index,
       return false;
     }
   }
-  bool free = true;
-  hash_->for_each_near(p, r + max_radius_m_, [&](int j) {
-    if (!free || static_cast<std::size_t>(j) == index) return;
+  const int hit = hash_->find_near(p, r + max_radius_m_, [&](int j) {
     const auto k = static_cast<std::size_t>(j);
+    if (k == index) return false;
     const double rr = r + body_radius_m_[k];
-    if ((body_position_m_[k] - p).squaredNorm() < rr * rr) {
-      free = false;
-      if (hit_robot) *hit_robot = body_id_[k];
-      if (self) self->robot_hint = k;
-    }
+    return (body_position_m_[k] - p).squaredNorm() < rr * rr;
   });
-  return free;
+  if (hit < 0) return true;
+  const auto k = static_cast<std::size_t>(hit);
+  if (hit_robot) *hit_robot = body_id_[k];
+  if (self) self->robot_hint = k;
+  return false;
 }
 
 void World::move_body(std::size_t index) {
@@ -55,8 +54,12 @@ void World::move_body(std::size_t index) {
   // thicker) or another disc between two checks would take more than two radii, so it cannot
   // happen; at most a wall corner grazes the disc mid-step by a few millimetres, unseen.
   const double travel = std::abs(b.velocity.v_mps) * dt_s_;
-  const int substeps = std::max(1, static_cast<int>(std::ceil(travel / b.type.radius_m)));
-  const double sub_dt = dt_s_ / substeps;
+  // One sub-step is the common case: skip the ceil() and the division for it (same values).
+  const int substeps =
+      travel <= b.type.radius_m
+          ? 1
+          : std::max(1, static_cast<int>(std::ceil(travel / b.type.radius_m)));
+  const double sub_dt = substeps == 1 ? dt_s_ : dt_s_ / substeps;
   for (int k = 0; k < substeps; ++k) {
     Eigen::Vector2d next_heading = b.heading;
     const Pose2d next = integrate_pose(b.pose, b.velocity, sub_dt, next_heading);

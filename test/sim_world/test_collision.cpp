@@ -1,6 +1,7 @@
 // Robots never overlap walls or (with congestion) each other.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 #include "centibots/world/spatial_hash.hpp"
@@ -56,6 +57,45 @@ TEST(WorldCollision, SpatialHashQueryIsASupersetOfTheNeighbours) {
     }
     EXPECT_EQ(std::find(seen.begin(), seen.end(), 299), seen.end());
   }
+}
+
+TEST(WorldCollision, SpatialHashFindNearIsTheFirstNeighbourInQueryOrder) {
+  // find_near is the collision check's query: it must return the first item for which the
+  // predicate holds, in for_each_near's order (which robot a bump reports depends on it),
+  // and -1 exactly when no item within the radius satisfies it (brute force over all).
+  SpatialHash hash({-2.0, 1.0}, {7.3, 5.9}, 0.5);  // bucket edges off the integers
+  Rng rng(8);
+  std::uniform_real_distribution<double> ux(-3.0, 6.0);  // some outside the map
+  std::uniform_real_distribution<double> uy(0.0, 8.0);
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 400; ++i) {
+    pts.emplace_back(ux(rng), uy(rng));
+    hash.insert(i, pts.back());
+  }
+  for (int i = 0; i < 400; i += 4) {
+    pts[static_cast<std::size_t>(i)] = {ux(rng), uy(rng)};
+    hash.move(i, pts[static_cast<std::size_t>(i)]);
+  }
+  int found = 0;
+  for (int q = 0; q < 2000; ++q) {
+    const Eigen::Vector2d p(ux(rng), uy(rng));
+    const double r = 0.05 + 0.5 * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    const auto within = [&](int i) { return (pts[static_cast<std::size_t>(i)] - p).norm() < r; };
+    const auto odd_within = [&](int i) { return i % 2 == 1 && within(i); };
+    for (const auto& pred : {std::function<bool(int)>(within), std::function<bool(int)>(odd_within)}) {
+      int first = -1;
+      hash.for_each_near(p, r, [&](int i) {
+        if (first < 0 && pred(i)) first = i;
+      });
+      ASSERT_EQ(hash.find_near(p, r, pred), first);
+      bool any = false;
+      for (int i = 0; i < 400; ++i) any = any || pred(i);
+      ASSERT_EQ(first >= 0, any) << p.transpose() << " r=" << r;
+      found += any ? 1 : 0;
+    }
+  }
+  EXPECT_GT(found, 100);
+  EXPECT_LT(found, 4000);
 }
 
 /// Two crowds cross a room through a doorway, driving at each other.
@@ -131,6 +171,31 @@ TEST(WorldCollision, AddRobotRejectsOverlaps) {
   EXPECT_EQ(on_wall.error().kind, WorldError::Kind::kBadPose);
   EXPECT_EQ(w->add_robot(1, amigobot(), {3.0, 3.0, 0.0}).error().kind,
             WorldError::Kind::kDuplicateId);
+}
+
+TEST(WorldCollision, SmallAndLargeRobotIdsAreFoundAndTakenOnce) {
+  // Ids below 2^16 are looked up in an array, larger ones in a map: both must find their
+  // robot, reject a second robot with the same id and know nothing of ids never added.
+  auto w = test::make_world(test::box_grid(200, 100));
+  const std::vector<RobotId> ids{0, 7, 65535, 65536, 4000000000u};
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const Pose2d pose{1.0 + 1.5 * static_cast<double>(k), 2.0, 0.0};
+    ASSERT_TRUE(w->add_robot(ids[k], amigobot(), pose)) << ids[k];
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const auto s = w->robot(ids[k]);
+    ASSERT_TRUE(s) << ids[k];
+    EXPECT_EQ(s->id, ids[k]);
+    EXPECT_DOUBLE_EQ(s->pose.x_m, 1.0 + 1.5 * static_cast<double>(k));
+    EXPECT_EQ(w->add_robot(ids[k], amigobot(), {4.0, 4.0, 0.0}).error().kind,
+              WorldError::Kind::kDuplicateId);
+    EXPECT_TRUE(w->set_velocity(ids[k], {0.1, 0.0}));
+  }
+  for (const RobotId unknown : {1u, 6u, 65534u, 65537u, 4000000001u}) {
+    EXPECT_FALSE(w->robot(unknown)) << unknown;
+    EXPECT_FALSE(w->set_velocity(unknown, {0.1, 0.0})) << unknown;
+  }
+  EXPECT_EQ(w->robot_ids(), ids);
 }
 
 TEST(WorldCollision, DrivingIntoAWallStopsAtTheWallWithTheBumper) {

@@ -187,6 +187,55 @@ TEST(WorldRadio, LinksMatchBruteForceWhenFewCellsAreOccupied) {
   expect_links_and_routes_match_brute_force(radio, cfg, p);
 }
 
+TEST(WorldRadio, ComponentsAreTheConnectedPartsOfTheLinkGraph) {
+  // Components are computed per radio cell; they must be exactly the connected parts of
+  // the node-level link graph, numbered in order of each part's lowest node, with walls
+  // cutting the map into several parts and dead nodes left out.
+  OccupancyGrid g = test::box_grid(400, 300, 0.1);  // 40 m x 30 m
+  test::add_wall_x(g, 130, 0, 299);                   // a thick wall across the map
+  test::add_wall_x(g, 131, 0, 299);
+  test::add_wall_x(g, 260, 0, 200);                   // ... and one with a gap
+  const WallMap walls(g);
+  RadioConfig cfg = small_radio();
+  cfg.range_m = 3.0;
+  cfg.max_walls = 0;  // walls cut links
+  Connectivity graph(walls, cfg);
+  Rng rng(6);
+  std::uniform_real_distribution<double> ux(0.2, 39.8);
+  std::uniform_real_distribution<double> uy(0.2, 29.8);
+  for (int round = 0; round < 3; ++round) {
+    std::vector<Eigen::Vector2d> p;
+    std::vector<std::uint8_t> alive;
+    for (int i = 0; i < 300; ++i) {
+      p.emplace_back(ux(rng), uy(rng));
+      alive.push_back(i % 17 == 3 ? 0 : 1);
+    }
+    graph.rebuild(p, alive);
+    const int n = static_cast<int>(p.size());
+    std::vector<int> expect(static_cast<std::size_t>(n), -1);
+    int parts = 0;
+    for (int s = 0; s < n; ++s) {
+      if (!alive[static_cast<std::size_t>(s)] || expect[static_cast<std::size_t>(s)] >= 0) continue;
+      std::deque<int> q{s};
+      expect[static_cast<std::size_t>(s)] = parts;
+      while (!q.empty()) {
+        const int v = q.front();
+        q.pop_front();
+        for (int w = 0; w < n; ++w) {
+          if (expect[static_cast<std::size_t>(w)] < 0 && graph.linked(v, w)) {
+            expect[static_cast<std::size_t>(w)] = parts;
+            q.push_back(w);
+          }
+        }
+      }
+      ++parts;
+    }
+    EXPECT_GE(parts, 2);  // the walls split the team
+    EXPECT_EQ(graph.component_count(), parts);
+    for (int i = 0; i < n; ++i) ASSERT_EQ(graph.component(i), expect[static_cast<std::size_t>(i)]) << i;
+  }
+}
+
 TEST(WorldRadio, AFloodSaturatesTheChannelAndDrops) {
   const WallMap walls(corridor(false));
   RadioConfig cfg = small_radio();

@@ -77,6 +77,7 @@ class Connectivity {
   std::vector<std::uint8_t> alive_;
   std::vector<int> node_cell_;
   std::vector<int> sorted_nodes_;           ///< alive nodes grouped by cell
+  std::vector<Eigen::Vector2d> sorted_positions_;  ///< their positions, in that order
   std::vector<int> occupied_;               ///< occupied cells
   std::vector<int> occupied_start_;         ///< offsets into sorted_nodes_, size occupied + 1
   std::vector<int> cell_slot_;              ///< per cell: index into occupied_, or -1
@@ -84,7 +85,10 @@ class Connectivity {
   std::vector<std::uint8_t> self_full_;     ///< per occupied slot: all its nodes linked
   std::vector<int> partial_start_;          ///< CSR of node-level partial links
   std::vector<int> partial_adj_;
-  std::vector<int> uf_;
+  std::vector<std::pair<int, int>> partial_;  ///< scratch: partial links as found
+  std::vector<int> partial_fill_;             ///< scratch: CSR fill positions
+  std::vector<int> uf_;                       ///< union-find over occupied slots
+  std::vector<int> slot_component_;           ///< scratch: component of each root slot
   std::vector<int> component_;
   int component_count_ = 0;
   std::unordered_map<int, Tree> trees_;

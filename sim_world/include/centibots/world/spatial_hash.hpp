@@ -15,8 +15,11 @@ class SpatialHash {
   SpatialHash(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& extent_m, double cell_m)
       : origin_m_(origin_m),
         cell_m_(cell_m),
+        per_m_(1.0 / cell_m),
         nx_(std::max(1, static_cast<int>(std::ceil(extent_m.x() / cell_m)))),
         ny_(std::max(1, static_cast<int>(std::ceil(extent_m.y() / cell_m)))),
+        max_x_(nx_ - 1),
+        max_y_(ny_ - 1),
         buckets_(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_)) {}
 
   [[nodiscard]] double cell_m() const { return cell_m_; }
@@ -51,23 +54,39 @@ class SpatialHash {
   /// a superset of the items within r of p; the caller tests exact distance.
   template <class F>
   void for_each_near(const Eigen::Vector2d& p, double r, F&& f) const {
+    (void)find_near(p, r, [&](int item) {
+      f(item);
+      return false;
+    });
+  }
+  /// The first item, in for_each_near's order, for which `pred(item)` holds; -1 for none.
+  /// Stops at that item (a collision check needs one obstacle, not all of them).
+  template <class Pred>
+  [[nodiscard]] int find_near(const Eigen::Vector2d& p, double r, Pred&& pred) const {
     const int x0 = clamp_x(p.x() - r);
     const int x1 = clamp_x(p.x() + r);
     const int y0 = clamp_y(p.y() - r);
     const int y1 = clamp_y(p.y() + r);
     for (int y = y0; y <= y1; ++y) {
+      const std::vector<int>* row = &buckets_[static_cast<std::size_t>(y * nx_)];
       for (int x = x0; x <= x1; ++x) {
-        for (const int item : buckets_[static_cast<std::size_t>(y * nx_ + x)]) f(item);
+        for (const int item : row[x]) {
+          if (pred(item)) return item;
+        }
       }
     }
+    return -1;
   }
 
  private:
+  // Clamping before the conversion makes truncation agree with floor (the coordinate is
+  // then >= 0) and keeps far-off positions defined; a multiplication instead of a division
+  // (exact for the world's 0.5 m buckets). Every collision query computes four of these.
   int clamp_x(double x) const {
-    return std::clamp(static_cast<int>(std::floor((x - origin_m_.x()) / cell_m_)), 0, nx_ - 1);
+    return static_cast<int>(std::clamp((x - origin_m_.x()) * per_m_, 0.0, max_x_));
   }
   int clamp_y(double y) const {
-    return std::clamp(static_cast<int>(std::floor((y - origin_m_.y()) / cell_m_)), 0, ny_ - 1);
+    return static_cast<int>(std::clamp((y - origin_m_.y()) * per_m_, 0.0, max_y_));
   }
   int bucket_of(const Eigen::Vector2d& p) const { return clamp_y(p.y()) * nx_ + clamp_x(p.x()); }
   void grow(int item) {
@@ -86,8 +105,11 @@ class SpatialHash {
 
   Eigen::Vector2d origin_m_;
   double cell_m_;
+  double per_m_;  ///< 1 / cell_m_
   int nx_;
   int ny_;
+  double max_x_;  ///< nx_ - 1 and ny_ - 1, the last bucket coordinates
+  double max_y_;
   std::vector<std::vector<int>> buckets_;
   std::vector<int> bucket_;  ///< bucket of each item, -1 when absent
   std::vector<int> slot_;    ///< position of each item inside its bucket

@@ -19,7 +19,7 @@ class WallMap {
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
   [[nodiscard]] double resolution_m() const { return grid_.resolution_m(); }
   [[nodiscard]] bool blocked(CellIndex c) const {
-    return !grid_.in_bounds(c) || blocked_[grid_.index(c)] != 0;
+    return !grid_.in_bounds(c) || blocked_[padded_index(c)] != 0;
   }
   [[nodiscard]] bool blocked_at(const Eigen::Vector2d& p_m) const {
     return blocked(grid_.cell_at(p_m));
@@ -34,8 +34,14 @@ class WallMap {
   /// under the disc are checked exactly.
   /// `hint` (optional, in/out): a blocked cell tried first, which rejects a robot pressed
   /// against a wall in one test; set to the blocked cell found when the disc overlaps.
+  /// Inline: most robots are in open space on most ticks, where this is one lookup.
   [[nodiscard]] bool disc_overlaps_wall(const Eigen::Vector2d& p_m, double radius_m,
-                                        CellIndex* hint = nullptr) const;
+                                        CellIndex* hint = nullptr) const {
+    CellIndex c;
+    if (!cell_on_grid(p_m, c)) return true;
+    if (block_bound_m(c) >= radius_m) return false;  // open space: one cached lookup
+    return disc_overlaps_wall_near(p_m, radius_m, c, hint);
+  }
 
   /// Distance along the ray from `origin` at `angle` to the first blocked cell, at most
   /// `max_range_m` (Amanatides & Woo 1987 grid traversal). 0 when the origin cell blocks.
@@ -60,10 +66,42 @@ class WallMap {
                                                           double clearance_m) const;
 
  private:
+  /// Whether p lies on the grid, and then its cell: grid_.cell_at(p) and in_bounds() without
+  /// the two floor() calls (on the grid the offsets are >= 0, where truncation is floor).
+  /// The collision check and every laser ray step start with this.
+  [[nodiscard]] bool cell_on_grid(const Eigen::Vector2d& p_m, CellIndex& c) const {
+    const Eigen::Vector2d rel = (p_m - grid_.origin_m()) / grid_.resolution_m();
+    if (!(rel.x() >= 0.0 && rel.y() >= 0.0 && rel.x() < static_cast<double>(grid_.width()) &&
+          rel.y() < static_cast<double>(grid_.height()))) {
+      return false;
+    }
+    c = {static_cast<int>(rel.x()), static_cast<int>(rel.y())};
+    return true;
+  }
+  /// disc_overlaps_wall past the open-space test; `c` is p's (in-bounds) cell.
+  bool disc_overlaps_wall_near(const Eigen::Vector2d& p_m, double radius_m, CellIndex c,
+                               CellIndex* hint) const;
   template <class Visit>
-  void traverse(const Eigen::Vector2d& a_m, const Eigen::Vector2d& b_m, Visit&& visit) const;
+  void traverse(const Eigen::Vector2d& a_m, const Eigen::Vector2d& b_m, Visit&& visit) const {
+    traverse(a_m, b_m, grid_.cell_at(a_m), visit);
+  }
+  /// The same when a's cell is known.
+  template <class Visit>
+  void traverse(const Eigen::Vector2d& a_m, const Eigen::Vector2d& b_m, CellIndex a_cell,
+                Visit&& visit) const;
+
+  /// Index into blocked_ of a cell on the grid or in the border ring around it.
+  [[nodiscard]] std::size_t padded_index(CellIndex c) const {
+    return static_cast<std::size_t>(c.y + 1) * padded_width_ + static_cast<std::size_t>(c.x + 1);
+  }
+  /// blocked() for a cell on the grid or at most one cell off it, without the bounds test:
+  /// a grid traversal that starts on the grid and stops at the first blocked cell never
+  /// goes further (it moves one 4-neighbour at a time and the border ring blocks).
+  [[nodiscard]] bool blocked_near_grid(CellIndex c) const { return blocked_[padded_index(c)] != 0; }
 
   OccupancyGrid grid_;
+  std::size_t padded_width_;
+  /// 1 for a blocked cell, row-major over the grid plus a blocked ring one cell wide
   std::vector<std::uint8_t> blocked_;
   /// distance from each cell centre to the nearest blocked cell centre (the grid border
   /// counting as blocked), millimetres rounded down, saturating; 0 exactly for blocked
@@ -74,11 +112,16 @@ class WallMap {
   static constexpr int kBlock = 8;
   int blocks_x_ = 1;
   std::vector<std::uint16_t> block_clearance_mm_;
-  /// lower bound on the distance from any point of cell c's block to a blocked square, m
+  /// resolution * sqrt(2): a cell's diagonal, the slack between cell-centre distances and
+  /// distances from any point of a cell
+  double diagonal_m_ = 0.0;
+  /// lower bound on the distance from any point of cell c's block to a blocked square, m;
+  /// c must be in bounds (unsigned division: a shift)
   [[nodiscard]] double block_bound_m(CellIndex c) const {
-    const auto b = static_cast<std::size_t>(c.y / kBlock) * static_cast<std::size_t>(blocks_x_) +
-                   static_cast<std::size_t>(c.x / kBlock);
-    return 1e-3 * block_clearance_mm_[b] - grid_.resolution_m() * M_SQRT2;
+    const auto b = static_cast<std::size_t>(static_cast<unsigned>(c.y) / kBlock) *
+                       static_cast<std::size_t>(blocks_x_) +
+                   static_cast<std::size_t>(static_cast<unsigned>(c.x) / kBlock);
+    return 1e-3 * block_clearance_mm_[b] - diagonal_m_;
   }
 };
 

@@ -117,7 +117,7 @@ class World {
   void pause() { paused_ = true; }
   void resume() { paused_ = false; }
   [[nodiscard]] bool paused() const { return paused_; }
-  [[nodiscard]] double time_s() const;
+  [[nodiscard]] double time_s() const { return static_cast<double>(tick_) * dt_s_; }
   [[nodiscard]] std::uint64_t tick() const { return tick_; }
   [[nodiscard]] double dt_s() const { return dt_s_; }
 
@@ -145,6 +145,8 @@ class World {
   Expected<bool, WorldError> init();
   Body* find(RobotId id);
   const Body* find(RobotId id) const;
+  /// The body index of a robot id; kNoBody when there is no such robot.
+  std::size_t index_of(RobotId id) const;
   void move_body(std::size_t index);
   /// Spatial-hash bucket: one Pioneer diameter, so a collision query touches 3 x 3 buckets.
   static constexpr double kBucketM = 0.5;
@@ -165,6 +167,10 @@ class World {
   std::unique_ptr<RadioMedium> radio_;
   std::unique_ptr<SpatialHash> hash_;
   std::vector<std::unique_ptr<Body>> bodies_;
+  /// Body index by robot id: ids below kDenseIds (teams number their robots from 0 or 1) in
+  /// a plain array, read every tick for every robot; any others in the map.
+  static constexpr RobotId kDenseIds = 1u << 16;
+  std::vector<std::size_t> dense_index_;
   std::unordered_map<RobotId, std::size_t> index_;
   /// Compact copies of every body's position and radius: the collision loop reads these
   /// (cache-friendly) instead of chasing each Body.
