@@ -15,6 +15,7 @@ centibots_add_library(mapping
     src/scan_forwarder.cpp
     src/scan_sync.cpp
     src/scan_uplink.cpp
+    src/teammate_mask.cpp
   DEPS centibots::common Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # centibots::mapping_sim — the in-process exploration run against the world model.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "centibots/common/rng.hpp"
+#include "centibots/mapping/teammate_mask.hpp"
 #include "centibots/world/world.hpp"
 
 namespace centibots::mapping {
@@ -42,6 +43,7 @@ Expected<ExplorationResult, std::string> run_exploration(const OccupancyGrid& tr
   std::vector<double> last_stamp(mappers.size(), -1.0);
   std::vector<bool> has_scan(mappers.size(), false);
   std::vector<FrontierClaim> claims;
+  std::vector<Eigen::Vector2d> teammates;
   std::optional<PlanningView> view;
   double view_time_s = -1e18;
   bool map_changed = true;
@@ -61,39 +63,85 @@ Expected<ExplorationResult, std::string> run_exploration(const OccupancyGrid& tr
       const MapperPose pose =
           to_pose(params.odometry_sigma_per_m ? state->odometry_pose : scan->pose);
       if (!mappers[i].wants_scan(pose, scan->stamp_s)) continue;
+      std::vector<float> ranges = scan->ranges_m;
+      if (params.teammate_mask_margin_m) {
+        teammates.clear();
+        for (std::size_t j = 0; j < mappers.size(); ++j) {
+          if (j == i) continue;
+          const auto other = w.robot(static_cast<world::RobotId>(j));
+          const world::Pose2d& o = params.odometry_sigma_per_m ? other->odometry_pose : other->pose;
+          teammates.emplace_back(o.x_m, o.y_m);
+        }
+        mask_teammates(ranges, {pose.x_m, pose.y_m}, pose.yaw_rad, scan->angle_min_rad,
+                       scan->angle_increment_rad, teammates,
+                       type.radius_m + *params.teammate_mask_margin_m);
+      }
       const ScanMessage msg = mappers[i].make_scan(pose, scan->stamp_s, scan->angle_min_rad,
                                                    scan->angle_increment_rad, scan->max_range_m,
-                                                   scan->ranges_m);
+                                                   ranges);
       auto fused = fusion.fuse(msg);
       if (!fused) return unexpected(fused.error().to_string());
       has_scan[i] = true;
       map_changed = true;
     }
+    auto refresh_view = [&] {
+      if (!view || (map_changed && t - view_time_s >= params.view_period_s)) {
+        view = build_planning_view(fusion.to_grid(), params.mapper);
+        view_time_s = t;
+        map_changed = false;
+      }
+    };
+    auto decide_for = [&](std::size_t i, const MapperPose& pose) {
+      const auto id = static_cast<world::RobotId>(i);
+      const MapperDecision d = mappers[i].decide(*view, pose, t, claims);
+      std::erase_if(claims, [&](const FrontierClaim& c) { return c.robot == mappers[i].id(); });
+      if (d.status == MapperStatus::kExploring) {
+        w.set_waypoints(id, d.waypoints_m);
+        if (d.claim) claims.push_back(*d.claim);
+      } else if (d.status == MapperStatus::kNoFrontier) {
+        // Turning in place, the laser (180 degrees, LMS200) sweeps round and its misses
+        // clear what a speckle closed behind the robot; stopped, it never looks there.
+        w.set_velocity(id, {0.0, params.idle_turn_radps});
+      } else {
+        w.stop(id);
+      }
+    };
+    auto pose_of = [&](std::size_t i) {
+      const auto state = w.robot(static_cast<world::RobotId>(i));
+      return to_pose(params.odometry_sigma_per_m ? state->odometry_pose : state->pose);
+    };
     bool all_done = true;
     for (std::size_t i = 0; i < mappers.size(); ++i) {
-      const auto id = static_cast<world::RobotId>(i);
       if (!has_scan[i]) {
         all_done = false;
         continue;
       }
-      const auto state = w.robot(id);
-      const MapperPose pose = to_pose(params.odometry_sigma_per_m ? state->odometry_pose : state->pose);
+      const auto state = w.robot(static_cast<world::RobotId>(i));
+      const MapperPose pose = pose_of(i);
       if (mappers[i].needs_goal(t, pose, state->waypoints_done, view ? &view->coarse : nullptr)) {
-        if (!view || (map_changed && t - view_time_s >= params.view_period_s)) {
-          view = build_planning_view(fusion.to_grid(), params.mapper);
-          view_time_s = t;
-          map_changed = false;
-        }
-        const MapperDecision d = mappers[i].decide(*view, pose, t, claims);
-        std::erase_if(claims, [&](const FrontierClaim& c) { return c.robot == mappers[i].id(); });
-        if (d.status == MapperStatus::kExploring) {
-          w.set_waypoints(id, d.waypoints_m);
-          if (d.claim) claims.push_back(*d.claim);
-        } else {
-          w.stop(id);
+        refresh_view();
+        decide_for(i, pose);
+      }
+      if (params.share_reached) {
+        for (const Eigen::Vector2d& g : mappers[i].take_reached()) {
+          for (std::size_t j = 0; j < mappers.size(); ++j) {
+            if (j != i) mappers[j].teammate_reached(g);
+          }
         }
       }
       if (mappers[i].status() == MapperStatus::kExploring) all_done = false;
+    }
+    if (all_done) {
+      // Nobody is on the way to a frontier. The map is done when no mapper has one left to
+      // go to on the latest map; the idle ones last looked up to replan_period_s ago, on an
+      // older view, so all of them look again now, on one view, rather than the run waiting
+      // until each happens to be idle at the same tick of its own re-polls.
+      refresh_view();
+      for (std::size_t i = 0; i < mappers.size(); ++i) {
+        if (mappers[i].status() != MapperStatus::kNoFrontier) continue;
+        decide_for(i, pose_of(i));
+        if (mappers[i].status() == MapperStatus::kExploring) all_done = false;
+      }
     }
     if (params.snapshot_period_s && params.on_snapshot && t >= next_snapshot_s) {
       params.on_snapshot(t, fusion.to_grid());

@@ -53,6 +53,7 @@ Expected<FuseResult, MappingError> LogOddsMap::fuse_at(const ScanMessage& scan, 
   const Eigen::Vector2d origin(x_m, y_m);
   const double usable_m = std::min(params_.usable_range_m, scan.max_range_m);
   for (std::size_t i = 0; i < scan.ranges_mm.size(); ++i) {
+    if (scan.ranges_mm[i] == ScanMessage::kNoReadingMm) continue;
     const double range_m = scan.ranges_mm[i] / 1000.0;
     const double angle = yaw_rad + scan.angle_min_rad + static_cast<double>(i) *
                                                              scan.angle_increment_rad;

@@ -9,6 +9,45 @@
 
 namespace centibots::mapping {
 
+namespace {
+/// Per cell of `coarse` (`factor` x `factor` cells of `map` each): the distance in metres from
+/// its centre to the nearest obstacle of `map`, taken as the mean over its cells (exact
+/// across a straight wall). Measured on the map's own cells, not the coarse ones, whose
+/// walls are up to a coarse cell thicker (a coarse cell is occupied when any of its cells
+/// is) and whose distances step by a coarse cell: clearance, hard and soft, then follows
+/// the walls the laser saw.
+std::vector<float> coarse_clearance_m(const OccupancyGrid& map, const OccupancyGrid& coarse,
+                                      int factor, const InflationOptions& opt) {
+  const std::vector<float> fine = obstacle_distance_m(map, opt);
+  if (factor <= 1) return fine;
+  std::vector<float> sum(coarse.cell_count(), 0.0f);
+  std::vector<int> count(coarse.cell_count(), 0);
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      const std::size_t c = coarse.index({x / factor, y / factor});
+      sum[c] += fine[map.index({x, y})];  // infinity (no obstacle anywhere) stays infinity
+      ++count[c];
+    }
+  }
+  for (std::size_t c = 0; c < sum.size(); ++c) sum[c] /= static_cast<float>(count[c]);
+  return sum;
+}
+}  // namespace
+
+OccupancyGrid passable(const PlanningView& view, double radius_m) {
+  OccupancyGrid out = view.coarse;
+  auto& data = out.data();
+  const double limit = radius_m + 1e-6;  // a radius of exactly k cells includes the k-th ring
+  const int occupied_min = InflationOptions{}.occupied_min_value;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    // the free test of inflate_obstacles: unknown stays unknown, walls stay walls
+    if (data[i] >= 0 && data[i] < occupied_min && view.clearance_m[i] <= limit) {
+      data[i] = OccupancyGrid::kOccupied;
+    }
+  }
+  return out;
+}
+
 PlanningView build_planning_view(const OccupancyGrid& map, const MapperParams& params) {
   PlanningView view;
   const int factor =
@@ -19,14 +58,14 @@ PlanningView build_planning_view(const OccupancyGrid& map, const MapperParams& p
   InflationOptions opt;
   opt.unknown_is_obstacle = false;
   const double hard_m = params.robot_radius_m + params.clearance_margin_m;
-  view.inflated = inflate_obstacles(view.coarse, hard_m, opt);
-  const std::vector<float> distance_m = obstacle_distance_m(view.coarse, opt);
-  view.weight.assign(distance_m.size(), 1.0f);
+  view.clearance_m = coarse_clearance_m(map, view.coarse, factor, opt);
+  view.inflated = passable(view, hard_m);
+  view.weight.assign(view.clearance_m.size(), 1.0f);
   if (params.preferred_clearance_m > 0.0) {
-    for (std::size_t i = 0; i < distance_m.size(); ++i) {
-      const double deficit = std::clamp(
-          (hard_m + params.preferred_clearance_m - distance_m[i]) / params.preferred_clearance_m,
-          0.0, 1.0);
+    for (std::size_t i = 0; i < view.clearance_m.size(); ++i) {
+      const double deficit = std::clamp((hard_m + params.preferred_clearance_m - view.clearance_m[i]) /
+                                            params.preferred_clearance_m,
+                                        0.0, 1.0);
       view.weight[i] = static_cast<float>(1.0 + params.clearance_weight * deficit);
     }
   }
@@ -112,6 +151,7 @@ bool MapperBehaviour::needs_goal(double now_s, const MapperPose& pose, bool wayp
     // Reached: whatever is still unknown here cannot be seen from here. The robot moves
     // freely again, so goals it gave up while stuck are worth another try.
     blacklist_.push_back(*goal_);
+    reached_.push_back(*goal_);
     retry_stuck();
     committed_.reset();
     return true;
@@ -232,9 +272,7 @@ MapperDecision MapperBehaviour::choose(const PlanningView& view, const Eigen::Ve
   };
   plan_from(grid);
   if (!path) {
-    InflationOptions opt;
-    opt.unknown_is_obstacle = false;
-    plan_from(inflate_obstacles(view.coarse, params_.robot_radius_m + 0.5 * grid.resolution_m(), opt));
+    plan_from(passable(view, params_.robot_radius_m + 0.5 * grid.resolution_m()));
   }
   if (!path) {
     if (best_cell) give_up_stuck(grid.cell_center(*best_cell));

@@ -13,6 +13,7 @@ centibots_add_test(mapping_tests
     scan_sync_test.cpp
     planning_view_test.cpp
     give_up_test.cpp
+    teamwork_test.cpp
   DEPS centibots::mapping centibots::mapping_sim
   LABELS mapping
   TIMEOUT 120)

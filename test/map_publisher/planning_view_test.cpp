@@ -15,19 +15,20 @@ namespace {
 
 constexpr double kRes = 0.1;
 
-/// Two 3 m x 3 m rooms side by side at 0.1 m, split by a wall at x = 3.0..3.1 m with a door
-/// `door_cells` cells wide in its middle; everything known free except the wall.
-OccupancyGrid two_rooms(int door_cells) {
-  OccupancyGrid g(62, 30, kRes, Eigen::Vector2d::Zero(), OccupancyGrid::kFree);
-  for (int x = 0; x < 62; ++x) {
+/// Two 3 m x 3 m rooms side by side at 0.1 m / `scale`, split by a 0.1 m wall at x = 3.0 m
+/// with a door `door_cells` cells wide in its middle; everything known free except walls.
+OccupancyGrid two_rooms(int door_cells, int scale = 1) {
+  const int w = 62 * scale, h = 30 * scale;
+  OccupancyGrid g(w, h, kRes / scale, Eigen::Vector2d::Zero(), OccupancyGrid::kFree);
+  for (int x = 0; x < w; ++x) {
     g.set({x, 0}, OccupancyGrid::kOccupied);
-    g.set({x, 29}, OccupancyGrid::kOccupied);
+    g.set({x, h - 1}, OccupancyGrid::kOccupied);
   }
-  for (int y = 0; y < 30; ++y) {
+  for (int y = 0; y < h; ++y) {
     g.set({0, y}, OccupancyGrid::kOccupied);
-    g.set({61, y}, OccupancyGrid::kOccupied);
-    const bool door = y >= 15 - door_cells / 2 && y < 15 - door_cells / 2 + door_cells;
-    if (!door) g.set({30, y}, OccupancyGrid::kOccupied);
+    g.set({w - 1, y}, OccupancyGrid::kOccupied);
+    const bool door = y >= h / 2 - door_cells / 2 && y < h / 2 - door_cells / 2 + door_cells;
+    for (int x = 30 * scale; x < 31 * scale && !door; ++x) g.set({x, y}, OccupancyGrid::kOccupied);
   }
   return g;
 }
@@ -43,6 +44,29 @@ TEST(PlanningView, EightyCentimetreDoorStaysOpen) {
   // A 0.4 m gap is no door for a 0.5 m robot.
   const PlanningView shut = build_planning_view(two_rooms(4), p);
   EXPECT_FALSE(cost_field(shut.inflated, left).reachable(shut.inflated, right));
+}
+
+TEST(PlanningView, ClearanceIsMeasuredOnTheMapsOwnCells) {
+  // The map at 0.05 m, planned on at 0.1 m: two rooms split by a 0.1 m wall with an 0.8 m
+  // door, or a 0.4 m gap; the clearance comes from the 0.05 m cells (session 8).
+  MapperParams p;
+  p.planning_resolution_m = kRes;
+  const PlanningView view = build_planning_view(two_rooms(16, 2), p);
+  ASSERT_EQ(view.coarse.resolution_m(), kRes);
+  ASSERT_EQ(view.clearance_m.size(), view.coarse.cell_count());
+  // A free coarse cell next to the wall: its 0.05 m cells lie 0.05 and 0.1 m from it, so its
+  // centre 0.075 m (the coarse map's own distance would say 0.1 m).
+  EXPECT_NEAR(view.clearance_m[view.coarse.index({29, 5})], 0.075, 1e-6);
+  EXPECT_EQ(passable(view, p.robot_radius_m + p.clearance_margin_m).data(), view.inflated.data());
+  const CellIndex left{10, 15}, right{50, 15};
+  ASSERT_TRUE(view.inflated.is_free(left));
+  EXPECT_TRUE(cost_field(view.inflated, left, 3, std::numeric_limits<float>::infinity(), view.weight)
+                  .reachable(view.inflated, right));
+  const PlanningView shut = build_planning_view(two_rooms(8, 2), p);
+  EXPECT_FALSE(cost_field(shut.inflated, left).reachable(shut.inflated, right));
+  // Even the body alone (the mapper's last resort) does not fit through 0.4 m.
+  const OccupancyGrid body = passable(shut, p.robot_radius_m + 0.5 * kRes);
+  EXPECT_FALSE(cost_field(body, left).reachable(body, right));
 }
 
 TEST(PlanningView, WeightIsOneInTheOpenAndHigherNearWalls) {

@@ -25,6 +25,16 @@ struct ExplorationParams {
   /// Odometry noise on the mappers (sigma per metre / per radian); the scans are then fused
   /// at the odometry pose, as a real mapper would report them. Unset: exact poses.
   std::optional<double> odometry_sigma_per_m;
+  /// A mapper drops the beams that end within a teammate's body radius plus this
+  /// (teammate_mask.hpp: bodies fused as walls sealed doors and made frontiers that moved
+  /// with the team). Unset: teammates are fused like walls.
+  std::optional<double> teammate_mask_margin_m = 0.15;
+  /// a mapper with no reachable frontier turns in place at this rate (rad/s) until it has
+  /// one again (its laser sees 180 degrees), as the multi-process mapper does
+  double idle_turn_radps = 0.6;
+  /// each mapper learns the goals the others reached (MapperBehaviour::teammate_reached);
+  /// off: each finds out for itself that the unknown left there cannot be resolved
+  bool share_reached = true;
   /// calls on_snapshot every this many sim seconds (and at the end)
   std::optional<double> snapshot_period_s;
   std::function<void(double time_s, const OccupancyGrid& map)> on_snapshot;
@@ -36,7 +46,7 @@ struct ExplorationParams {
 
 struct ExplorationResult {
   OccupancyGrid map;
-  /// sim seconds until every mapper reported no reachable frontier (or the limit)
+  /// sim seconds until no mapper had a reachable frontier left on the map (or the limit)
   double time_s = 0.0;
   bool complete = false;
   MapQuality quality;

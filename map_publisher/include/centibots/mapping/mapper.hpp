@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "centibots/common/occupancy_grid.hpp"
@@ -74,15 +75,21 @@ struct MapperParams {
 };
 
 /// What every mapper plans on, built once per map update and shared by robots that plan at
-/// the same moment: the downsampled map, its inflated copy, the per-cell path weight (>= 1,
-/// higher near walls) and the frontiers.
+/// the same moment: the downsampled map, each coarse cell's clearance, the inflated copy,
+/// the per-cell path weight (>= 1, higher near walls) and the frontiers.
 struct PlanningView {
   OccupancyGrid coarse;
+  /// per coarse cell: metres from its map cells to the nearest obstacle cell of the map (not
+  /// of `coarse`, whose walls are up to a cell thicker)
+  std::vector<float> clearance_m;
   OccupancyGrid inflated;
   std::vector<float> weight;
   std::vector<Frontier> frontiers;
 };
 PlanningView build_planning_view(const OccupancyGrid& map, const MapperParams& params);
+/// `view.coarse` with every free cell whose clearance is at most `radius_m` occupied: the
+/// space a disc of that radius can drive on (view.inflated is this at the hard clearance).
+OccupancyGrid passable(const PlanningView& view, double radius_m);
 
 struct MapperPose {
   double x_m = 0.0;
@@ -115,8 +122,17 @@ class MapperBehaviour {
   /// Chooses the next goal (Burgard et al. 2005 utility with claims heard from others).
   MapperDecision decide(const PlanningView& view, const MapperPose& pose, double now_s,
                         const std::vector<FrontierClaim>& heard_claims);
-  /// goals not chosen again: reached, or given up as stuck max_stuck_tries times
+  /// goals not chosen again: reached (by this robot or, told by teammate_reached, another),
+  /// or given up as stuck max_stuck_tries times
   [[nodiscard]] std::size_t blacklist_size() const { return blacklist_.size(); }
+  /// The goals this robot reached since the last call, for its teammates' teammate_reached.
+  std::vector<Eigen::Vector2d> take_reached() { return std::exchange(reached_, {}); }
+  /// A teammate stood at `goal_m`: the unknown still bordering it there is what a laser
+  /// cannot resolve from there, so this robot does not drive there to find that out again
+  /// (each mapper visiting every such spot in turn was most of the time a team of six
+  /// spent after the office was mapped). Goals given up as stuck are not shared: another
+  /// body, from another side, may get there.
+  void teammate_reached(const Eigen::Vector2d& goal_m) { blacklist_.push_back(goal_m); }
   /// goals given up as stuck that are not chosen until the robot reaches a goal
   [[nodiscard]] std::size_t stuck_list_size() const {
     return static_cast<std::size_t>(std::count_if(stuck_list_.begin(), stuck_list_.end(),
@@ -151,6 +167,8 @@ class MapperBehaviour {
   /// goals reached (the unknown left there cannot be seen from there) or given up as stuck
   /// max_stuck_tries times: kept for good
   std::vector<Eigen::Vector2d> blacklist_;
+  /// own goals reached that take_reached has not handed out yet
+  std::vector<Eigen::Vector2d> reached_;
   /// goals given up as stuck or unplannable: the cause may be where the robot was, not the
   /// goal, so these stop counting (active = false) when the robot reaches a goal, and before
   /// it would end its mapping on them (a mapper ends only when no frontier is reachable),

@@ -32,7 +32,9 @@ struct ScanMessage {
   double angle_min_rad = 0.0;
   double angle_increment_rad = 0.0;
   double max_range_m = 0.0;
+  /// a range of 0 is no reading (a beam the mapper masked: teammate_mask.hpp); fused as nothing
   std::vector<std::uint16_t> ranges_mm;
+  static constexpr std::uint16_t kNoReadingMm = 0;
   [[nodiscard]] ScanId id() const { return {robot, sequence}; }
   NLOHMANN_DEFINE_TYPE_INTRUSIVE(ScanMessage, robot, sequence, stamp_s, x_m, y_m, yaw_rad,
                                  angle_min_rad, angle_increment_rad, max_range_m, ranges_mm)
