@@ -33,7 +33,7 @@ mapper:
   # explorers waiting in the start room nobody relays them, and map_publisher's
   # max_mapping_s then cut mapping with what had reached it (0.54 of the office at 1800 s
   # in a 100-robot run, 2026-12-17). After this budget each mapper drives home and hands
-  # every scan over before the cut. In-process, 6 mappers map the office in ~800-1400 s.
+  # every scan over before the cut. In-process (no budget), 6 mappers map the office in ~700 s.
   time_budget_s: 1200.0
   battery_reserve: 0.2
   return_home: true
