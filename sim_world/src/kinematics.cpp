@@ -84,6 +84,54 @@ Pose2d integrate_pose(const Pose2d& p, const Twist& t, double dt, Eigen::Vector2
   return out;
 }
 
+// ---- WaypointFollower
+namespace {
+/// Shortest time to turn by `angle_rad` from rest to rest: full angular acceleration, then
+/// (for long turns) the turn-rate limit, then full deceleration.
+double turn_time_s(double angle_rad, const DriveLimits& l) {
+  const double a = std::abs(angle_rad);
+  const double w = l.max_turn_rate_radps;
+  const double alpha = l.max_angular_accel_radps2;
+  if (a * alpha <= w * w) return 2.0 * std::sqrt(a / alpha);
+  return a / w + w / alpha;
+}
+}  // namespace
+
+WaypointFollower::WaypointFollower(std::vector<Eigen::Vector2d> waypoints, double tolerance_m)
+    : waypoints_(std::move(waypoints)), tolerance_m_(tolerance_m) {
+  const std::size_t n = waypoints_.size();
+  leg_m_.assign(n, 0.0);
+  turn_rad_.assign(n, 0.0);
+  for (std::size_t j = 0; j + 1 < n; ++j) leg_m_[j] = (waypoints_[j + 1] - waypoints_[j]).norm();
+  for (std::size_t j = 1; j + 1 < n; ++j) {
+    turn_rad_[j] = turn_between(j, waypoints_[j] - waypoints_[j - 1]);
+  }
+}
+
+double WaypointFollower::turn_between(std::size_t j, const Eigen::Vector2d& in) const {
+  const Eigen::Vector2d out = waypoints_[j + 1] - waypoints_[j];
+  const double cross = in.x() * out.y() - in.y() * out.x();
+  return std::abs(std::atan2(cross, in.dot(out)));
+}
+
+double WaypointFollower::turning_speed(double heading_error_rad, double sin_error,
+                                       const DriveLimits& l) const {
+  const double e = std::abs(heading_error_rad);
+  if (e >= kTurnInPlaceRad) return 0.0;
+  // While the error is turned away (in turn_time_s, falling from e to 0) the robot moves
+  // sideways off the line it should be on at about v sin(e) / 2 on average.
+  const double drift_s = 0.5 * turn_time_s(e, l) * std::abs(sin_error);
+  if (drift_s * l.max_speed_mps <= tolerance_m_) return l.max_speed_mps;
+  return tolerance_m_ / drift_s;
+}
+
+void WaypointFollower::cache_corner_speeds(const DriveLimits& l) {
+  cached_limits_ = l;
+  corner_speed_.assign(waypoints_.size(), 0.0);
+  for (std::size_t j = 0; j + 1 < waypoints_.size(); ++j)
+    corner_speed_[j] = turning_speed(turn_rad_[j], std::sin(turn_rad_[j]), l);
+}
+
 Twist WaypointFollower::command(const Pose2d& pose, const DriveLimits& l) {
   return command(pose, heading_of(pose), l);
 }
@@ -91,28 +139,69 @@ Twist WaypointFollower::command(const Pose2d& pose, const DriveLimits& l) {
 Twist WaypointFollower::command(const Pose2d& pose, const Eigen::Vector2d& heading,
                                 const DriveLimits& l) {
   const Eigen::Vector2d at = pose.position();
+  if (!started_) start(at);
   const double tolerance2 = tolerance_m_ * tolerance_m_;
   while (next_ < waypoints_.size() && (waypoints_[next_] - at).squaredNorm() <= tolerance2) {
     ++next_;
   }
   if (done()) return {};
-  const Eigen::Vector2d to = waypoints_[next_] - at;
-  // The waypoint in the robot's frame: how far ahead and to the left it lies.
+  if (!same_limits(l)) cache_corner_speeds(l);
+  // Steer for a point kLookaheadM ahead on the leg (pure pursuit: R. C. Coulter, CMU-RI-TR-
+  // 92-01, 1992), not for the waypoint: a robot put off the leg (by a turn, a bump) comes
+  // back onto it, and the leg is what the planner checked for clearance; a straight line
+  // from off the leg to the waypoint may clip the wall corner the leg grazes.
+  const Eigen::Vector2d target = waypoints_[next_];
+  const Eigen::Vector2d from = next_ == 0 ? start_ : waypoints_[next_ - 1];
+  const double leg_m = next_ == 0 ? start_leg_m_ : leg_m_[next_ - 1];
+  Eigen::Vector2d aim = target;
+  if (leg_m > 0.0) {
+    const Eigen::Vector2d u = (target - from) / leg_m;
+    const double s = (at - from).dot(u) + kLookaheadM;
+    if (s < leg_m) aim = from + std::max(s, 0.0) * u;
+  }
+  const Eigen::Vector2d to = aim - at;
+  // The aim point in the robot's frame: how far ahead and to the left it lies.
   const double ahead = heading.dot(to);
   const double left = heading.x() * to.y() - heading.y() * to.x();
   const double heading_error = small_atan2(left, ahead);
-  const double distance = to.norm();
-  // Proportional turn with a gain of 2/s, saturating at the turn-rate limit.
-  const double w = std::clamp(2.0 * heading_error, -l.max_turn_rate_radps, l.max_turn_rate_radps);
-  // Turn in place when far off heading; otherwise slow down with the heading error.
-  constexpr double kDriveCone = M_PI / 3.0;
-  const double cos_error = distance > 0.0 ? ahead / distance : 1.0;
-  double v = std::abs(heading_error) > kDriveCone ? 0.0 : l.max_speed_mps * cos_error;
-  if (next_ + 1 == waypoints_.size()) {
-    // Brake to stop on the last waypoint: v <= sqrt(2 a d).
-    v = std::min(v, std::sqrt(2.0 * l.max_accel_mps2 * distance));
+  const double aim_m = to.norm();
+  // Turn so as to stop turning when facing the aim point: no faster than the deceleration
+  // allows (sqrt(2 alpha e), with a margin for the tick), proportional near zero.
+  const double e = std::abs(heading_error);
+  const double w_mag = std::min({l.max_turn_rate_radps,
+                                 std::sqrt(2.0 * kAccelMargin * l.max_angular_accel_radps2 * e),
+                                 kTurnGain * e});
+  const double w = std::copysign(w_mag, heading_error);
+  // Speed: slow enough that the heading error is turned away within about the tolerance of
+  // sideways drift, and slow enough to brake for every corner ahead down to the speed at
+  // which that corner's turn drifts as little, reaching it within tolerance.
+  double v = turning_speed(heading_error, aim_m > 0.0 ? left / aim_m : 0.0, l);
+  const double two_decel = 2.0 * kAccelMargin * l.max_accel_mps2;
+  // Corners farther than a full stop from top speed cannot bind.
+  const double horizon_m = l.max_speed_mps * l.max_speed_mps / two_decel;
+  double along_m = (target - at).norm();  // path length to waypoint j
+  for (std::size_t j = next_; j < waypoints_.size() && v > 0.0; ++j) {
+    if (j + 1 == waypoints_.size()) {
+      v = std::min(v, std::sqrt(2.0 * l.max_accel_mps2 * along_m));  // stop on the last one
+      break;
+    }
+    // Down to the corner's speed halfway into its tolerance, so the robot still gets there.
+    const double to_switch = std::max(0.0, along_m - 0.5 * tolerance_m_);
+    v = std::min(v, std::sqrt(corner_speed_[j] * corner_speed_[j] + two_decel * to_switch));
+    if (to_switch > horizon_m) break;
+    along_m += leg_m_[j];
   }
   return {v, w};
+}
+
+void WaypointFollower::start(const Eigen::Vector2d& at) {
+  started_ = true;
+  start_ = at;
+  if (waypoints_.empty()) return;
+  start_leg_m_ = (waypoints_.front() - at).norm();
+  if (waypoints_.size() > 1 && start_leg_m_ > 0.0) {
+    turn_rad_[0] = turn_between(0, waypoints_.front() - at);
+  }
 }
 
 }  // namespace centibots::world

@@ -64,23 +64,6 @@ TEST(WorldKinematics, CarriedHeadingMatchesTheYawOverManySteps) {
   EXPECT_NEAR(wrap_angle(carried.yaw_rad - fresh.yaw_rad), 0.0, 1e-12);
 }
 
-TEST(WorldKinematics, FollowerSteersByTheWaypointBearing) {
-  // Waypoints all around a robot facing +x: the turn is 2/s times the bearing (saturated at
-  // the limit), the speed the limit times its cosine inside the drive cone, else 0.
-  const DriveLimits l{0.75, 0.5, 1.75, 1.75};
-  const Pose2d pose{1.0, 1.0, 0.4};
-  for (const double bearing : {0.0, 0.03, -0.2, 0.3, -0.9, 1.2, 2.5, -3.0}) {
-    const Eigen::Vector2d goal =
-        pose.position() + 5.0 * Eigen::Vector2d(std::cos(pose.yaw_rad + bearing),
-                                                std::sin(pose.yaw_rad + bearing));
-    WaypointFollower f({goal, goal + Eigen::Vector2d(10.0, 0.0)}, 0.1);
-    const Twist c = f.command(pose, l);
-    EXPECT_NEAR(c.w_radps, std::clamp(2.0 * bearing, -1.75, 1.75), 1e-12) << bearing;
-    const double v = std::abs(bearing) > M_PI / 3.0 ? 0.0 : 0.75 * std::cos(bearing);
-    EXPECT_NEAR(c.v_mps, v, 1e-12) << bearing;
-  }
-}
-
 TEST(WorldKinematics, WorldRespectsTypeLimitsAndReachesWaypoints) {
   auto w = test::make_world(test::box_grid(200, 200));
   const RobotTypeConfig type = amigobot();
