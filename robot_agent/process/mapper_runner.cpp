@@ -126,6 +126,7 @@ class MapperRunner {
     if (auto r = map_.fuse(msg); !r) {
       ctx_.log().warn("own scan {} not fused: {}", msg.sequence, r.error().to_string());
     }
+    stood_on(msg);
     dirty_ = true;
     store_.add(msg);
     uplink_.push(std::move(msg));
@@ -140,6 +141,15 @@ class MapperRunner {
       dirty_ = true;
       ++others_fused_;
     }
+    stood_on(s);
+  }
+
+  /// Where a mapper took a scan is free ground on the own map, whatever lasers saw of its
+  /// body there (LogOddsMap::mark_stood_on, as map_publisher does): two mappers meeting on
+  /// the way home each had the other fused as a wall, and found no path home (CI, 2026-12-17).
+  void stood_on(const mapping::ScanMessage& s) {
+    const double r = config_.behaviour.robot_radius_m + 0.5 * map_.geometry().resolution_m();
+    if (map_.mark_stood_on({s.x_m, s.y_m}, r) > 0) dirty_ = true;
   }
 
   /// Robots that map (their claims, scans or digests were heard): the digest exchange and
