@@ -70,7 +70,7 @@ class FusePublisher {
     rad.on<robot::RobotStatusMsg>([this](const radio::Envelope&, const robot::RobotStatusMsg& m) {
       const bool mapper = registry_mappers_.count(m.robot) != 0;
       const double r = mapper ? config_.mapper_radius_m : config_.explorer_radius_m;
-      if (r > 0) core_.on_robot_at({m.position_m.x_m, m.position_m.y_m}, r + half_cell());
+      core_.on_robot_at({m.position_m.x_m, m.position_m.y_m}, r);
     });
     rad.on<mapping::FrontierClaim>([this](const radio::Envelope& e, const mapping::FrontierClaim& c) {
       heard_[c.robot] = e.source;
@@ -126,8 +126,6 @@ class FusePublisher {
  private:
   double now() const { return ctx_.clock().now_s(); }
 
-  double half_cell() const { return 0.5 * core_.map().geometry().resolution_m(); }
-
   void on_scan(const radio::Envelope& e, const mapping::ScanMessage& s) {
     heard_[s.robot] = e.source;
     auto r = core_.on_scan(s, now());
@@ -135,7 +133,7 @@ class FusePublisher {
       ctx_.log().warn("scan {}/{} from {} refused: {}", s.robot, s.sequence, e.source, r.error().to_string());
       return;
     }
-    if (config_.mapper_radius_m > 0) core_.on_robot_at({s.x_m, s.y_m}, config_.mapper_radius_m + half_cell());
+    core_.on_robot_at({s.x_m, s.y_m}, config_.mapper_radius_m);
     acks_[e.source].robot = s.robot;
     acks_[e.source].sequences.push_back(s.sequence);
     if (*r == mapping::FuseResult::kDuplicate) ++duplicates_;
@@ -152,7 +150,7 @@ class FusePublisher {
       return;
     }
     ++carried_;
-    if (config_.mapper_radius_m > 0) core_.on_robot_at({s.x_m, s.y_m}, config_.mapper_radius_m + half_cell());
+    core_.on_robot_at({s.x_m, s.y_m}, config_.mapper_radius_m);
     store_.add(s);
   }
 

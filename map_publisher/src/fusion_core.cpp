@@ -36,8 +36,8 @@ void FusionCore::refresh_complete(std::uint32_t robot) {
   m.complete = all;
 }
 
-bool FusionCore::on_robot_at(const Eigen::Vector2d& position_m, double radius_m) {
-  if (over_ || map_.mark_stood_on(position_m, radius_m) == 0) return false;
+bool FusionCore::on_robot_at(const Eigen::Vector2d& position_m, double body_radius_m) {
+  if (over_ || map_.mark_body(position_m, body_radius_m) == 0) return false;
   ++changes_;
   return true;
 }

@@ -49,7 +49,12 @@ int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, Lin
   bool have_final_map = false;
   const auto follow_map = [&](double now_s) {
     if (fused_map == nullptr || have_final_map) return;
-    auto u = fused_map->take_newer();
+    auto taken = fused_map->take_newer();
+    if (!taken) {
+      ctx.log().warn("{}: planning on the map it had", taken.error());
+      return;
+    }
+    const auto& u = *taken;
     if (!u) return;
     if (!u->final && now_s < next_map_s) return;
     next_map_s = now_s + kGrowingMapPeriodS;

@@ -16,15 +16,15 @@ GridFollower::GridFollower(Participant& participant) : participant_(participant)
 
 GridFollower::~GridFollower() { participant_.delete_reader(reader_); }
 
-std::optional<GridFollower::Update> GridFollower::take_newer() {
-  if (reader_ == nullptr) return std::nullopt;
+Expected<std::optional<GridFollower::Update>, std::string> GridFollower::take_newer() {
+  if (reader_ == nullptr) return std::optional<Update>{};
   std::optional<msg::OccupancyGridMsg> newest;
   msg::OccupancyGridMsg m;
   dds::SampleInfo info;
   while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
     if (info.valid_data && (!newest || m.version() > newest->version())) newest = m;
   }
-  if (!newest || newest->version() <= version_) return std::nullopt;
+  if (!newest || newest->version() <= version_) return std::optional<Update>{};
   twin::MapOffer offer;
   offer.version = newest->version();
   offer.resolution_m = newest->resolution_m();
@@ -35,13 +35,9 @@ std::optional<GridFollower::Update> GridFollower::take_newer() {
   offer.cells_z = newest->cells_z();
   offer.final = newest->final();
   auto grid = twin::decode_map(offer);
-  if (!grid) {
-    ++bad_samples_;
-    last_error_ = grid.error();
-    return std::nullopt;
-  }
+  if (!grid) return unexpected("fused map v" + std::to_string(offer.version) + ": " + grid.error());
   version_ = offer.version;
-  return Update{std::move(*grid), offer.version, offer.final};
+  return std::optional<Update>(Update{std::move(*grid), offer.version, offer.final});
 }
 
 }  // namespace centibots

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "centibots/common/expected.hpp"
 #include "centibots/common/occupancy_grid.hpp"
 #include "centibots/services/participant.hpp"
 
@@ -28,17 +29,13 @@ class GridFollower {
     bool final = false;
   };
   /// The newest map received since the last call, when it is newer than the last one
-  /// returned; a sample that does not decode is counted and skipped.
-  std::optional<Update> take_newer();
-  [[nodiscard]] std::uint64_t bad_samples() const { return bad_samples_; }
-  [[nodiscard]] const std::string& last_error() const { return last_error_; }
+  /// returned (nullopt: none); an error when that sample does not decode.
+  Expected<std::optional<Update>, std::string> take_newer();
 
  private:
   Participant& participant_;
   dds::DataReader* reader_ = nullptr;
   std::uint32_t version_ = 0;
-  std::uint64_t bad_samples_ = 0;
-  std::string last_error_;
 };
 
 }  // namespace centibots

@@ -148,8 +148,7 @@ class MapperRunner {
   /// body there (LogOddsMap::mark_stood_on, as map_publisher does): two mappers meeting on
   /// the way home each had the other fused as a wall, and found no path home (CI, 2026-12-17).
   void stood_on(const mapping::ScanMessage& s) {
-    const double r = config_.behaviour.robot_radius_m + 0.5 * map_.geometry().resolution_m();
-    if (map_.mark_stood_on({s.x_m, s.y_m}, r) > 0) dirty_ = true;
+    if (map_.mark_body({s.x_m, s.y_m}, config_.behaviour.robot_radius_m) > 0) dirty_ = true;
   }
 
   /// Robots that map (their claims, scans or digests were heard): the digest exchange and

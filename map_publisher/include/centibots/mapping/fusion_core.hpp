@@ -39,10 +39,10 @@ class FusionCore {
 
   /// Fuses a scan (a duplicate is not fused again but is acknowledged all the same).
   Expected<FuseResult, MappingError> on_scan(const ScanMessage& scan, double now_s);
-  /// A robot was at `position_m` (its status, or a scan's pose): the ground under it is free
-  /// (LogOddsMap::mark_stood_on with `radius_m`). Ignored once mapping is over, so the final
-  /// map stays what it was. Returns whether any cell changed.
-  bool on_robot_at(const Eigen::Vector2d& position_m, double radius_m);
+  /// A robot of `body_radius_m` was at `position_m` (its status, or a scan's pose): the
+  /// ground under it is free (LogOddsMap::mark_body). Ignored once mapping is over, so the
+  /// final map stays what it was. Returns whether any cell changed.
+  bool on_robot_at(const Eigen::Vector2d& position_m, double body_radius_m);
   /// Records a mapper's end; the reply says whether every scan it sent is in.
   MapperDoneAck on_done(const MapperDone& done, double now_s);
 

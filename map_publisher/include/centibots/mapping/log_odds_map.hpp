@@ -70,6 +70,11 @@ class LogOddsMap {
   /// and no wall cell (a body never overlaps a wall, so a wall cell's centre is at least its
   /// radius plus half a cell away). Returns how many cells were newly marked.
   std::size_t mark_stood_on(const Eigen::Vector2d& center_m, double radius_m);
+  /// mark_stood_on for a body of `body_radius_m` at `center_m`: its radius plus half a cell
+  /// (nothing when the radius is 0: turned off).
+  std::size_t mark_body(const Eigen::Vector2d& center_m, double body_radius_m) {
+    return body_radius_m > 0.0 ? mark_stood_on(center_m, body_radius_m + 0.5 * geometry_.resolution_m()) : 0;
+  }
   [[nodiscard]] bool stood_on(CellIndex c) const { return stood_on_[geometry_.index(c)] != 0; }
   [[nodiscard]] float log_odds(CellIndex c) const { return cells_[geometry_.index(c)]; }
   [[nodiscard]] const OccupancyGrid& geometry() const { return geometry_; }
