@@ -7,5 +7,6 @@ centibots_add_library(robot
     src/make_way.cpp
     src/messages.cpp
     src/path_planner.cpp
+    src/sweep_view.cpp
   DEPS centibots::common centibots::dispatch nlohmann_json::nlohmann_json Eigen3::Eigen)
 add_subdirectory(twin)

@@ -5,6 +5,7 @@
 #include "centibots/common/radio_queue.hpp"
 #include "centibots/dispatch/dispatcher_config.hpp"
 #include "centibots/robot/brain.hpp"
+#include "centibots/robot/planning_inflation.hpp"
 #include "centibots/spare/planner.hpp"
 #include "centibots/twin/mission_config.hpp"
 #include "centibots/twin/tg_travel_cost.hpp"
@@ -14,8 +15,6 @@ namespace {
 
 /// Brain step period, sim seconds: acts poll the body this often.
 constexpr double kStepPeriodS = 0.2;
-/// Path-planning inflation: the AmigoBot's radius plus a margin (as in the twin).
-constexpr double kInflationM = 0.14 + 0.06;
 /// While mapping goes on, a newer fused map replaces the planner's at most this often (sim
 /// seconds): the robots only wait then, and a hundred of them re-inflating every published
 /// map would cost a core. The final map replaces it at once.
@@ -28,12 +27,21 @@ BrainSetup read_brain_setup(const YAML::Node& root, ConfigErrors& errors) {
   s.mission = twin::read_mission_config(root, errors);
   s.dispatcher = dispatch::read_dispatcher_config(root["dispatcher"], "dispatcher", errors);
   s.chooser = dispatch::read_chooser_config(root["chooser"], "chooser", errors);
+  // sim_world reads and reports its own section; only the types are needed here.
+  s.robot_types = world::read_robot_types(root["sim_world"]["robot_types"], "sim_world.robot_types", errors);
   return s;
 }
 
-int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, LinkedBody& body,
-              radio::Transport& transport, std::optional<Eigen::Vector2d> home_m, GridFollower* fused_map) {
+int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, const std::string& body_type,
+              LinkedBody& body, radio::Transport& transport, std::optional<Eigen::Vector2d> home_m,
+              GridFollower* fused_map) {
   const BrainSetup* setup = &setup_in;
+  const auto type = setup->robot_types.find(body_type);
+  if (type == setup->robot_types.end()) {
+    ctx.log().error("body type '{}' is not among sim_world.robot_types", body_type);
+    return 2;
+  }
+  const double inflation_m = robot::planning_inflation_m(type->second.radius_m);
   const std::string map_file = twin::mission_map_file(setup->mission);
   auto grid = load_map_server(map_file);
   if (!grid) {
@@ -44,7 +52,7 @@ int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, Lin
   // map_publisher grows it, never on the building's file (which only gives the extent).
   robot::PathPlanner planner(fused_map != nullptr
                                  ? OccupancyGrid(grid->width(), grid->height(), grid->resolution_m(), grid->origin_m())
-                                 : inflate_obstacles(*grid, kInflationM));
+                                 : inflate_obstacles(*grid, inflation_m));
   double next_map_s = 0.0;
   bool have_final_map = false;
   const auto follow_map = [&](double now_s) {
@@ -58,7 +66,7 @@ int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, Lin
     if (!u) return;
     if (!u->final && now_s < next_map_s) return;
     next_map_s = now_s + kGrowingMapPeriodS;
-    planner = robot::PathPlanner(inflate_obstacles(u->grid, kInflationM));
+    planner = robot::PathPlanner(inflate_obstacles(u->grid, inflation_m));
     have_final_map = u->final;
     if (u->final) ctx.log().info("planning on the final fused map (version {})", u->version);
   };

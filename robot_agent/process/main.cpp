@@ -81,9 +81,9 @@ int main(int argc, char** argv) {
     if (config.radio == RadioTransportKind::kSim) transport = std::make_unique<SimRadioTransport>(ctx.participant(), id);
     else transport = std::make_unique<DirectRadioTransport>(ctx.participant(), id);
     std::unique_ptr<LinkedBody> body;
+    const std::string type = config.robot_type.value_or(role == "mapper" ? "pioneer2" : "amigobot");
     if (config.body) {
       body = std::make_unique<LinkedBody>(ctx.participant(), id, role == "mapper");
-      const std::string type = config.robot_type.value_or(role == "mapper" ? "pioneer2" : "amigobot");
       WallClock wall;
       const double started_s = wall.now_s();
       double next_report_s = started_s + kBodyWaitReportPeriodS;
@@ -112,14 +112,14 @@ int main(int argc, char** argv) {
           return 2;
         }
       }
-      if (role != "mapper") return run_brain(ctx, brain_setup, id, *body, *transport, std::nullopt, fused_map.get());
+      if (role != "mapper") return run_brain(ctx, brain_setup, id, type, *body, *transport, std::nullopt, fused_map.get());
       const MapperExit mapped = run_mapper(ctx, brain_setup.mission, id, *body, *transport);
       if (!mapped.explore_next || ctx.stop_requested()) return mapped.status;
       // Mapping is over: the same robot searches (paper: agent roles change with the stage),
       // so a 100-robot mission searches with all 100; the registry says so from now on.
       announcer.update([](ServiceInfo& i) { i.capabilities = {"role:explorer", "laser", "camera"}; });
       ctx.log().info("robot {} switches from mapper to explorer", id);
-      return run_brain(ctx, brain_setup, id, *body, *transport, mapped.home_m, fused_map.get());
+      return run_brain(ctx, brain_setup, id, type, *body, *transport, mapped.home_m, fused_map.get());
     }
     // Idle or scripted: the radio answers nothing but logs the probes it hears.
     auto logger = ctx.logger();

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "centibots/robot/sweep_view.hpp"
+
 namespace centibots::robot {
 namespace {
 double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
@@ -30,11 +32,13 @@ std::string_view GoTo::phase() const {
   return "?";
 }
 
-ActStatus GoTo::give_up(double distance_m, Drive& drive, std::string_view why) {
+ActStatus GoTo::give_up(const Eigen::Vector2d& here_m, double distance_m, Drive& drive, std::string_view why) {
   drive.stop();
-  // Close enough counts as reached: the camera sweep from here covers the node.
-  if (distance_m <= params_.near_enough_m) {
+  // Close enough, with nothing in between, counts as reached: a guard stands watch from
+  // here; a search-for checks what its sweep from here would see.
+  if (distance_m <= params_.near_enough_m && in_straight_sight(planner_, here_m, goal_m_)) {
     phase_ = Phase::kArrived;
+    stopped_short_ = true;
     return ActStatus::kSucceeded;
   }
   phase_ = Phase::kFailed;
@@ -59,7 +63,7 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
     auto path = planner_.plan(p, goal_m_, avoid);
     if (!path && !avoid.empty()) path = planner_.plan(p, goal_m_);  // boxed in: the map's way
     if (!path) {
-      return give_up(d, drive, "no path to the goal");
+      return give_up(p, d, drive, "no path to the goal");
     }
     drive.follow(path->waypoints_m);
     path_cells_ = path->cells_m;
@@ -81,7 +85,7 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
     if (in.now_s - *bumped_since_s_ > params_.evade_after_bumped_s) {
       bumped_since_s_.reset();
       if (evasions_ >= 2 * params_.max_replans) {  // a jam that does not clear: as if stuck
-        return give_up(d, drive, "jammed: evasions did not clear the way");
+        return give_up(p, d, drive, "jammed: evasions did not clear the way");
       }
       ++evasions_;
       const double yaw = in.body.odometry_pose.yaw_rad;
@@ -103,7 +107,7 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
     return ActStatus::kSucceeded;
   }
   if (deadline_s_ && in.now_s > *deadline_s_) {
-    return give_up(d, drive, "time budget spent");
+    return give_up(p, d, drive, "time budget spent");
   }
   if ((p - progress_at_m_).norm() > 0.3) {
     progress_at_m_ = p;
@@ -111,7 +115,7 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
   } else if (in.now_s - progress_s_ > params_.stuck_after_s) {
     // Stuck in a crowd or on a corner: replan from here; give up near the goal.
     if (d <= params_.near_enough_m || replans_ >= params_.max_replans) {
-      return give_up(d, drive, "stuck: replans did not get it moving");
+      return give_up(p, d, drive, "stuck: replans did not get it moving");
     }
     ++replans_;
     phase_ = Phase::kPlanning;
@@ -157,11 +161,9 @@ ActStatus RotateAct::step(const ActInput& in, Drive& drive) {
 SearchForAct::SearchForAct(const PathPlanner& planner, Eigen::Vector2d node_m, ActParams params)
     : planner_(planner), params_(params), go_(planner, std::move(node_m), params), sweep_(2.0 * M_PI, params) {}
 
-bool SearchForAct::node_in_sight(const Eigen::Vector2d& here_m) const {
-  if ((here_m - go_.goal()).norm() > params_.search_in_sight_m) return false;
-  const auto from = planner_.free_cell_near(here_m);
-  const auto to = planner_.free_cell_near(go_.goal());
-  return from && to && planner_.line_of_sight(*from, *to);
+bool SearchForAct::sweep_from_here_will_do(const Eigen::Vector2d& here_m) const {
+  if ((here_m - go_.goal()).norm() <= params_.search_at_node_m) return true;
+  return shared_sweep_view(planner_, here_m, go_.goal(), params_.camera_range_m) >= params_.search_view_fraction;
 }
 
 std::string_view SearchForAct::phase() const {
@@ -180,9 +182,16 @@ ActStatus SearchForAct::step(const ActInput& in, Drive& drive) {
   switch (phase_) {
     case Phase::kTravelling: {
       auto st = go_.step(in, drive);
-      if (st == ActStatus::kFailed && node_in_sight(in.body.odometry_pose.position())) {
-        from_sight_ = true;
-        st = ActStatus::kSucceeded;
+      // Short of the node (a crowd, a blocked door) the sweep from here must stand in for the
+      // one at the node, or the job goes back: a corridor sweep beside a room's wall is not
+      // a search of the room.
+      const bool short_of_node = st == ActStatus::kFailed || (st == ActStatus::kSucceeded && go_.stopped_short());
+      const Eigen::Vector2d here = in.body.odometry_pose.position();
+      if (short_of_node && (here - go_.goal()).norm() <= params_.camera_range_m) {
+        const bool will_do = sweep_from_here_will_do(here);
+        from_sight_ = will_do;
+        view_refused_ = !will_do;
+        st = will_do ? ActStatus::kSucceeded : ActStatus::kFailed;
       }
       if (st == ActStatus::kFailed) phase_ = Phase::kFailed;
       if (st == ActStatus::kSucceeded) {

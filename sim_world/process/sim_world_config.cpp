@@ -4,8 +4,6 @@ namespace centibots {
 
 SimWorldConfig read_sim_world_config(const YAML::Node& root, ConfigErrors& errors) {
   SimWorldConfig c;
-  c.robot_types["amigobot"] = world::amigobot();
-  c.robot_types["pioneer2"] = world::pioneer2();
   ConfigReader r(root["sim_world"], "sim_world", errors);
   r.get("map", c.map);
   {
@@ -13,25 +11,7 @@ SimWorldConfig read_sim_world_config(const YAML::Node& root, ConfigErrors& error
     world::read_world_config(w, c.world);
   }
   world::validate_world_config(c.world, "sim_world.world", errors);
-  if (const auto types = r.raw("robot_types")) {
-    if (!types.IsMap()) {
-      errors.add("sim_world.robot_types", "expected a mapping of type name to robot type");
-    } else {
-      for (const auto& kv : types) {
-        const auto name = kv.first.as<std::string>("");
-        world::RobotTypeConfig t = c.robot_types.contains(name) ? c.robot_types[name] : world::amigobot();
-        t.name = name;
-        const std::string path = "sim_world.robot_types." + name;
-        {
-          ConfigReader tr(kv.second, path, errors);
-          world::read_robot_type(tr, t);
-        }
-        t.name = name;
-        world::validate_robot_type(t, path, errors);
-        c.robot_types[name] = t;
-      }
-    }
-  }
+  c.robot_types = world::read_robot_types(r.raw("robot_types"), "sim_world.robot_types", errors);
   r.get("real_time_factor", c.real_time_factor);
   r.get("as_fast_as_possible", c.as_fast_as_possible);
   r.get("state_period_s", c.state_period_s);

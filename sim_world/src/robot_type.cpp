@@ -120,6 +120,30 @@ void validate_robot_type(const RobotTypeConfig& t, const std::string& path, Conf
   }
 }
 
+std::map<std::string, RobotTypeConfig> read_robot_types(const YAML::Node& types, const std::string& path,
+                                                        ConfigErrors& errors) {
+  std::map<std::string, RobotTypeConfig> out{{"amigobot", amigobot()}, {"pioneer2", pioneer2()}};
+  if (!types) return out;
+  if (!types.IsMap()) {
+    errors.add(path, "expected a mapping of type name to robot type");
+    return out;
+  }
+  for (const auto& kv : types) {
+    const auto name = kv.first.as<std::string>("");
+    RobotTypeConfig t = out.contains(name) ? out[name] : amigobot();
+    t.name = name;
+    const std::string key = path + "." + name;
+    {
+      ConfigReader tr(kv.second, key, errors);
+      read_robot_type(tr, t);
+    }
+    t.name = name;
+    validate_robot_type(t, key, errors);
+    out[name] = t;
+  }
+  return out;
+}
+
 Expected<RobotTypeConfig, std::string> load_robot_type_file(const std::string& path) {
   std::string error;
   const auto node = load_yaml_file(path, error);

@@ -3,6 +3,7 @@
 
 #include "centibots/common/inflation.hpp"
 #include "centibots/robot/acts.hpp"
+#include "centibots/robot/sweep_view.hpp"
 #include "fakes.hpp"
 
 namespace centibots::robot {
@@ -145,24 +146,65 @@ Rig quick_to_give_up() {
   return r;
 }
 
-TEST(SearchForAct, ANodeItCannotReachButSeesIsSweptFromWhereItStands) {
+TEST(SweepView, IsWholeAtTheNodeHighInTheSameRoomAndLowAcrossAWall) {
+  const Rig r;
+  EXPECT_DOUBLE_EQ(shared_sweep_view(r.planner, {8.0, 3.0}, {8.0, 3.0}, 5.0), 1.0);
+  // Three metres apart in the same room (the right one, x > 5 m): nearly the same view.
+  EXPECT_GE(shared_sweep_view(r.planner, {6.0, 3.0}, {9.0, 3.0}, 5.0), 0.8);
+  // One metre apart, the wall at x = 5 m between: each sees its own room.
+  EXPECT_LT(shared_sweep_view(r.planner, {4.5, 1.0}, {5.5, 1.0}, 5.0), 0.3);
+  // Through the door from the other room: a wedge of the node's room only.
+  EXPECT_LT(shared_sweep_view(r.planner, {3.5, 3.0}, {8.0, 3.0}, 5.0), 0.5);
+  // Off the map: no view at all.
+  EXPECT_DOUBLE_EQ(shared_sweep_view(r.planner, {-5.0, -5.0}, {8.0, 3.0}, 5.0), 0.0);
+}
+
+TEST(SearchForAct, StoppedShortInTheNodesRoomItSweepsFromWhereItStands) {
   Rig r = quick_to_give_up();
-  // 4.5 m away through the door (beyond near_enough_m, within the camera's range).
-  r.bot.s.odometry_pose = {3.5, 3.0, 0.0};
-  SearchForAct act(r.planner, {8.0, 3.0}, r.params);
+  // 3 m short of the node in the same room (within near_enough_m): the sweep from here sees
+  // what one at the node would.
+  r.bot.s.odometry_pose = {6.0, 3.0, 0.0};
+  SearchForAct act(r.planner, {9.0, 3.0}, r.params);
   step_stuck(r, act, 200);
   EXPECT_EQ(act.state(), SearchForAct::Phase::kSweeping);
   EXPECT_TRUE(act.swept_from_sight());
 }
 
+TEST(SearchForAct, StoppedShortThroughADoorItGivesTheJobBack) {
+  Rig r = quick_to_give_up();
+  // 4.5 m away, looking through the door into the node's room: a wedge of it, not a search.
+  r.bot.s.odometry_pose = {3.5, 3.0, 0.0};
+  SearchForAct act(r.planner, {8.0, 3.0}, r.params);
+  EXPECT_EQ(step_stuck(r, act, 200), ActStatus::kFailed);
+  EXPECT_FALSE(act.swept_from_sight());
+  EXPECT_EQ(act.failure(), "stopped short of the node, without its view");
+}
+
 TEST(SearchForAct, ANodeBehindAWallIsNotSweptFromSight) {
   Rig r = quick_to_give_up();
-  // 4.5 m away but behind the wall at x = 5 m (the door is at y 2.5..3.5 m).
-  r.bot.s.odometry_pose = {2.5, 1.0, 0.0};
-  SearchForAct act(r.planner, {7.0, 1.0}, r.params);
+  // 2 m away (within near_enough_m) but behind the wall at x = 5 m (the door is at
+  // y 2.5..3.5 m): the corridor-beside-a-room case that once missed the OOI.
+  r.bot.s.odometry_pose = {4.0, 1.0, 0.0};
+  SearchForAct act(r.planner, {6.0, 1.0}, r.params);
   EXPECT_EQ(step_stuck(r, act, 200), ActStatus::kFailed);
   EXPECT_EQ(act.state(), SearchForAct::Phase::kFailed);
   EXPECT_FALSE(act.swept_from_sight());
+}
+
+TEST(GoTo, GivingUpNearAGoalBehindAWallFails) {
+  Rig r = quick_to_give_up();
+  r.bot.s.odometry_pose = {4.0, 1.0, 0.0};
+  GoTo go(r.planner, {6.0, 1.0}, r.params);
+  EXPECT_EQ(step_stuck(r, go, 200), ActStatus::kFailed);
+  EXPECT_FALSE(go.stopped_short());
+}
+
+TEST(GoTo, GivingUpNearAGoalInSightCountsItReached) {
+  Rig r = quick_to_give_up();
+  r.bot.s.odometry_pose = {6.0, 3.0, 0.0};
+  GoTo go(r.planner, {9.0, 3.0}, r.params);
+  EXPECT_EQ(step_stuck(r, go, 200), ActStatus::kSucceeded);
+  EXPECT_TRUE(go.stopped_short());
 }
 
 TEST(GuardAct, TravelsThenHoldsPost) {

@@ -14,6 +14,7 @@
 #include "centibots/dispatch/dispatcher.hpp"
 #include "centibots/dispatch/lower_bound.hpp"
 #include "centibots/robot/brain.hpp"
+#include "centibots/robot/planning_inflation.hpp"
 #include "centibots/twin/commander.hpp"
 #include "centibots/twin/dispatch_events.hpp"
 #include "centibots/twin/tg_travel_cost.hpp"
@@ -57,7 +58,7 @@ class Mission {
           const OccupancyGrid& grid)
       : c_(c), world_(std::move(w)), planner_(std::move(planner)),
         cost_(std::make_shared<TgTravelCost>(planner_)),
-        path_planner_(inflate_obstacles(grid, robot_type_.radius_m + 0.06)),
+        path_planner_(inflate_obstacles(grid, robot::planning_inflation_m(robot_type_.radius_m))),
         hub_(*world_, world_->config().base_stations.front().id),
         placements_(planner_, world_->command_center_m(), c.seed) {}
 

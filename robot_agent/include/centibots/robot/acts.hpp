@@ -43,11 +43,17 @@ struct ActParams {
   double nominal_speed_mps = 0.5;
   /// A guard parks this far from its post at most, against the nearest wall (0: on the post).
   double guard_park_shift_m = 1.0;
-  double near_enough_m = 3.5;       ///< give up driving this close to the goal: count it reached
-  /// A search-for that cannot reach its node (a dead robot in the only door, say) sweeps
-  /// from where it stands when the node is this close and in straight sight: the camera's
-  /// range (world::CameraConfig, 5 m), so the sweep still looks at the node (0: never).
-  double search_in_sight_m = 5.0;
+  /// A drive that gives up this close to the goal, with the goal in straight sight, counts it
+  /// reached (a crowd around a guard post; a search-for then checks its view, below).
+  double near_enough_m = 3.5;
+  /// A search-for that stops short of its node (a crowd, a dead robot in the only door) sweeps
+  /// from where it stands only when that sweep sees this fraction of what a sweep at the node
+  /// would (sweep_view.hpp); otherwise it gives the job back, for another robot to reach.
+  /// Within search_at_node_m of the node it just sweeps.
+  double search_view_fraction = 0.8;
+  double search_at_node_m = 0.5;
+  /// The camera's range (world::CameraConfig, 5 m): how far the compared sweeps look.
+  double camera_range_m = 5.0;
   double track_distance_m = 1.5;    ///< track keeps this far behind the target
   double track_lost_after_s = 10.0;
   double face_tolerance_rad = 0.1;
@@ -81,10 +87,12 @@ class GoTo final : public Act {
   [[nodiscard]] const std::vector<Eigen::Vector2d>* planned_path() const override {
     return path_cells_.empty() ? nullptr : &path_cells_;
   }
+  /// Arrived by giving up near enough (ActParams::near_enough_m), not at the goal.
+  [[nodiscard]] bool stopped_short() const { return stopped_short_; }
 
  private:
-  /// Stops; counts the goal reached when near enough, else fails for `why`.
-  ActStatus give_up(double distance_m, Drive& drive, std::string_view why);
+  /// Stops; counts the goal reached when near enough and in sight, else fails for `why`.
+  ActStatus give_up(const Eigen::Vector2d& here_m, double distance_m, Drive& drive, std::string_view why);
 
   const PathPlanner& planner_;
   Eigen::Vector2d goal_m_;
@@ -98,6 +106,7 @@ class GoTo final : public Act {
   double evade_until_s_ = 0.0;
   int evasions_ = 0;
   std::string_view failure_;  ///< a string literal
+  bool stopped_short_ = false;
   struct Bumped {
     PlanObstacle obstacle;
     double until_s;
@@ -136,22 +145,27 @@ class SearchForAct final : public Act {
   [[nodiscard]] Phase state() const { return phase_; }
   /// Where the OOI was seen during this act, if it was.
   [[nodiscard]] const std::optional<Eigen::Vector2d>& ooi_seen_m() const { return ooi_m_; }
-  [[nodiscard]] std::string_view failure() const override { return go_.failure(); }
   [[nodiscard]] const std::vector<Eigen::Vector2d>* planned_path() const override {
     return phase_ == Phase::kTravelling ? go_.planned_path() : nullptr;
   }
-  /// True when the node could not be reached and was swept from within sight of it.
+  /// True when the node was not reached and was swept from where the robot stopped.
   [[nodiscard]] bool swept_from_sight() const { return from_sight_; }
+  /// Why a sweep short of the node was refused (for the robot's log), or the drive's failure.
+  [[nodiscard]] std::string_view failure() const override {
+    return view_refused_ ? "stopped short of the node, without its view" : go_.failure();
+  }
 
  private:
-  /// The drive failed: can the camera see the node from here (ActParams::search_in_sight_m)?
-  [[nodiscard]] bool node_in_sight(const Eigen::Vector2d& here_m) const;
+  /// The drive stopped short of the node or failed: does a sweep from here see what one at
+  /// the node would (ActParams::search_view_fraction)?
+  [[nodiscard]] bool sweep_from_here_will_do(const Eigen::Vector2d& here_m) const;
 
   const PathPlanner& planner_;
   ActParams params_;
   GoTo go_;
   RotateAct sweep_;
   bool from_sight_ = false;
+  bool view_refused_ = false;
   Phase phase_ = Phase::kTravelling;
   std::optional<Eigen::Vector2d> ooi_m_;
 };

@@ -4,6 +4,7 @@
 // (paper section 2: "97 ActiveMedia Amigobot robots ... a monocular camera"); pioneer2()
 // is the mapper ("6 ActiveMedia P2-A2 Pioneer robots with laser range finders").
 // Numbers without a datasheet behind them say so: they are modelling assumptions to tune.
+#include <map>
 #include <string>
 
 #include "centibots/common/config.hpp"
@@ -93,6 +94,11 @@ void read_robot_type(ConfigReader& reader, RobotTypeConfig& out);
 /// Appends every invalid field of `type` to `errors`, with `path` as key prefix.
 void validate_robot_type(const RobotTypeConfig& type, const std::string& path,
                          ConfigErrors& errors);
+/// The robot types a run knows: amigobot and pioneer2 built in, then `types` (a mapping of
+/// type name to robot type, as under `sim_world.robot_types`) read over them and validated.
+/// sim_world gives bodies these types; a robot's brain plans with its own type's radius.
+std::map<std::string, RobotTypeConfig> read_robot_types(const YAML::Node& types, const std::string& path,
+                                                        ConfigErrors& errors);
 /// Loads and validates a robot type file; the error text names the file and each bad field.
 Expected<RobotTypeConfig, std::string> load_robot_type_file(const std::string& path);
 
