@@ -1,6 +1,26 @@
 #include "map_publisher_config.hpp"
 
 namespace centibots {
+namespace {
+
+/// A duration in sim seconds that may be null (no limit): > 0 when given.
+void read_optional_seconds(ConfigReader& r, const std::string& key, std::optional<double>& field) {
+  const auto n = r.raw(key);
+  if (!n) return;
+  if (n.IsNull()) {
+    field.reset();
+    return;
+  }
+  try {
+    const double v = n.as<double>();
+    r.require(v > 0, key, "must be > 0 (or null for no limit)");
+    field = v;
+  } catch (const YAML::Exception&) {
+    r.errors().add(r.path_of(key), "expected a number or null");
+  }
+}
+
+}  // namespace
 
 MapPublisherConfig read_map_publisher_config(const YAML::Node& root, const twin::MissionConfig& mission,
                                              ConfigErrors& errors) {
@@ -16,20 +36,8 @@ MapPublisherConfig read_map_publisher_config(const YAML::Node& root, const twin:
   r.require(c.save_map_period_s > 0, "save_map_period_s", "must be > 0");
   r.get("min_mappers", c.min_mappers);
   r.require(c.min_mappers >= 1, "min_mappers", "must be >= 1");
-  if (const auto n = r.raw("max_mapping_s"); n) {
-    if (n.IsNull()) {
-      c.max_mapping_s.reset();
-    } else {
-      double v = 0.0;
-      try {
-        v = n.as<double>();
-        r.require(v > 0, "max_mapping_s", "must be > 0 (or null for no limit)");
-        c.max_mapping_s = v;
-      } catch (const YAML::Exception&) {
-        errors.add("map_publisher.max_mapping_s", "expected a number or null");
-      }
-    }
-  }
+  read_optional_seconds(r, "max_mapping_s", c.max_mapping_s);
+  read_optional_seconds(r, "done_quiet_s", c.done_quiet_s);
   r.get("relay", c.relay);
   r.get("progress_period_s", c.progress_period_s);
   r.require(c.progress_period_s > 0, "progress_period_s", "must be > 0");

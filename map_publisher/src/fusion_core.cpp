@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +20,7 @@ Expected<FuseResult, MappingError> FusionCore::on_scan(const ScanMessage& scan, 
   if (*r == FuseResult::kFused) {
     ++m.scans_fused;
     ++changes_;
+    last_fused_s_ = now_s;
     if (!first_scan_s_) first_scan_s_ = now_s;
     if (m.done_scans && !m.complete) refresh_complete(scan.robot);
   }
@@ -64,14 +67,35 @@ bool FusionCore::update_end(const std::set<std::uint32_t>& live, double now_s) {
     end_reason_ = "max_mapping_s reached";
     return true;
   }
-  if (complete_mappers() < static_cast<std::size_t>(std::max(1, end_.min_mappers))) return false;
+  const auto enough = static_cast<std::size_t>(std::max(1, end_.min_mappers));
+  bool all_complete = complete_mappers() >= enough;
+  bool all_done = live.size() >= enough;
+  std::string missing;
   for (std::uint32_t id : live) {
     const auto it = mappers_.find(id);
-    if (it == mappers_.end() || !it->second.complete) return false;
+    const bool done = it != mappers_.end() && it->second.done_scans;
+    all_done = all_done && done;
+    if (it == mappers_.end() || !it->second.complete) {
+      all_complete = false;
+      if (done) {
+        missing += (missing.empty() ? "" : ", ") + std::to_string(id) + " (" +
+                   std::to_string(*it->second.done_scans - std::min(*it->second.done_scans, it->second.scans_fused)) + ")";
+      }
+    }
   }
-  over_ = true;
-  end_reason_ = "every mapper done";
-  return true;
+  if (all_complete) {
+    over_ = true;
+    end_reason_ = "every mapper done";
+    return true;
+  }
+  if (!last_fused_s_) last_fused_s_ = now_s;
+  if (all_done && end_.done_quiet_s && now_s - *last_fused_s_ >= *end_.done_quiet_s) {
+    over_ = true;
+    end_reason_ = "every mapper done; no scan fused for " + std::to_string(std::lround(*end_.done_quiet_s)) +
+                  " s; scans still on the way from mapper " + missing;
+    return true;
+  }
+  return false;
 }
 
 namespace {

@@ -163,7 +163,10 @@ SearchForAct::SearchForAct(const PathPlanner& planner, Eigen::Vector2d node_m, A
 
 bool SearchForAct::sweep_from_here_will_do(const Eigen::Vector2d& here_m) const {
   if ((here_m - go_.goal()).norm() <= params_.search_at_node_m) return true;
-  return shared_sweep_view(planner_, here_m, go_.goal(), params_.camera_range_m) >= params_.search_view_fraction;
+  if (!params_.search_needs_sight) return true;
+  if (!in_straight_sight(planner_, here_m, go_.goal())) return false;
+  return params_.search_view_fraction <= 0.0 ||
+         shared_sweep_view(planner_, here_m, go_.goal(), params_.camera_range_m) >= params_.search_view_fraction;
 }
 
 std::string_view SearchForAct::phase() const {

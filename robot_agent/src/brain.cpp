@@ -175,7 +175,25 @@ void RobotBrain::start_job(const Job& job) {
   job_ = job;
   const Eigen::Vector2d p(job.position_m.x_m, job.position_m.y_m);
   switch (job.kind) {
-    case JobKind::search_for: act_ = std::make_unique<SearchForAct>(planner_, p, config_.acts); break;
+    case JobKind::search_for: {
+      // A node this robot could neither reach nor see enough of before (a dead robot in the
+      // only door): the second try asks for half the view, the third for straight sight of
+      // the node only, and from the fourth a sweep within camera range of it is the best
+      // there is (logged). Without this the job went round for good.
+      ActParams params = config_.acts;
+      const auto it = view_refusals_.find(job.id);
+      const int refusals = it == view_refusals_.end() ? 0 : it->second;
+      if (refusals >= 1) params.search_view_fraction /= 2.0;
+      if (refusals >= 2) params.search_view_fraction = 0.0;
+      if (refusals >= 3) {
+        params.search_needs_sight = false;
+        if (event_log_)
+          event_log_("job " + std::to_string(job.id) + ": try " + std::to_string(refusals + 1) +
+                     ", a sweep within camera range of the node will do");
+      }
+      act_ = std::make_unique<SearchForAct>(planner_, p, params);
+      break;
+    }
     case JobKind::guard: act_ = std::make_unique<GuardAct>(planner_, p, config_.acts); break;
     case JobKind::replace:
       act_ = std::make_unique<GuardAct>(planner_, p, config_.acts, job.replaces);
@@ -209,6 +227,8 @@ void RobotBrain::finish_job(bool succeeded) {
                  std::to_string(std::lround(p.y_m)) + "): " +
                  std::string(act_ ? act_->failure() : std::string_view("no act")));
     }
+    if (const auto* search = dynamic_cast<const SearchForAct*>(act_.get()); search && search->view_refused())
+      ++view_refusals_[job.id];
     radio_.send(to, JobAbandonedMsg({config_.robot, job.id}));
     drop_job();
     return;

@@ -66,7 +66,8 @@ struct World {
   int ooi_reports = 0;
   bool ack_ooi = true;
 
-  explicit World(BrainConfig c = {}) {
+  /// `door`: the room's wall at x = 5 m has its door (test::room).
+  explicit World(BrainConfig c = {}, bool door = true) : planner(inflate_obstacles(test::room(door), 0.2)) {
     bot.s.odometry_pose = {1.0, 1.0, 0.0};
     c.robot = 1;
     c.start_m = {1.0, 1.0};
@@ -110,6 +111,22 @@ TEST(RobotBrain, ManagedModeDoesEveryJobAndReportsIt) {
   EXPECT_TRUE(w.brain->mode() == RobotBrain::Mode::kWaiting ||
               w.brain->mode() == RobotBrain::Mode::kIdle)
       << w.brain->mode_name();
+}
+
+TEST(RobotBrain, ANodeItCanNeitherReachNorSeeIsGivenBackThriceThenSweptFromNearBy) {
+  // The node is 2 m away behind a wall with no door: no path, no sight. The first three
+  // tries give the job back (each asking less of the view); the fourth sweeps from here.
+  World w({}, false);
+  w.bot.s.odometry_pose = {4.0, 1.0, 0.0};
+  std::vector<std::string> events;
+  w.brain->set_event_log([&](const std::string& e) { events.push_back(e); });
+  w.dispatcher.add_jobs({job(1, 6.0, 1.0)});
+  w.run(120.0);
+  EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 1U);
+  EXPECT_EQ(w.dispatcher.stats().abandoned_jobs, 3U);
+  int given_back = 0;
+  for (const auto& e : events) given_back += e.find("without its view") != std::string::npos;
+  EXPECT_EQ(given_back, 3);
 }
 
 TEST(RobotBrain, AuctionModeBidsAndWorks) {

@@ -4,7 +4,7 @@ without congestion, in the twin on the office. The paper's claim: no faster past
 With congestion the twin's last one or two jobs are often never done (two robots jammed in a
 corridor, see the report), so beside the completion time (filled markers, only for runs that
 finish) the figure plots the time at which 95 % of the search jobs were done (lines): a
-measure that one jam does not hide. Runs stop at max_sim_s (default 1500 s)."""
+measure that one jam does not hide. Runs stop at max_sim_s (default 2400 s: 5 robots with congestion need about 1530 s)."""
 from __future__ import annotations
 
 import math
@@ -19,7 +19,7 @@ QUANTILE = 0.95
 def points(args) -> list[dict]:
     robots = args.robot_counts or ROBOTS
     return [{"robots": n, "strategy": args.strategy or "clustering", "mode": "managed", "congestion": c,
-             "seed": seed, "max_sim_s": args.max_sim or 1500.0}
+             "seed": seed, "max_sim_s": args.max_sim or 2400.0}
             for n in sorted(robots, reverse=True) for c in ("on", "off") for seed in args.seeds]
 
 

@@ -21,6 +21,11 @@ struct FusionEndParams {
   int min_mappers = 1;
   /// sim seconds after the first scan when mapping ends whatever the mappers say; unset: never
   std::optional<double> max_mapping_s;
+  /// Mapping also ends when every live mapper has said it is done (no frontier left) and no
+  /// scan has been fused for this long (sim seconds), even with some of their scans still on
+  /// the way: a mapper wedged out of radio range may hold its queue for good, and what its
+  /// scans saw its peers have mostly seen too. Unset: wait for every scan (or the limit).
+  std::optional<double> done_quiet_s;
 };
 
 struct MapperRecord {
@@ -47,7 +52,8 @@ class FusionCore {
   MapperDoneAck on_done(const MapperDone& done, double now_s);
 
   /// Decides whether mapping is over (then it stays over): the sim-time limit passed, or at
-  /// least min_mappers mappers are complete and every mapper still `live` is.
+  /// least min_mappers mappers are complete and every mapper still `live` is, or every live
+  /// mapper is done and the map has been quiet for done_quiet_s.
   /// `live`: robot ids of the mappers in the registry now (a mapper that left cannot end).
   bool update_end(const std::set<std::uint32_t>& live, double now_s);
   [[nodiscard]] bool mapping_over() const { return over_; }
@@ -72,6 +78,8 @@ class FusionCore {
   FusionEndParams end_;
   std::map<std::uint32_t, MapperRecord> mappers_;
   std::optional<double> first_scan_s_;
+  /// when a scan was last fused (or, after a restart, when the end was first checked)
+  std::optional<double> last_fused_s_;
   std::uint64_t changes_ = 0;
   bool over_ = false;
   std::string end_reason_;

@@ -48,9 +48,12 @@ struct ActParams {
   double near_enough_m = 3.5;
   /// A search-for that stops short of its node (a crowd, a dead robot in the only door) sweeps
   /// from where it stands only when that sweep sees this fraction of what a sweep at the node
-  /// would (sweep_view.hpp); otherwise it gives the job back, for another robot to reach.
-  /// Within search_at_node_m of the node it just sweeps.
+  /// would (sweep_view.hpp), with the node in straight sight; otherwise it gives the job
+  /// back, for another robot to reach. Within search_at_node_m of the node it just sweeps.
+  /// (The brain lowers the fraction for a job the robot gave back this way before.)
   double search_view_fraction = 0.8;
+  /// ... and the node must be in straight sight (off only as a last resort, by the brain).
+  bool search_needs_sight = true;
   double search_at_node_m = 0.5;
   /// The camera's range (world::CameraConfig, 5 m): how far the compared sweeps look.
   double camera_range_m = 5.0;
@@ -150,6 +153,8 @@ class SearchForAct final : public Act {
   }
   /// True when the node was not reached and was swept from where the robot stopped.
   [[nodiscard]] bool swept_from_sight() const { return from_sight_; }
+  /// True when the act failed because a sweep from where it stopped would not do.
+  [[nodiscard]] bool view_refused() const { return view_refused_; }
   /// Why a sweep short of the node was refused (for the robot's log), or the drive's failure.
   [[nodiscard]] std::string_view failure() const override {
     return view_refused_ ? "stopped short of the node, without its view" : go_.failure();

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <map>
 #include <set>
 #include <string>
 #include <string_view>
@@ -111,6 +112,9 @@ class RobotBrain {
   /// The rest of our region's tour as of the last assignment (partition strategy).
   std::vector<dispatch::Job> ahead_;
   std::set<dispatch::JobId> done_;
+  /// Search jobs this robot gave back because its sweep short of the node would not see
+  /// enough of the node's view, and how often: each try asks for less (start_job).
+  std::map<dispatch::JobId, int> view_refusals_;
   /// Completions not yet known to have arrived: re-sent before every request and
   /// periodically, so a JobDone lost out of range is not lost for good. An answer from the
   /// dispatcher confirms only those last sent shortly before it (done_confirm_window_s).
