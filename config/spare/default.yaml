@@ -33,6 +33,9 @@ spare:
     min_moves: 5000                # small TGs get more picks per level
     picks_per_vertex: 0.2          # the paper's n per level is 1.0; see annealer.hpp
     kicks_per_robot: 3
+    min_kick_moves: 20000          # then more kicks up to this many toggles (small TGs)
+    coverage_window_size: 7        # windows around unseen vertices (see annealer.hpp)
+    coverage_window_robots: 3
     initial_acceptance: 0.03
     relocate_probability: 0.6
     relocate_local_fraction: 1.0

@@ -21,6 +21,9 @@ void read_config(ConfigReader& r, AnnealOptions& o) {
   r.get("window_passes", o.window_passes);
   r.get("picks_per_vertex", o.picks_per_vertex);
   r.get("kicks_per_robot", o.kicks_per_robot);
+  r.get("min_kick_moves", o.min_kick_moves);
+  r.get("coverage_window_size", o.coverage_window_size);
+  r.get("coverage_window_robots", o.coverage_window_robots);
 }
 
 void validate(const AnnealOptions& o, const std::string& path, ConfigErrors& e) {
@@ -33,6 +36,13 @@ void validate(const AnnealOptions& o, const std::string& path, ConfigErrors& e) 
   if (o.window_size < 0 || o.window_size > 16) e.add(key("window_size"), "must be in [0, 16], got " + std::to_string(o.window_size));
   if (!(o.picks_per_vertex > 0)) e.add(key("picks_per_vertex"), "must be > 0");
   if (!(o.kicks_per_robot >= 0)) e.add(key("kicks_per_robot"), "must be >= 0");
+  if (o.coverage_window_size < 0 || o.coverage_window_size > 16) {
+    e.add(key("coverage_window_size"), "must be in [0, 16], got " + std::to_string(o.coverage_window_size));
+  }
+  if (o.coverage_window_robots < 0) {
+    e.add(key("coverage_window_robots"), "must be >= 0, got " + std::to_string(o.coverage_window_robots));
+  }
+  if (o.min_kick_moves < 0) e.add(key("min_kick_moves"), "must be >= 0, got " + std::to_string(o.min_kick_moves));
   if (o.window_passes < 0) e.add(key("window_passes"), "must be >= 0, got " + std::to_string(o.window_passes));
   if (o.relocate_local_fraction < 0 || o.relocate_local_fraction > 1) {
     e.add(key("relocate_local_fraction"), "must be in [0, 1]");
@@ -71,6 +81,22 @@ struct Mover {
     return true;
   }
 };
+
+// The windows centred on unseen vertices (detail::coverage_windows) and, while they lower the
+// cost, the single-move descent, the robots' windows and they again: with window_passes
+// large enough the result is a local minimum of both kinds of windows. 0 moves when off.
+long coverage_descent(const CostModel& m, const AnnealOptions& o, Tracked& t) {
+  if (o.coverage_window_size <= 1) return 0;
+  long moves = 0;
+  for (int round = 0; round < std::max(1, o.window_passes); ++round) {
+    const double before = t.a.cost();
+    moves += detail::coverage_windows(m, t, o.coverage_window_size, o.coverage_window_robots, o.window_passes);
+    if (t.a.cost() >= before - 1e-9) break;
+    moves += detail::polish(m, t, 50);
+    moves += detail::window_polish(m, t, o.window_size, o.window_passes);
+  }
+  return moves;
+}
 
 // T0 so that the average uphill single toggle of the start is accepted with probability p0.
 double initial_temperature(const Tracked& t, Fast& f, int n, double p0) {
@@ -143,22 +169,27 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
   }
   if (o.polish && o.window_size > 1 && !deadline) {
     // The winner's windows (see detail::window_polish) and the single-move descent again
-    // (relocations beyond the window), the local search from there, and the windows last, so
-    // the result is a local minimum of every window when window_passes let them converge.
+    // (relocations beyond the window), the local search from there, and the windows last, then
+    // the coverage windows, so the result is a local minimum of every window when
+    // window_passes let them converge. The coverage windows run once, at the end: before the
+    // kicks as well, they cost willow_garage twice the time (+1.7 ms, not +1.1) for a median
+    // gap of 0.086 instead of 0.098 over 21 seeds.
     Tracked w(m, best);
     moves += detail::window_polish(m, w, o.window_size, o.window_passes);
     moves += detail::polish(m, w, 50);
+    // kicks_per_robot x N_R kicks, and more up to min_kick_moves toggles (see annealer.hpp).
     const long kicks = std::lround(o.kicks_per_robot * w.a.count());
-    if (kicks > 0) {
+    if (o.kicks_per_robot > 0) {
       const auto over = [&] {
         return (stop.cancel && stop.cancel()) || (stop.deadline && std::chrono::steady_clock::now() >= *stop.deadline);
       };
-      moves += detail::kick_search(m, w, f, o.window_size, kicks, over);
+      moves += detail::kick_search(m, w, f, o.window_size, kicks, o.min_kick_moves, over);
       if (stop.cancel && stop.cancel()) return unexpected(SpareError{SpareError::Kind::kCancelled, "annealing cancelled"});
       deadline = stop.deadline && std::chrono::steady_clock::now() >= *stop.deadline;
       if (!deadline) moves += detail::polish(m, w, 50);
     }
     if (!deadline) moves += detail::window_polish(m, w, o.window_size, o.window_passes);
+    if (!deadline) moves += coverage_descent(m, o, w);
     if (w.a.cost() < best_cost - 1e-9) best = w.a.flags();
   }
   AnnealResult r = detail::finish(m, std::move(best), moves);

@@ -171,16 +171,10 @@ struct Journal {
   }
 };
 
-// One window (vertex c and its window - 1 nearest vertices) set to its cheapest subset by
-// a Gray-code walk (one toggle per subset). Returns true when it changed; `journal` (when
-// given) gets every vertex toggled, so the caller can undo.
-bool best_window(const CostModel& m, Tracked& t, int c, int window, std::vector<int>& w, long& moves,
-                 Journal* journal) {
-  w.assign(1, c);
-  for (const CostModel::Near& nb : m.near(c)) {
-    if (static_cast<int>(w.size()) >= window) break;
-    w.push_back(nb.v);
-  }
+// The vertices w set to their cheapest subset by a Gray-code walk (one toggle per subset).
+// Returns true when it changed; `journal` (when given) gets every vertex toggled, so the
+// caller can undo.
+bool cheapest_subset(Tracked& t, const std::vector<int>& w, long& moves, Journal* journal) {
   const auto k = static_cast<unsigned>(w.size());
   const unsigned full = 1U << k;
   const double start = t.a.cost();
@@ -205,6 +199,17 @@ bool best_window(const CostModel& m, Tracked& t, int c, int window, std::vector<
     }
   }
   return best_code != 0;
+}
+
+// One window: vertex c and its window - 1 nearest vertices.
+bool best_window(const CostModel& m, Tracked& t, int c, int window, std::vector<int>& w, long& moves,
+                 Journal* journal) {
+  w.assign(1, c);
+  for (const CostModel::Near& nb : m.near(c)) {
+    if (static_cast<int>(w.size()) >= window) break;
+    w.push_back(nb.v);
+  }
+  return cheapest_subset(t, w, moves, journal);
 }
 
 // Scratch reused across window descents.
@@ -271,7 +276,44 @@ long window_polish(const CostModel& m, Tracked& t, int window, int max_passes) {
   return window_descent(m, t, seeds, window, max_passes, nullptr, scratch);
 }
 
-long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks, const std::function<bool()>& stop) {
+long coverage_windows(const CostModel& m, Tracked& t, int window, int robots, int max_passes) {
+  // A vertex no robot sees costs c5's deallocate value. Seeing it often takes several robots
+  // moved at once: on willow_garage, one robot off a junction and three onto the vertices
+  // around it, two of them dead ends (-48), which is uphill for every single move and outside
+  // every window centred on a robot. So the window here is centred on the unseen vertex: it, the robots nearest
+  // it and its nearest free vertices, all subsets tried; never raises the cost.
+  window = std::clamp(window, 1, 16);
+  robots = std::clamp(robots, 0, window - 1);
+  long moves = 0;
+  std::vector<int> w;
+  const auto seen = [&](int x) {
+    for (const int u : m.seen_from(x)) {
+      if (t.a.allocated(u)) return true;
+    }
+    return false;
+  };
+  for (int pass = 0; pass < max_passes; ++pass) {
+    bool changed = false;
+    for (int x = 0; x < m.size(); ++x) {
+      if (t.a.allocated(x) || seen(x)) continue;
+      w.assign(1, x);
+      for (const CostModel::Near& nb : m.near(x)) {
+        if (static_cast<int>(w.size()) > robots) break;
+        if (t.a.allocated(nb.v)) w.push_back(nb.v);
+      }
+      for (const CostModel::Near& nb : m.near(x)) {
+        if (static_cast<int>(w.size()) >= window) break;
+        if (!t.a.allocated(nb.v)) w.push_back(nb.v);
+      }
+      changed = cheapest_subset(t, w, moves, nullptr) || changed;
+    }
+    if (!changed) break;
+  }
+  return moves;
+}
+
+long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks, long min_moves,
+                 const std::function<bool()>& stop) {
   // Iterated local search: a random robot jumps to a random vertex near it, the windows
   // around it descend, and the result is kept unless it is worse (ties are kept, so the
   // search drifts across plateaus); otherwise every toggle is undone.
@@ -280,7 +322,8 @@ long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks
   WindowScratch scratch(m.size());
   Journal journal(m.size());
   std::vector<int> seeds;
-  for (long it = 0; it < kicks && t.any(); ++it) {
+  // Each attempt counts as a move, so the floor ends even when no kick is possible.
+  for (long it = 0; (it < kicks || moves < min_moves) && t.any(); ++it, ++moves) {
     if (stop && it % 32 == 31 && stop()) break;
     const double start = t.a.cost();
     seeds.clear();

@@ -97,10 +97,14 @@ long polish(const CostModel& m, Tracked& t, int max_passes);
 /// Exhaustive descent over small windows: for each robot, the cheapest allocation of the
 /// robot's vertex and its window - 1 nearest neighbours (others fixed); never raises the cost.
 long window_polish(const CostModel& m, Tracked& t, int window, int max_passes);
+/// Exhaustive descent over windows centred on the vertices no robot sees: the vertex, up to
+/// `robots` robots nearest it and its nearest free vertices, `window` in all, set to their
+/// cheapest subset; until a pass changes nothing or max_passes; never raises the cost.
+long coverage_windows(const CostModel& m, Tracked& t, int window, int robots, int max_passes);
 /// Iterated local search: `kicks` random local relocations, each followed by a window descent
-/// around it and undone when the cost rose; never raises the cost. `stop` (checked every 32
-/// kicks) ends it early.
-long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks,
+/// around it and undone when the cost rose, and more until `min_moves` toggles were made;
+/// never raises the cost. `stop` (checked every 32 kicks) ends it early.
+long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks, long min_moves = 0,
                  const std::function<bool()>& stop = {});
 /// The result of an allocation, its cost fully recomputed.
 AnnealResult finish(const CostModel& m, std::vector<std::uint8_t> alloc, long moves);

@@ -238,6 +238,44 @@ TEST_F(Annealer, KicksStoppingAtTheirStartStayExactAndNeverRaiseTheCost) {
   }
 }
 
+// min_kick_moves is a budget by TG size: the local search goes on past kicks_per_robot x N_R
+// kicks until it made that many toggles. So a small TG with few robots gets at least the
+// floor, the result stays reproducible, exact and no worse than the annealing without kicks;
+// with kicks_per_robot 0 there is no local search, whatever the floor.
+TEST_F(Annealer, KickFloorExtendsTheLocalSearchReproducibly) {
+  for (const char* mission : {"search", "protect"}) {
+    const auto model = model_of(mission, 8);
+    ASSERT_TRUE(model);
+    const CostModel& m = *model;
+    AnnealOptions none = planner_->config().annealing;
+    none.window_size = 0;  // no windows and no kicks: what the kicks start from
+    AnnealOptions few = planner_->config().annealing;
+    few.kicks_per_robot = 0.5;  // 4 kicks for 8 robots
+    few.min_kick_moves = 0;
+    AnnealOptions floored = few;
+    floored.min_kick_moves = 60000;
+    AnnealOptions off = floored;
+    off.kicks_per_robot = 0.0;
+    AnnealOptions off_no_floor = off;
+    off_no_floor.min_kick_moves = 0;
+    for (std::uint64_t seed : {1U, 2U}) {
+      auto a = anneal(m, few, seed);
+      auto b = anneal(m, floored, seed);
+      auto b2 = anneal(m, floored, seed);
+      auto c = anneal(m, off, seed);
+      auto c0 = anneal(m, off_no_floor, seed);
+      ASSERT_TRUE(a && b && b2 && c && c0);
+      EXPECT_LT(a->moves, floored.min_kick_moves) << mission << " seed " << seed;
+      EXPECT_GE(b->moves, floored.min_kick_moves) << mission << " seed " << seed;
+      EXPECT_EQ(b->alloc, b2->alloc) << mission << " seed " << seed;
+      EXPECT_NEAR(b->cost, m.total(b->alloc), 1e-6);
+      EXPECT_LE(b->cost, anneal(m, none, seed)->cost + 1e-9) << mission << " seed " << seed;
+      EXPECT_EQ(c->alloc, c0->alloc) << mission << " seed " << seed;
+      EXPECT_EQ(c->moves, c0->moves) << mission << " seed " << seed;
+    }
+  }
+}
+
 // The annealer ends with the window descent; run to convergence, it leaves no window (a
 // robot's vertex and its nearest vertices) with a cheaper subset: checked by brute force on
 // the full cost.
@@ -270,6 +308,54 @@ TEST_F(Annealer, WindowDescentLeavesNoCheaperWindow) {
     ++windows;
   }
   EXPECT_GT(windows, 0);
+}
+
+// The coverage windows (annealer.hpp) run last; to convergence, they leave no vertex that no
+// robot sees whose window (it, the robots nearest it, its nearest free vertices) has a
+// cheaper subset: checked by brute force on the full cost. An unseen vertex cheaper than a
+// robot (a low c5_uncovered_cost) leaves some of the office unseen.
+TEST_F(Annealer, CoverageWindowsLeaveNoCheaperWindowAroundAnUnseenVertex) {
+  int windows = 0;
+  for (const double unseen_cost : {1.0, 2.5}) {
+    CostParams params = planner_->config().costs;
+    params.c5_uncovered_cost = unseen_cost;
+    params.desired_robots = 20;
+    MissionFacts mf;
+    mf.sees = &planner_->visibility().sees;
+    const CostModel m(planner_->graph(), planner_->facts(), planner_->config().missions.at("search"), params, mf);
+    AnnealOptions o = planner_->config().annealing;
+    o.kicks_per_robot = 0.0;
+    o.window_passes = 1000;
+    o.coverage_window_size = 5;
+    o.coverage_window_robots = 2;
+    auto res = anneal(m, o, 4);
+    ASSERT_TRUE(res);
+    const auto& a = res->alloc;
+    const double base = m.total(a);
+    for (int x = 0; x < m.size(); ++x) {
+      bool seen = a[static_cast<std::size_t>(x)] != 0;
+      for (const int u : m.seen_from(x)) seen = seen || a[static_cast<std::size_t>(u)] != 0;
+      if (seen) continue;
+      std::vector<int> w{x};
+      for (const CostModel::Near& nb : m.near(x)) {
+        if (w.size() > 2) break;
+        if (a[static_cast<std::size_t>(nb.v)] != 0) w.push_back(nb.v);
+      }
+      for (const CostModel::Near& nb : m.near(x)) {
+        if (w.size() >= 5) break;
+        if (a[static_cast<std::size_t>(nb.v)] == 0) w.push_back(nb.v);
+      }
+      for (unsigned mask = 1; mask < (1U << w.size()); ++mask) {
+        std::vector<std::uint8_t> alt = a;
+        for (std::size_t b = 0; b < w.size(); ++b) {
+          if ((mask >> b) & 1U) alt[static_cast<std::size_t>(w[b])] ^= 1;
+        }
+        EXPECT_GE(m.total(alt), base - 1e-6) << "unseen cost " << unseen_cost << " window of " << x << " mask " << mask;
+      }
+      ++windows;
+    }
+  }
+  EXPECT_GT(windows, 0);  // some vertex was left unseen, so the check checked something
 }
 
 // The single-move descent (polish) re-evaluates a vertex, or a robot's relocations, only when

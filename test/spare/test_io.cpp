@@ -42,11 +42,12 @@ TEST(SpareIo, ConfigErrorsCarryKeyPaths) {
   const fs::path d = temp_dir("cfg");
   std::ofstream(d / "c.yaml") << "spare:\n  graph:\n    robot_radius_m: -1\n    colour: red\n"
                                  "  annealing:\n    cooling_steps: 0\n    window_size: 17\n    kicks_per_robot: -1\n"
-                                 "    picks_per_vertex: 0\n  missions:\n    patrol:\n      weights: {c11: 1}\n";
+                                 "    picks_per_vertex: 0\n    min_kick_moves: -5\n    coverage_window_size: 17\n  missions:\n    patrol:\n      weights: {c11: 1}\n";
   auto c = load_spare_config((d / "c.yaml").string());
   ASSERT_FALSE(c);
   for (const char* key : {"graph.robot_radius_m", "graph.colour", "annealing.cooling_steps", "annealing.window_size",
-                          "annealing.kicks_per_robot", "annealing.picks_per_vertex", "patrol.weights.c11"}) {
+                          "annealing.kicks_per_robot", "annealing.picks_per_vertex", "annealing.min_kick_moves",
+                          "annealing.coverage_window_size", "patrol.weights.c11"}) {
     EXPECT_NE(c.error().find(key), std::string::npos) << key << " not in: " << c.error();
   }
   std::ofstream(d / "ok.yaml") << "sensor_range_m: 4\nmissions:\n  patrol:\n    weights: {c1: -1, c5: 3, c10: 10}\n";

@@ -10,7 +10,9 @@
 // allocations often differ by robots shifted together (a chain along a corridor moving by
 // one vertex), which costs a single-move search an uphill climb; on the benchmark maps these
 // two lowered the cost more per millisecond than more annealing picks did (they do not reach
-// the best of 20 runs 20x longer on every map). Plus the baselines the paper compares against.
+// the best of 20 runs 20x longer on every map). Last, windows centred on the vertices no robot
+// sees (say, a robot off a junction and three onto the vertices around it, at once). Plus the
+// baselines the paper compares against.
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -58,8 +60,25 @@ struct AnnealOptions {
   int window_size = 4;
   int window_passes = 3;
   /// then kicks_per_robot x N_R iterations of the local search (see above and
-  /// picks_per_vertex); 0: none
+  /// picks_per_vertex); 0: none (whatever min_kick_moves)
   double kicks_per_robot = 3.0;
+  /// and more kicks until the local search made min_kick_moves toggles: a floor on the
+  /// search's work, so a small TG gets about what a ~500-node one gets (kicks_per_robot alone
+  /// gave nav2_depot's 19 robots 5,800 toggles, ipa_lab_a's 61 robots 10,500, the shipped
+  /// office's 105 robots 17,800). Over 21 seeds on the benchmark maps, 20,000 lowered the sum
+  /// of the median gaps to the best of 20 long runs from 0.50 to 0.37 (worst gaps 1.05 to
+  /// 0.86), the office's search time stays under 5 ms. Counted in toggles, not time, so the
+  /// same seed gives the same placement.
+  long min_kick_moves = 20000;
+  /// with windows, after the local search: windows centred on each vertex no robot sees (the
+  /// vertex, the coverage_window_robots robots nearest it and its nearest free vertices,
+  /// coverage_window_size in all; 2^size toggles each). Covering such a vertex can take a
+  /// robot removed and several added around it at once, outside every robot's window. Over
+  /// 21 seeds, 7 and 3 lowered willow_garage's median gap to the best of 20 long runs from
+  /// 0.126 to 0.098 (worst 0.214 to 0.162) for +1.1 ms; the other maps leave few vertices
+  /// unseen and did not change; 0 or 1: none
+  int coverage_window_size = 7;
+  int coverage_window_robots = 3;
 };
 
 void read_config(ConfigReader& reader, AnnealOptions& options);
