@@ -11,6 +11,8 @@
 #include "centibots/mapping/mapping_messages.hpp"
 #include "centibots/mapping/planner.hpp"
 #include "centibots/mapping/scan_sync.hpp"
+#include "centibots/robot/make_way.hpp"
+#include "centibots/robot/messages.hpp"
 
 namespace centibots {
 
@@ -213,7 +215,7 @@ class MapperRunner {
     switch (d.status) {
       case mapping::MapperStatus::kExploring:
         no_frontier_since_s_.reset();
-        body_.follow(d.waypoints_m);
+        follow(d.waypoints_m);
         ++goals_;
         if (d.claim) {
           radio_.send(radio::kMapPublisherAddress, *d.claim);
@@ -269,6 +271,7 @@ class MapperRunner {
     if (now_s - moved_at_s_ < kWedgedS) return false;
     ++backoffs_;
     ctx_.log().info("wedged at ({:.2f}, {:.2f}) for {:.0f} s: backing off", p.x(), p.y(), now_s - moved_at_s_);
+    ask_to_make_way(p);
     body_.velocity(-kBackoffMps, 0.0);
     backoff_until_s_ = now_s + kBackoffS;
     return true;
@@ -301,6 +304,21 @@ class MapperRunner {
     radio_.send(radio::kMapPublisherAddress, mapping::MapperDone{id_, scans_sent_, *done_reason_, now_s});
   }
 
+  void follow(std::vector<Eigen::Vector2d> waypoints_m) {
+    body_.follow(waypoints_m);
+    path_m_ = std::move(waypoints_m);
+  }
+
+  /// Wedged on its way: the idle explorers around it (94 of them wait in the start room while
+  /// the mappers map) move off the next metres of its path, as they do for an explorer
+  /// (robot/make_way.hpp). A mapper once spent the whole mapping stage wedged among them.
+  void ask_to_make_way(const Eigen::Vector2d& here_m) {
+    robot::MakeWay m;
+    m.robot = id_;
+    for (const auto& q : robot::way_ahead(&path_m_, here_m, robot::MakeWayParams{})) m.way_m.push_back({q.x(), q.y()});
+    radio_.send(radio::kNeighbours, m);
+  }
+
   bool go_home(const mapping::MapperPose& pose) {
     rebuild_view(0.0);
     const auto& g = view_->inflated;
@@ -309,7 +327,7 @@ class MapperRunner {
       if (home_tries_++ == 0) ctx_.log().info("no path home on the own map: turning here and trying again every {:.0f} s", kHomeRetryS);
       return false;
     }
-    body_.follow(mapping::thin_path(*path, config_.behaviour.waypoint_stride_m));
+    follow(mapping::thin_path(*path, config_.behaviour.waypoint_stride_m));
     ctx_.log().info("driving home to ({:.2f}, {:.2f})", home_->x(), home_->y());
     return true;
   }
@@ -357,6 +375,8 @@ class MapperRunner {
   Eigen::Vector2d moved_from_ = Eigen::Vector2d::Zero();
   double moved_at_s_ = 0.0;
   std::optional<double> backoff_until_s_;
+  /// the waypoints the body follows now (the way idle robots are asked to clear)
+  std::vector<Eigen::Vector2d> path_m_;
   bool force_decision_ = false;
   std::uint64_t backoffs_ = 0;
   bool done_acked_ = false;
