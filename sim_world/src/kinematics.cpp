@@ -127,6 +127,12 @@ double WaypointFollower::turning_speed(double heading_error_rad, double sin_erro
 
 void WaypointFollower::cache_corner_speeds(const DriveLimits& l) {
   cached_limits_ = l;
+  // command()'s turn rate at an error of pi/2, the least an aim point behind can have (both
+  // bounds grow with the error, and rounding keeps that order).
+  const double e = kTurnInPlaceRad;
+  full_turn_behind_ =
+      l.max_turn_rate_radps <= std::sqrt(2.0 * kAccelMargin * l.max_angular_accel_radps2 * e) &&
+      l.max_turn_rate_radps <= kTurnGain * e;
   corner_speed_.assign(waypoints_.size(), 0.0);
   for (std::size_t j = 0; j + 1 < waypoints_.size(); ++j)
     corner_speed_[j] = turning_speed(turn_rad_[j], std::sin(turn_rad_[j]), l);
@@ -163,6 +169,10 @@ Twist WaypointFollower::command(const Pose2d& pose, const Eigen::Vector2d& headi
   // The aim point in the robot's frame: how far ahead and to the left it lies.
   const double ahead = heading.dot(to);
   const double left = heading.x() * to.y() - heading.y() * to.x();
+  // Behind (ahead < 0) the error is at least pi/2: the robot turns in place, and when the
+  // limits make that turn rate the full one for every such error, the command is known
+  // without the error's atan2 (the same command: atan2 takes the sign of `left` there).
+  if (ahead < 0.0 && full_turn_behind_) return {0.0, std::copysign(l.max_turn_rate_radps, left)};
   const double heading_error = small_atan2(left, ahead);
   const double aim_m = to.norm();
   // Turn so as to stop turning when facing the aim point: no faster than the deceleration

@@ -83,8 +83,8 @@ LaserScan simulate_laser(const WallMap& walls, const Pose2d& pose, const LaserCo
     } else {
       dirs[u] = step * dirs[u - 1];
     }
-    range[u] = walls.cast_ray(origin, dirs[u], c.max_range_m);
   }
+  walls.cast_rays(origin, dirs, c.max_range_m, range);
   // A fan no wider than a half-turn (the LMS200's) sees nothing behind the line through the
   // sensor square to its heading: such discs are skipped before any trigonometry. The
   // margin dwarfs the beams' rounding (~1e-15 rad over at most max_range_m).

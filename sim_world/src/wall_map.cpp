@@ -1,8 +1,12 @@
 #include "centibots/world/wall_map.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "centibots/common/distance_transform.hpp"
 
@@ -21,33 +25,33 @@ WallMap::WallMap(const OccupancyGrid& grid)
   }
   // Clearance to the nearest blocked cell, the border ring one cell outside the grid included.
   const int pw = w + 2;
-  const std::vector<float> dist = euclidean_distance_transform(pw, h + 2, blocked_);
-  center_clearance_mm_.resize(grid_.cell_count());
+  const std::vector<float> dist = euclidean_distance_transform(
+      pw, h + 2, std::vector<std::uint8_t>(blocked_.begin(), blocked_.end()));
+  blocks_x_ = (w + kBlock - 1) / kBlock;
+  const int blocks_y = (h + kBlock - 1) / kBlock;
+  const auto block_count = static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y);
+  center_clearance_mm_.assign(block_count * kBlock * kBlock, 0);
   const double mm_per_cell = grid_.resolution_m() * 1000.0;
   for (int y = 0; y < h; ++y) {
     const float* row = &dist[static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(pw) + 1];
     for (int x = 0; x < w; ++x) {
       const double mm = std::floor(static_cast<double>(row[x]) * mm_per_cell);
-      center_clearance_mm_[grid_.index({x, y})] = static_cast<std::uint16_t>(std::min(mm, 65535.0));
+      center_clearance_mm_[clearance_index({x, y})] =
+          static_cast<std::uint16_t>(std::min(mm, 65535.0));
     }
   }
-  blocks_x_ = (w + kBlock - 1) / kBlock;
-  const int blocks_y = (h + kBlock - 1) / kBlock;
-  block_clearance_mm_.assign(
-      static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y), 65535);
+  block_clearance_mm_.assign(block_count, 65535);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      auto& b = block_clearance_mm_[static_cast<std::size_t>(y / kBlock) *
-                                        static_cast<std::size_t>(blocks_x_) +
-                                    static_cast<std::size_t>(x / kBlock)];
-      b = std::min(b, center_clearance_mm_[grid_.index({x, y})]);
+      auto& b = block_clearance_mm_[block_of({x, y})];
+      b = std::min(b, center_clearance_mm_[clearance_index({x, y})]);
     }
   }
 }
 
 double WallMap::center_clearance_m(CellIndex c) const {
   if (!grid_.in_bounds(c)) return 0.0;
-  return 1e-3 * static_cast<double>(center_clearance_mm_[grid_.index(c)]);
+  return 1e-3 * static_cast<double>(center_clearance_mm_[clearance_index(c)]);
 }
 
 namespace {
@@ -71,7 +75,7 @@ bool WallMap::disc_overlaps_wall_near(const Eigen::Vector2d& p, double r, CellIn
   }
   // One lookup: 0 for a blocked cell; otherwise any blocked square is at least (centre
   // distance - half diagonal of both cells) away.
-  const double clearance = 1e-3 * static_cast<double>(center_clearance_mm_[grid_.index(c)]);
+  const double clearance = 1e-3 * static_cast<double>(center_clearance_mm_[clearance_index(c)]);
   if (clearance - res * M_SQRT2 >= r) return false;
   if (clearance == 0.0) return true;
   const CellIndex lo = grid_.cell_at(p - Eigen::Vector2d(r, r));
@@ -139,43 +143,96 @@ double WallMap::cast_ray(const Eigen::Vector2d& origin, double angle, double max
   return cast_ray(origin, Eigen::Vector2d(std::cos(angle), std::sin(angle)), max_range);
 }
 
-double WallMap::cast_ray(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
-                         double max_range) const {
-  const double res = grid_.resolution_m();
+inline bool WallMap::ray_step(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
+                              double max_range, double& t) const {
   // Jump through open space using the clearance map (any point of a cell is at least
   // clearance - res*sqrt(2) from every blocked square), then walk the last cells exactly
   // with the grid traversal, a few cells at a time.
   constexpr int kWalkCells = 16;
   // cast_ray reads a cell's own clearance when its block bound allows less than this jump.
   constexpr double kCellLookupBelowM = 1.0;
-  double t = 0.0;
-  while (t < max_range) {
-    const Eigen::Vector2d p = origin + t * dir;
-    CellIndex c;
-    if (!cell_on_grid(p, c)) return t;
-    // The block bound is one cached lookup but only as large as the block's closest cell;
-    // short of a long jump, the cell's own clearance (often much larger along a room or a
-    // corridor) saves most of the small steps a ray otherwise takes beside a wall.
-    double safe = block_bound_m(c);
-    if (safe <= kCellLookupBelowM) {
-      safe = std::max(safe, 1e-3 * static_cast<double>(center_clearance_mm_[grid_.index(c)]) -
-                                diagonal_m_);
-    }
-    if (safe > 2.0 * res) {
-      t += safe;
-      continue;
-    }
-    const double len = std::min(max_range - t, kWalkCells * res);
-    double hit = -1.0;
-    traverse(p, p + len * dir, c, [&](CellIndex cell, double s) {
-      if (!blocked_near_grid(cell)) return true;
-      hit = s;
-      return false;
-    });
-    if (hit >= 0.0) return std::min(t + hit, max_range);
-    t += len;
+  if (!(t < max_range)) {
+    t = max_range;
+    return true;
   }
-  return max_range;
+  const double res = grid_.resolution_m();
+  const Eigen::Vector2d p = origin + t * dir;
+  CellIndex c;
+  if (!cell_on_grid(p, c)) return true;
+  // The block bound is one cached lookup but only as large as the block's closest cell;
+  // short of a long jump, the cell's own clearance (often much larger along a room or a
+  // corridor) saves most of the small steps a ray otherwise takes beside a wall.
+  double safe = block_bound_m(c);
+  if (safe <= kCellLookupBelowM) {
+    safe = std::max(safe, 1e-3 * static_cast<double>(center_clearance_mm_[clearance_index(c)]) -
+                              diagonal_m_);
+  }
+  if (safe > 2.0 * res) {
+    t += safe;
+    return false;
+  }
+  const double len = std::min(max_range - t, kWalkCells * res);
+  double hit = -1.0;
+  traverse(p, p + len * dir, c, [&](CellIndex cell, double s) {
+    if (!blocked_near_grid(cell)) return true;
+    hit = s;
+    return false;
+  });
+  if (hit >= 0.0) {
+    t = std::min(t + hit, max_range);
+    return true;
+  }
+  t += len;
+  return false;
+}
+
+inline void WallMap::prefetch_ray_step(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
+                                       double t) const {
+  CellIndex c;
+  if (!cell_on_grid(origin + t * dir, c)) return;
+  __builtin_prefetch(&center_clearance_mm_[clearance_index(c)]);
+  __builtin_prefetch(&blocked_[padded_index(c)]);
+}
+
+double WallMap::cast_ray(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
+                         double max_range) const {
+  double t = 0.0;
+  while (!ray_step(origin, dir, max_range, t)) {
+  }
+  return t;
+}
+
+void WallMap::cast_rays(const Eigen::Vector2d& origin, std::span<const Eigen::Vector2d> dirs,
+                        double max_range, std::span<double> ranges) const {
+  // Rays in flight at once: enough to overlap many misses, few enough that the prefetched
+  // lines are still in L1 when their step runs.
+  constexpr std::size_t kBatch = 16;
+  if (ranges.size() != dirs.size()) {
+    throw std::invalid_argument("cast_rays: " + std::to_string(dirs.size()) + " directions but " +
+                                std::to_string(ranges.size()) + " ranges");
+  }
+  for (std::size_t first = 0; first < dirs.size(); first += kBatch) {
+    const std::size_t n = std::min(kBatch, dirs.size() - first);
+    std::array<double, kBatch> t{};
+    std::array<std::size_t, kBatch> live{};  // rays of the batch still going, by offset
+    for (std::size_t k = 0; k < n; ++k) live[k] = k;
+    std::size_t live_count = n;
+    while (live_count > 0) {
+      for (std::size_t k = 0; k < live_count; ++k) {
+        prefetch_ray_step(origin, dirs[first + live[k]], t[live[k]]);
+      }
+      std::size_t kept = 0;
+      for (std::size_t k = 0; k < live_count; ++k) {
+        const std::size_t r = live[k];
+        if (ray_step(origin, dirs[first + r], max_range, t[r])) {
+          ranges[first + r] = t[r];
+        } else {
+          live[kept++] = r;
+        }
+      }
+      live_count = kept;
+    }
+  }
 }
 
 bool WallMap::line_of_sight(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {

@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <vector>
 
 #include "centibots/world/wall_map.hpp"
 #include "helpers.hpp"
@@ -131,6 +134,70 @@ TEST(WorldRaycast, ThickWallCountsOnce) {
   EXPECT_EQ(walls.walls_crossed({1.0, 1.0}, {8.0, 1.0}), 2);
   EXPECT_FALSE(walls.line_of_sight({1.0, 1.0}, {5.0, 1.0}));
   EXPECT_TRUE(walls.line_of_sight({1.0, 1.0}, {3.9, 1.5}));
+}
+
+TEST(WorldRaycast, RaysCastTogetherEqualRaysCastOneByOne) {
+  // cast_rays advances its rays in lock-step batches of 16; each must be the very value
+  // cast_ray gives (bit for bit: laser scans and the fingerprints of runs depend on it),
+  // whatever the batch split, on and off the grid, from inside walls, at any range.
+  Rng rng(11);
+  OccupancyGrid g(61, 53, 0.1, Eigen::Vector2d(-1.0, 2.0), OccupancyGrid::kFree);
+  std::bernoulli_distribution wall(0.06);
+  for (std::size_t i = 0; i < g.cell_count(); ++i) {
+    if (wall(rng)) g.data()[i] = OccupancyGrid::kOccupied;
+  }
+  const WallMap walls(g);
+  std::uniform_real_distribution<double> ux(-1.5, 5.5);
+  std::uniform_real_distribution<double> uy(1.5, 7.8);
+  std::uniform_real_distribution<double> ua(-M_PI, M_PI);
+  for (const int beams : {1, 15, 16, 17, 181}) {
+    for (const double range : {0.0, 0.3, 4.0, 100.0}) {
+      for (int k = 0; k < 20; ++k) {
+        const Eigen::Vector2d o(ux(rng), uy(rng));
+        std::vector<Eigen::Vector2d> dirs(static_cast<std::size_t>(beams));
+        for (auto& d : dirs) {
+          const double a = ua(rng);
+          d = {std::cos(a), std::sin(a)};
+        }
+        std::vector<double> together(dirs.size(), -1.0);
+        walls.cast_rays(o, dirs, range, together);
+        for (std::size_t i = 0; i < dirs.size(); ++i) {
+          EXPECT_EQ(together[i], walls.cast_ray(o, dirs[i], range))
+              << "origin " << o.transpose() << " beam " << i << " of " << beams;
+        }
+      }
+    }
+  }
+  std::vector<Eigen::Vector2d> two(2, Eigen::Vector2d(1.0, 0.0));
+  std::vector<double> one(1);
+  EXPECT_THROW(walls.cast_rays({1.0, 3.0}, two, 4.0, one), std::invalid_argument);
+}
+
+TEST(WorldRaycast, CellClearanceIsTheDistanceToTheNearestBlockedCentre) {
+  // The clearance map is stored block by block; a grid that is no multiple of the block
+  // size checks the partial blocks along two edges.
+  Rng rng(5);
+  OccupancyGrid g(21, 13, 0.05, Eigen::Vector2d(0.0, 0.0), OccupancyGrid::kFree);
+  std::bernoulli_distribution wall(0.1);
+  for (std::size_t i = 0; i < g.cell_count(); ++i) {
+    if (wall(rng)) g.data()[i] = OccupancyGrid::kOccupied;
+  }
+  const WallMap walls(g);
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int by = -1; by <= g.height(); ++by) {
+        for (int bx = -1; bx <= g.width(); ++bx) {
+          const bool inside = bx >= 0 && by >= 0 && bx < g.width() && by < g.height();
+          if (inside && g.is_free({bx, by})) continue;
+          best = std::min(best, std::hypot(bx - x, by - y) * g.resolution_m());
+        }
+      }
+      // Stored in whole millimetres, rounded down.
+      EXPECT_NEAR(walls.center_clearance_m({x, y}), best, 1e-3 + 1e-9) << x << ", " << y;
+      EXPECT_LE(walls.center_clearance_m({x, y}), best + 1e-9) << x << ", " << y;
+    }
+  }
 }
 
 }  // namespace

@@ -98,6 +98,8 @@ class WaypointFollower {
   /// change, so this is computed once, on the first command).
   std::vector<double> corner_speed_;
   DriveLimits cached_limits_{0.0, 0.0, 0.0, 0.0};
+  /// Under cached_limits_, every heading error of pi/2 or more turns at the full turn rate.
+  bool full_turn_behind_ = false;
 };
 
 }  // namespace centibots::world

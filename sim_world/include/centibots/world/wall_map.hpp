@@ -6,9 +6,11 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "centibots/common/occupancy_grid.hpp"
+#include "centibots/world/huge_page_allocator.hpp"
 
 namespace centibots::world {
 
@@ -50,6 +52,13 @@ class WallMap {
   /// The same along a unit direction vector.
   [[nodiscard]] double cast_ray(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& dir,
                                 double max_range_m) const;
+  /// cast_ray from one origin along each of `dirs` into `ranges_m` (same size, else
+  /// std::invalid_argument), the same values ray by ray. The rays advance together, a step of each in turn, and each step's
+  /// clearance cell is prefetched for all of them first: a scan's lookups are scattered over
+  /// a map far larger than the cache, and this way their misses overlap instead of queueing
+  /// one behind the other along each ray (a laser scan is 181 rays).
+  void cast_rays(const Eigen::Vector2d& origin_m, std::span<const Eigen::Vector2d> dirs,
+                 double max_range_m, std::span<double> ranges_m) const;
 
   /// True when the segment a-b crosses no blocked cell.
   [[nodiscard]] bool line_of_sight(const Eigen::Vector2d& a_m, const Eigen::Vector2d& b_m) const;
@@ -78,6 +87,13 @@ class WallMap {
     c = {static_cast<int>(rel.x()), static_cast<int>(rel.y())};
     return true;
   }
+  /// One step of cast_ray from distance `t` along the ray: a jump through open space or a
+  /// short exact walk. True when the ray has ended, its range then in `t`.
+  bool ray_step(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& dir, double max_range_m,
+                double& t) const;
+  /// Starts loading the memory the next ray_step from `t` reads first.
+  void prefetch_ray_step(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& dir,
+                         double t) const;
   /// disc_overlaps_wall past the open-space test; `c` is p's (in-bounds) cell.
   bool disc_overlaps_wall_near(const Eigen::Vector2d& p_m, double radius_m, CellIndex c,
                                CellIndex* hint) const;
@@ -102,11 +118,13 @@ class WallMap {
   OccupancyGrid grid_;
   std::size_t padded_width_;
   /// 1 for a blocked cell, row-major over the grid plus a blocked ring one cell wide
-  std::vector<std::uint8_t> blocked_;
+  std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>> blocked_;
   /// distance from each cell centre to the nearest blocked cell centre (the grid border
   /// counting as blocked), millimetres rounded down, saturating; 0 exactly for blocked
-  /// cells. 16 bits keep the hot collision lookup in cache.
-  std::vector<std::uint16_t> center_clearance_mm_;
+  /// cells. 16 bits keep the hot collision lookup in cache. Stored block by block (see
+  /// clearance_index): a ray's or a disc's successive lookups are a few cells apart in any
+  /// direction, and a block is two cache lines, where a row of a 2000-cell map is 4 kB.
+  std::vector<std::uint16_t, HugePageAllocator<std::uint16_t>> center_clearance_mm_;
   /// the minimum of center_clearance_mm_ over each kBlock x kBlock block: a bound that holds
   /// for every point of the block and fits in cache (150 kB for a 2000 x 2300 map)
   static constexpr int kBlock = 8;
@@ -116,12 +134,23 @@ class WallMap {
   /// distances from any point of a cell
   double diagonal_m_ = 0.0;
   /// lower bound on the distance from any point of cell c's block to a blocked square, m;
-  /// c must be in bounds (unsigned division: a shift)
+  /// c must be in bounds
   [[nodiscard]] double block_bound_m(CellIndex c) const {
-    const auto b = static_cast<std::size_t>(static_cast<unsigned>(c.y) / kBlock) *
-                       static_cast<std::size_t>(blocks_x_) +
-                   static_cast<std::size_t>(static_cast<unsigned>(c.x) / kBlock);
-    return 1e-3 * block_clearance_mm_[b] - diagonal_m_;
+    return 1e-3 * block_clearance_mm_[block_of(c)] - diagonal_m_;
+  }
+  /// index into center_clearance_mm_ of in-bounds cell c: its block's kBlock x kBlock
+  /// cells are contiguous, row-major inside the block
+  [[nodiscard]] std::size_t clearance_index(CellIndex c) const {
+    constexpr unsigned kMask = kBlock - 1;
+    return block_of(c) * (kBlock * kBlock) +
+           static_cast<std::size_t>((static_cast<unsigned>(c.y) & kMask) * kBlock +
+                                    (static_cast<unsigned>(c.x) & kMask));
+  }
+  /// index into block_clearance_mm_ of in-bounds cell c (unsigned division: a shift)
+  [[nodiscard]] std::size_t block_of(CellIndex c) const {
+    return static_cast<std::size_t>(static_cast<unsigned>(c.y) / kBlock) *
+               static_cast<std::size_t>(blocks_x_) +
+           static_cast<std::size_t>(static_cast<unsigned>(c.x) / kBlock);
   }
 };
 
