@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   app.add_option("--mappers", counts, "mapper counts");
   app.add_option("--time-limit-s", time_limit_s, "sim seconds per run");
   app.add_option("--seed", seed, "master seed");
+  bool yield_to_closer = false;
+  app.add_flag("--yield-to-closer-claims", yield_to_closer,
+               "mappers do not follow a closer teammate to its frontier (MapperParams)");
   CLI11_PARSE(app, argc, argv);
 
   nlohmann::json runs = nlohmann::json::array();
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
       p.mapper_count = m;
       p.master_seed = seed;
       p.time_limit_s = time_limit_s;
+      p.mapper.yield_to_closer_claims = yield_to_closer;
       const auto wall0 = std::chrono::steady_clock::now();
       auto r = centibots::mapping::run_exploration(*truth, p);
       if (!r) {

@@ -98,9 +98,10 @@ Expected<ExplorationResult, std::string> run_exploration(const OccupancyGrid& tr
       if (d.status == MapperStatus::kExploring) {
         w.set_waypoints(id, d.waypoints_m);
         if (d.claim) claims.push_back(*d.claim);
-      } else if (d.status == MapperStatus::kNoFrontier) {
+      } else if (d.status == MapperStatus::kNoFrontier || d.status == MapperStatus::kWaiting) {
         // Turning in place, the laser (180 degrees, LMS200) sweeps round and its misses
-        // clear what a speckle closed behind the robot; stopped, it never looks there.
+        // clear what a speckle closed behind the robot; stopped, it never looks there. A
+        // waiting mapper (a closer teammate has the frontiers left) turns there too.
         w.set_velocity(id, {0.0, params.idle_turn_radps});
       } else {
         w.stop(id);
@@ -138,7 +139,10 @@ Expected<ExplorationResult, std::string> run_exploration(const OccupancyGrid& tr
       // until each happens to be idle at the same tick of its own re-polls.
       refresh_view();
       for (std::size_t i = 0; i < mappers.size(); ++i) {
-        if (mappers[i].status() != MapperStatus::kNoFrontier) continue;
+        if (mappers[i].status() != MapperStatus::kNoFrontier &&
+            mappers[i].status() != MapperStatus::kWaiting) {
+          continue;
+        }
         decide_for(i, pose_of(i));
         if (mappers[i].status() == MapperStatus::kExploring) all_done = false;
       }

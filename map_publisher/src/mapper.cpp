@@ -210,10 +210,24 @@ MapperDecision MapperBehaviour::choose(const PlanningView& view, const Eigen::Ve
   for (std::size_t i = 0; i < utility.size(); ++i) {
     utility[i] = frontier_utility(view.frontiers[i], grid.resolution_m(), params_.assignment);
   }
+  // Per frontier, the least travel cost of a teammate whose claimed goal is on it (within
+  // commitment_radius_m of one of its cells): that teammate is driving to this frontier.
+  std::vector<double> claimed_cost(view.frontiers.size(), std::numeric_limits<double>::infinity());
   for (const FrontierClaim& c : heard) {
     if (c.robot == id_ || now_s - c.stamp_s > params_.claim_ttl_s) continue;
-    discount_near(view.frontiers, {c.goal_x_m, c.goal_y_m}, utility, params_.assignment);
+    const Eigen::Vector2d at(c.goal_x_m, c.goal_y_m);
+    discount_near(view.frontiers, at, utility, params_.assignment);
+    for (std::size_t i = 0; i < view.frontiers.size(); ++i) {
+      const auto& cells = view.frontiers[i].cells;
+      if (std::any_of(cells.begin(), cells.end(), [&](const CellIndex& fc) {
+            return (grid.cell_center(fc) - at).norm() < params_.commitment_radius_m;
+          })) {
+        claimed_cost[i] = std::min(claimed_cost[i], c.cost_m);
+      }
+    }
   }
+  bool skipped_taken = false;
+  double best_cost = 0.0;
   // A frontier costlier than the best utility scores below zero, so a search bounded there
   // finds the optimum whenever that optimum scores >= 0 (the usual case, and much cheaper on
   // a big building); otherwise search the whole reachable map.
@@ -249,9 +263,19 @@ MapperDecision MapperBehaviour::choose(const PlanningView& view, const Eigen::Ve
       if (previous && (grid.cell_center(cell) - *previous).norm() < params_.commitment_radius_m) {
         score += params_.goal_commitment_m;
       }
+      // A closer teammate is on its way to this frontier, and what it leaves unseen there
+      // (Burgard's discounted utility) does not pay for this robot's travel: any frontier
+      // nobody is closer to, however far, is better (someone must go there), and with none
+      // the robot waits rather than follow the teammate (six mappers in a convoy behind
+      // the last frontier).
+      if (params_.yield_to_closer_claims && score < 0.0 && claimed_cost[i] <= cost) {
+        skipped_taken = true;
+        continue;
+      }
       if (score > best) {
         best = score;
         best_cell = cell;
+        best_cost = cost;
       }
     }
   };
@@ -262,6 +286,7 @@ MapperDecision MapperBehaviour::choose(const PlanningView& view, const Eigen::Ve
   // clearance it came in with) plans once more with the body's own radius only, to squeeze
   // back out, rather than ending its mapping where it stands.
   auto plan_from = [&](const OccupancyGrid& g) {
+    skipped_taken = false;
     const CellIndex from = g.cell_at(p);
     select(cost_field(g, from, 5, static_cast<float>(bound_m / params_.assignment.cost_weight),
                       view.weight));
@@ -276,7 +301,7 @@ MapperDecision MapperBehaviour::choose(const PlanningView& view, const Eigen::Ve
   }
   if (!path) {
     if (best_cell) give_up_stuck(grid.cell_center(*best_cell));
-    status_ = MapperStatus::kNoFrontier;
+    status_ = !best_cell && skipped_taken ? MapperStatus::kWaiting : MapperStatus::kNoFrontier;
     goal_.reset();
     committed_.reset();
     out.status = status_;
@@ -309,7 +334,7 @@ MapperDecision MapperBehaviour::choose(const PlanningView& view, const Eigen::Ve
     out.waypoints_m.insert(out.waypoints_m.begin(),
                            grid.is_free(grid.cell_at(back)) ? back : path->front());
   }
-  out.claim = FrontierClaim{id_, goal_->x(), goal_->y(), now_s};
+  out.claim = FrontierClaim{id_, goal_->x(), goal_->y(), now_s, best_cost};
   return out;
 }
 

@@ -240,6 +240,14 @@ class MapperRunner {
         if (now_s - *no_frontier_since_s_ >= config_.done_after_s) done_reason_ = "no reachable frontier";
         if (!done_reason_) rebuild_view(now_s);  // the next try sees the latest relayed scans
         break;
+      case mapping::MapperStatus::kWaiting:
+        // Only frontiers a teammate is on its way to see are left: stay here (turning, as
+        // above) rather than follow it, and choose again at the next re-plan.
+        no_frontier_since_s_.reset();
+        body_.velocity(0.0, kSearchTurnRadps);
+        ctx_.log().debug("waiting at ({:.2f}, {:.2f}): the {} frontiers left are the teammates'", pose.x_m, pose.y_m,
+                         view_->frontiers.size());
+        break;
       case mapping::MapperStatus::kBudgetSpent:
         done_reason_ = "time budget spent";
         break;

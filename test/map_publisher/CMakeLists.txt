@@ -14,6 +14,7 @@ centibots_add_test(mapping_tests
     planning_view_test.cpp
     give_up_test.cpp
     teamwork_test.cpp
+    convoy_test.cpp
   DEPS centibots::mapping centibots::mapping_sim
   LABELS mapping
   TIMEOUT 120)

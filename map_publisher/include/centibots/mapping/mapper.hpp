@@ -71,6 +71,13 @@ struct MapperParams {
   double scan_min_travel_m = 0.3;
   double scan_min_turn_rad = 0.3;
   double scan_max_interval_s = 5.0;
+  /// A frontier a closer teammate claimed (FrontierClaim::cost_m) is not followed when its
+  /// discounted score is negative: the robot takes a frontier nobody is closer to, or waits
+  /// (kWaiting). Off by default until willow_garage is measured over more seeds: mean time
+  /// of 6 mappers fell 7 % on ipa_office_a (seeds 1-6) and 17 % on the office (seeds 1-4),
+  /// but on willow_garage seed 1 it rose from 780 s to 1032 s (mapping_bench
+  /// --yield-to-closer-claims).
+  bool yield_to_closer_claims = false;
   AssignmentParams assignment;
 };
 
@@ -100,6 +107,10 @@ struct MapperPose {
 enum class MapperStatus {
   kExploring,   ///< a goal and waypoints are set
   kNoFrontier,  ///< nothing reachable left to explore: mapping is over for this robot
+  /// frontiers remain, but only ones a closer teammate is on its way to, too far to be worth
+  /// following it there: the robot stays put and chooses again at its next re-plan;
+  /// mapping is not over
+  kWaiting,
   kBudgetSpent, ///< the time budget ran out
 };
 

@@ -48,7 +48,12 @@ struct FrontierClaim {
   double goal_x_m = 0.0;
   double goal_y_m = 0.0;
   double stamp_s = 0.0;
-  NLOHMANN_DEFINE_TYPE_INTRUSIVE(FrontierClaim, robot, goal_x_m, goal_y_m, stamp_s)
+  /// the claimer's travel cost to the goal when it claimed it (planner metres); a mapper
+  /// closer to that frontier takes it over (MapperBehaviour::decide). 0, the default of a
+  /// claim without it, keeps the frontier the claimer's.
+  double cost_m = 0.0;
+  NLOHMANN_DEFINE_TYPE_INTRUSIVE_WITH_DEFAULT(FrontierClaim, robot, goal_x_m, goal_y_m, stamp_s,
+                                              cost_m)
 };
 
 /// Ranges in metres to the wire's millimetres (clamped to the uint16 range).
