@@ -287,14 +287,16 @@ void RobotBrain::report_ooi() {
   next_ooi_s_ = now_s_ + config_.ooi_retry_s;
   OoiReport r{config_.robot, {ooi_m_->x(), ooi_m_->y()}, ooi_seen_s_};
   radio_.send(radio::kCommanderAddress, r);
-  // No answer for a while: no route to the command center. Carry the news toward it.
-  if (now_s_ - ooi_seen_s_ > config_.ooi_carry_after_s && mode_ != Mode::kCarryingOoi &&
-      mode_ != Mode::kGuarding) {
-    if (job_ && mode_ == Mode::kWorking)
-      radio_.send(radio::kDispatcherBase + static_cast<int>(job_->team),
-                  JobAbandonedMsg({config_.robot, job_->id}));
+  // No answer for a while: no route to the command center. Carry the news toward it once the
+  // work at hand is done (idle or asking): a robot out of radio range works on through its
+  // region's tour (JobAssignment::ahead), and a tour dropped there waits for a robot to drive
+  // all the way back out for it, the mission's longest tail (issue 5's bench: +30 to +60 s).
+  // The protect stage needs the news only when the search is complete (the commander's
+  // protect_after_search), and by then this robot heads back to report its completions anyway
+  // (report_carry_after_s). A robot already returning, heading home or guarding goes on.
+  if (now_s_ - ooi_seen_s_ > config_.ooi_carry_after_s &&
+      (mode_ == Mode::kIdle || mode_ == Mode::kWaiting))
     go(Mode::kCarryingOoi, config_.start_m);
-  }
 }
 
 void RobotBrain::step(double now_s) {

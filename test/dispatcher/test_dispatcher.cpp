@@ -323,6 +323,20 @@ TEST(PartitionAhead, AnAssignmentCarriesTheNextJobsOfTheRobotsRegion) {
   EXPECT_EQ(d.jobs().holder(a[0].ahead[0].id), 1U);
 }
 
+TEST(PartitionAhead, ByDefaultAWholeTenJobRegionRidesAlong) {
+  // Out of radio range a robot can only work the jobs it carries: the rest of its region
+  // would wait for it to come back in range and cost it a second trip out.
+  DispatcherConfig c = managed(StrategyKind::partition);
+  c.partition.regions = 1;
+  Dispatcher d(c, testing::euclid());
+  std::vector<Job> jobs;
+  for (JobId i = 1; i <= 10; ++i) jobs.push_back(job_at(i, static_cast<double>(i), 0));
+  d.add_jobs(jobs);
+  const auto a = of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
+  ASSERT_EQ(a.size(), 1U);
+  EXPECT_EQ(a[0].ahead.size(), 9U);
+}
+
 TEST(PartitionAhead, OtherStrategiesAndZeroSendNone) {
   Dispatcher closest = with_line_jobs(managed(StrategyKind::closest));
   EXPECT_TRUE(of_type<JobAssignment>(closest.handle(request(1, 0, 0), 0.0))[0].ahead.empty());

@@ -183,7 +183,7 @@ TEST(RobotBrain, OoiReportedUntilAcknowledged) {
   EXPECT_EQ(w.ooi_reports, 1);
 }
 
-TEST(RobotBrain, UnacknowledgedOoiIsCarriedHome) {
+TEST(RobotBrain, UnacknowledgedOoiIsCarriedHomeOnceTheWorkAtHandIsDone) {
   BrainConfig c;
   c.ooi_carry_after_s = 3.0;
   World w(c);
@@ -194,9 +194,15 @@ TEST(RobotBrain, UnacknowledgedOoiIsCarriedHome) {
   w.run(0.5);
   w.bot.seen.clear();
   bool carried = false;
-  for (int i = 0; i < 50; ++i) {
+  for (int i = 0; i < 150; ++i) {
     w.run(0.1);
-    carried = carried || w.brain->mode() == RobotBrain::Mode::kCarryingOoi;
+    if (w.brain->mode() == RobotBrain::Mode::kCarryingOoi && !carried) {
+      carried = true;
+      // The sweep went on (a job dropped out of range waits for a robot to come back for it)
+      // and its completion was reported before the robot set off.
+      EXPECT_EQ(w.brain->jobs_done(), 1U);
+      EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 1U);
+    }
   }
   EXPECT_TRUE(carried);
   EXPECT_FALSE(w.brain->ooi_reported());

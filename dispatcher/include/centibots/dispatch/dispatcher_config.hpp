@@ -43,8 +43,10 @@ struct PartitionConfig {
   std::optional<int> regions;
   double rebuild_interval_s = 1.0;
   /// With each assignment go this many next jobs of the robot's region (JobAssignment::ahead);
-  /// 0 turns it off.
-  int ahead_jobs = 6;
+  /// 0 turns it off. Enough for a whole region's tour: a robot works out of radio range, and
+  /// the jobs beyond the ones it carries wait until it is back in range and then cost it a
+  /// second trip out (issue 5's bench, 20 robots, regions of up to ~10 jobs: 6 left that tail).
+  int ahead_jobs = 16;
   /// The robots' real average driving speed (corners, doors and accelerations included), for
   /// how far a robot out of radio range has presumably worked through its region.
   double speed_mps = 0.6;

@@ -1,0 +1,119 @@
+// Diagnostic for the mission bench (issue 5): plans paths between random free points of a map
+// with the robot's own planner, inflated as the twin inflates it (body radius + margin), and
+// measures how close the planned polylines (the legs the waypoint follower drives) pass to
+// the real walls: the squares of the map's non-free cells, as sim_world's WallMap sees them.
+// A leg closer than the body radius makes the robot bump (and stall) on a wall corner.
+// Prints one JSON line.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <vector>
+
+#include "centibots/common/inflation.hpp"
+#include "centibots/common/map_io.hpp"
+#include "centibots/robot/path_planner.hpp"
+
+namespace {
+using centibots::CellIndex;
+using centibots::OccupancyGrid;
+
+/// Distance from p to the nearest non-free cell square within `window` cells (or `window`
+/// cells' width when there is none).
+double wall_distance(const OccupancyGrid& g, const Eigen::Vector2d& p, int window) {
+  const CellIndex c = g.cell_at(p);
+  const double res = g.resolution_m();
+  double best2 = std::pow(window * res, 2);
+  for (int dy = -window; dy <= window; ++dy)
+    for (int dx = -window; dx <= window; ++dx) {
+      const CellIndex k{c.x + dx, c.y + dy};
+      if (g.in_bounds(k) && g.is_free(k)) continue;
+      const double x0 = g.origin_m().x() + k.x * res;
+      const double y0 = g.origin_m().y() + k.y * res;
+      const double ex = std::max({x0 - p.x(), 0.0, p.x() - (x0 + res)});
+      const double ey = std::max({y0 - p.y(), 0.0, p.y() - (y0 + res)});
+      best2 = std::min(best2, ex * ex + ey * ey);
+    }
+  return std::sqrt(best2);
+}
+
+/// The smallest wall distance along the polyline start -> waypoints (1 cm samples).
+double polyline_clearance(const OccupancyGrid& g, const Eigen::Vector2d& start,
+                          const std::vector<Eigen::Vector2d>& wps, int window) {
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d a = start;
+  for (const auto& b : wps) {
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
+    for (int i = 0; i <= steps; ++i) best = std::min(best, wall_distance(g, a + (b - a) * (double(i) / steps), window));
+    a = b;
+  }
+  return best;
+}
+
+double turn_sum(const Eigen::Vector2d& start, const std::vector<Eigen::Vector2d>& wps) {
+  double sum = 0.0;
+  Eigen::Vector2d prev = start;
+  for (std::size_t i = 0; i + 1 < wps.size(); ++i) {
+    const Eigen::Vector2d in = wps[i] - prev, out = wps[i + 1] - wps[i];
+    sum += std::abs(std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out)));
+    prev = wps[i];
+  }
+  return sum;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Clearance of the robot planner's planned lines from the real walls"};
+  std::string map = CENTIBOTS_SOURCE_DIR "/config/buildings/office.yaml";
+  double radius_m = 0.14, margin_m = 0.06;
+  int pairs = 400;
+  unsigned seed = 1;
+  app.add_option("--map", map, "map_server YAML");
+  app.add_option("--radius", radius_m, "body radius, m (amigobot: 0.14)");
+  app.add_option("--margin", margin_m, "inflation beyond the radius, m (the twin: 0.06)");
+  app.add_option("--pairs", pairs, "random start/goal pairs");
+  app.add_option("--seed", seed, "seed");
+  CLI11_PARSE(app, argc, argv);
+  auto raw = centibots::load_map_server(map);
+  if (!raw) {
+    std::cerr << "map: " << raw.error().message << "\n";
+    return 1;
+  }
+  const centibots::robot::PathPlanner planner(centibots::inflate_obstacles(*raw, radius_m + margin_m));
+  const OccupancyGrid& inflated = planner.grid();
+  std::vector<CellIndex> free;
+  for (int y = 0; y < inflated.height(); ++y)
+    for (int x = 0; x < inflated.width(); ++x)
+      if (inflated.is_free({x, y})) free.push_back({x, y});
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
+  const int window = static_cast<int>(std::ceil(3.0 * radius_m / raw->resolution_m()));
+  int planned = 0, clipped = 0;
+  double min_clear = 1e9, sum_clear = 0.0, sum_wps = 0.0, sum_turn = 0.0, sum_poly = 0.0, sum_cells = 0.0;
+  for (int i = 0; i < pairs; ++i) {
+    const Eigen::Vector2d s = inflated.cell_center(free[pick(rng)]);
+    const Eigen::Vector2d t = inflated.cell_center(free[pick(rng)]);
+    auto path = planner.plan(s, t);
+    if (!path) continue;
+    ++planned;
+    const double c = polyline_clearance(*raw, s, path->waypoints_m, window);
+    if (c < radius_m) ++clipped;
+    min_clear = std::min(min_clear, c);
+    sum_clear += c;
+    sum_wps += static_cast<double>(path->waypoints_m.size());
+    sum_turn += turn_sum(s, path->waypoints_m);
+    double poly = 0.0;
+    Eigen::Vector2d a = s;
+    for (const auto& b : path->waypoints_m) poly += (b - a).norm(), a = b;
+    sum_poly += poly;
+    sum_cells += path->length_m;
+  }
+  const double n = std::max(planned, 1);
+  std::cout << "{\"pairs\": " << pairs << ", \"planned\": " << planned << ", \"clipped\": " << clipped
+            << ", \"clipped_fraction\": " << clipped / n << ", \"min_clearance_m\": " << min_clear
+            << ", \"mean_min_clearance_m\": " << sum_clear / n << ", \"mean_waypoints\": " << sum_wps / n
+            << ", \"mean_turn_rad\": " << sum_turn / n << ", \"polyline_over_cell_length\": " << sum_poly / sum_cells
+            << "}\n";
+  return 0;
+}
