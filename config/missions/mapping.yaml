@@ -27,10 +27,10 @@ map_publisher:
   save_map_period_s: 30.0
   min_mappers: 1
   max_mapping_s: 1800.0
-  # Mapping also ends once every mapper has said it is done and no scan has been fused for
-  # this long, even if a mapper wedged out of radio range still holds scans (a 100-robot run
-  # of 2026-12-17: every mapper done by 1069 s, mapping cut by max_mapping_s at 1805 s).
-  done_quiet_s: 60.0
+  # Mapping also ends this long after the last mapper said it is done, even if a mapper
+  # wedged out of radio range still holds scans (two 100-robot runs of 2026-12-17: every
+  # mapper done by 1069 s and by 1210 s, mapping cut by max_mapping_s at 1805 s both times).
+  done_grace_s: 60.0
 mapper:
   done_after_s: 20.0
   # Out of the base's radio range a mapper keeps its scans until it comes back; with 94

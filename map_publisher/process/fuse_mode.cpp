@@ -341,7 +341,7 @@ int run_fuse_mode(ProcessContext& ctx, ServiceRegistry& registry, const twin::Mi
   mapping::FusionEndParams end;
   end.min_mappers = config.min_mappers;
   end.max_mapping_s = config.max_mapping_s;
-  end.done_quiet_s = config.done_quiet_s;
+  end.done_grace_s = config.done_grace_s;
   mapping::FusionCore core(std::move(map), end);
   auto loaded = core.load(*config.state_dir);
   if (!loaded) {

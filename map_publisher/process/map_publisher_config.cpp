@@ -37,7 +37,7 @@ MapPublisherConfig read_map_publisher_config(const YAML::Node& root, const twin:
   r.get("min_mappers", c.min_mappers);
   r.require(c.min_mappers >= 1, "min_mappers", "must be >= 1");
   read_optional_seconds(r, "max_mapping_s", c.max_mapping_s);
-  read_optional_seconds(r, "done_quiet_s", c.done_quiet_s);
+  read_optional_seconds(r, "done_grace_s", c.done_grace_s);
   r.get("relay", c.relay);
   r.get("progress_period_s", c.progress_period_s);
   r.require(c.progress_period_s > 0, "progress_period_s", "must be > 0");

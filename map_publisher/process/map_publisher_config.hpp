@@ -28,9 +28,9 @@ struct MapPublisherConfig {
   /// fuse: mapping ends this long (sim seconds) after the first scan whatever the mappers
   /// say; null: no limit
   std::optional<double> max_mapping_s = 1800.0;
-  /// fuse: mapping also ends when every mapper in the registry has said it is done and no
-  /// scan has been fused for this long (sim seconds; mapping::FusionEndParams); null: never
-  std::optional<double> done_quiet_s = 60.0;
+  /// fuse: mapping also ends this long (sim seconds) after the last mapper in the registry
+  /// said it is done, scans still on the way or not (mapping::FusionEndParams); null: never
+  std::optional<double> done_grace_s = 60.0;
   /// fuse: frontier claims of one mapper are relayed to the others, and a mapper's scan
   /// digest is answered with the others' scans it lacks (mapping/scan_sync.hpp)
   bool relay = true;

@@ -20,7 +20,6 @@ Expected<FuseResult, MappingError> FusionCore::on_scan(const ScanMessage& scan, 
   if (*r == FuseResult::kFused) {
     ++m.scans_fused;
     ++changes_;
-    last_fused_s_ = now_s;
     if (!first_scan_s_) first_scan_s_ = now_s;
     if (m.done_scans && !m.complete) refresh_complete(scan.robot);
   }
@@ -50,6 +49,7 @@ MapperDoneAck FusionCore::on_done(const MapperDone& done, double now_s) {
   m.last_heard_s = now_s;
   m.done_scans = done.scans_sent;
   m.done_reason = done.reason;
+  if (!m.done_heard_s) m.done_heard_s = now_s;
   refresh_complete(done.robot);
   return MapperDoneAck{done.robot, m.complete, over_};
 }
@@ -70,11 +70,13 @@ bool FusionCore::update_end(const std::set<std::uint32_t>& live, double now_s) {
   const auto enough = static_cast<std::size_t>(std::max(1, end_.min_mappers));
   bool all_complete = complete_mappers() >= enough;
   bool all_done = live.size() >= enough;
+  double last_done_s = 0.0;
   std::string missing;
   for (std::uint32_t id : live) {
     const auto it = mappers_.find(id);
-    const bool done = it != mappers_.end() && it->second.done_scans;
+    const bool done = it != mappers_.end() && it->second.done_heard_s;
     all_done = all_done && done;
+    if (done) last_done_s = std::max(last_done_s, *it->second.done_heard_s);
     if (it == mappers_.end() || !it->second.complete) {
       all_complete = false;
       if (done) {
@@ -88,11 +90,10 @@ bool FusionCore::update_end(const std::set<std::uint32_t>& live, double now_s) {
     end_reason_ = "every mapper done";
     return true;
   }
-  if (!last_fused_s_) last_fused_s_ = now_s;
-  if (all_done && end_.done_quiet_s && now_s - *last_fused_s_ >= *end_.done_quiet_s) {
+  if (all_done && end_.done_grace_s && now_s - last_done_s >= *end_.done_grace_s) {
     over_ = true;
-    end_reason_ = "every mapper done; no scan fused for " + std::to_string(std::lround(*end_.done_quiet_s)) +
-                  " s; scans still on the way from mapper " + missing;
+    end_reason_ = "every mapper done " + std::to_string(std::lround(*end_.done_grace_s)) +
+                  " s ago; scans still on the way from mapper " + missing;
     return true;
   }
   return false;

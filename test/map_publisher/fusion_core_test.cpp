@@ -51,9 +51,9 @@ TEST(FusionCore, MinMappersAndTimeLimit) {
   EXPECT_EQ(core.end_reason(), "max_mapping_s reached");
 }
 
-TEST(FusionCore, DoneMappersAndAQuietMapEndMappingWithScansStillOnTheWay) {
+TEST(FusionCore, MappingEndsAGraceAfterTheLastMapperIsDoneWithScansStillOnTheWay) {
   FusionEndParams end;
-  end.done_quiet_s = 60.0;
+  end.done_grace_s = 60.0;
   FusionCore core(blank(), end);
   ASSERT_TRUE(core.on_scan(testing::box_scan(1, 0, 1.0, 2.0, 4.0, 32), 10.0));
   ASSERT_TRUE(core.on_scan(testing::box_scan(2, 0, 1.5, 2.0, 4.0, 32), 20.0));
@@ -63,13 +63,14 @@ TEST(FusionCore, DoneMappersAndAQuietMapEndMappingWithScansStillOnTheWay) {
   EXPECT_FALSE(core.on_done(MapperDone{2, 2, "no reachable frontier", 210.0}, 210.0).complete);
   ASSERT_TRUE(core.on_scan(testing::box_scan(2, 1, 1.6, 2.0, 4.0, 32), 220.0));
   EXPECT_TRUE(core.mappers().at(2).complete);
-  EXPECT_FALSE(core.update_end({1, 2}, 270.0));  // every mapper done, but a scan 50 s ago
-  EXPECT_TRUE(core.update_end({1, 2}, 280.0));
-  EXPECT_EQ(core.end_reason(),
-            "every mapper done; no scan fused for 60 s; scans still on the way from mapper 1 (2)");
+  // A done mapper still scans on its way home: those scans do not hold the end back.
+  ASSERT_TRUE(core.on_scan(testing::box_scan(2, 2, 1.7, 2.0, 4.0, 32), 265.0));
+  EXPECT_FALSE(core.update_end({1, 2}, 265.0));  // every mapper done, the last 55 s ago
+  EXPECT_TRUE(core.update_end({1, 2}, 270.0));
+  EXPECT_EQ(core.end_reason(), "every mapper done 60 s ago; scans still on the way from mapper 1 (2)");
 }
 
-TEST(FusionCore, WithoutAQuietLimitDoneMappersWaitForEveryScan) {
+TEST(FusionCore, WithoutAGraceLimitDoneMappersWaitForEveryScan) {
   FusionCore core(blank());
   ASSERT_TRUE(core.on_scan(testing::box_scan(1, 0, 1.0, 2.0, 4.0, 32), 10.0));
   core.on_done(MapperDone{1, 3, "no reachable frontier", 30.0}, 30.0);

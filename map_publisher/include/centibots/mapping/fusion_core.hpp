@@ -21,11 +21,12 @@ struct FusionEndParams {
   int min_mappers = 1;
   /// sim seconds after the first scan when mapping ends whatever the mappers say; unset: never
   std::optional<double> max_mapping_s;
-  /// Mapping also ends when every live mapper has said it is done (no frontier left) and no
-  /// scan has been fused for this long (sim seconds), even with some of their scans still on
-  /// the way: a mapper wedged out of radio range may hold its queue for good, and what its
-  /// scans saw its peers have mostly seen too. Unset: wait for every scan (or the limit).
-  std::optional<double> done_quiet_s;
+  /// Mapping also ends this long (sim seconds) after the last live mapper said it is done,
+  /// even with some of their scans still on the way: a mapper wedged out of radio range may
+  /// hold its queue for good (and a done mapper still scans on its way home, so "every scan
+  /// in" can stay out of reach), while what its scans saw its peers have mostly seen too.
+  /// Unset: wait for every scan (or the limit).
+  std::optional<double> done_grace_s;
 };
 
 struct MapperRecord {
@@ -34,6 +35,9 @@ struct MapperRecord {
   /// set when the mapper said it is done: how many scans it had sent, and why
   std::optional<std::uint32_t> done_scans;
   std::string done_reason;
+  /// when this run of map_publisher first heard it is done (not persisted: a restart hears
+  /// the mapper's repeated MapperDone again)
+  std::optional<double> done_heard_s;
   /// done and every scan 0..done_scans-1 fused
   bool complete = false;
 };
@@ -53,7 +57,7 @@ class FusionCore {
 
   /// Decides whether mapping is over (then it stays over): the sim-time limit passed, or at
   /// least min_mappers mappers are complete and every mapper still `live` is, or every live
-  /// mapper is done and the map has been quiet for done_quiet_s.
+  /// mapper has been done for done_grace_s.
   /// `live`: robot ids of the mappers in the registry now (a mapper that left cannot end).
   bool update_end(const std::set<std::uint32_t>& live, double now_s);
   [[nodiscard]] bool mapping_over() const { return over_; }
@@ -78,8 +82,6 @@ class FusionCore {
   FusionEndParams end_;
   std::map<std::uint32_t, MapperRecord> mappers_;
   std::optional<double> first_scan_s_;
-  /// when a scan was last fused (or, after a restart, when the end was first checked)
-  std::optional<double> last_fused_s_;
   std::uint64_t changes_ = 0;
   bool over_ = false;
   std::string end_reason_;
