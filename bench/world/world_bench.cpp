@@ -167,8 +167,10 @@ int main(int argc, char** argv) {
   std::string json = "{";
   std::string wall_json;
   for (const int n : counts) {
-    // Long enough to cover several connectivity updates; shorter for the big crowds.
-    const double measure_s = scale * (n <= 100 ? 120.0 : n <= 1000 ? 30.0 : 10.0);
+    // Long enough to cover many connectivity updates and to reach the steady state: at 1000
+    // robots a 30 s window read 175-184 where 150 s and 300 s windows read 223-226 (quiet
+    // machine, 2026-12-17), the first half minute of goals and page faults weighing on it.
+    const double measure_s = scale * (n <= 100 ? 120.0 : n <= 1000 ? 150.0 : 30.0);
     const Result r = run(map.grid, n, mappers, 5.0, measure_s);
     std::printf(
         "robots %d: rtf %.1f by CPU time, %.1f by wall clock (setup %.2f s, %.0f%% moved "
