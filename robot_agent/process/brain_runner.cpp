@@ -28,7 +28,9 @@ BrainSetup read_brain_setup(const YAML::Node& root, ConfigErrors& errors) {
   s.dispatcher = dispatch::read_dispatcher_config(root["dispatcher"], "dispatcher", errors);
   s.chooser = dispatch::read_chooser_config(root["chooser"], "chooser", errors);
   // sim_world reads and reports its own section; only the types are needed here.
-  s.robot_types = world::read_robot_types(root["sim_world"]["robot_types"], "sim_world.robot_types", errors);
+  const YAML::Node sim_world = root["sim_world"];
+  s.robot_types = world::read_robot_types(sim_world && sim_world.IsMap() ? sim_world["robot_types"] : YAML::Node(),
+                                          "sim_world.robot_types", errors);
   return s;
 }
 

@@ -123,7 +123,7 @@ void validate_robot_type(const RobotTypeConfig& t, const std::string& path, Conf
 std::map<std::string, RobotTypeConfig> read_robot_types(const YAML::Node& types, const std::string& path,
                                                         ConfigErrors& errors) {
   std::map<std::string, RobotTypeConfig> out{{"amigobot", amigobot()}, {"pioneer2", pioneer2()}};
-  if (!types) return out;
+  if (!types || types.IsNull()) return out;
   if (!types.IsMap()) {
     errors.add(path, "expected a mapping of type name to robot type");
     return out;

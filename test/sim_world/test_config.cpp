@@ -76,3 +76,34 @@ TEST(WorldConfigFiles, WorldConfigReadsAndValidates) {
 
 }  // namespace
 }  // namespace centibots::world
+
+namespace centibots::world {
+namespace {
+
+TEST(RobotTypes, BuiltInsStandWhenAbsentAndAMappingOverridesThem) {
+  ConfigErrors errors;
+  const auto absent = read_robot_types(YAML::Node(), "sim_world.robot_types", errors);
+  EXPECT_TRUE(errors.empty());
+  EXPECT_DOUBLE_EQ(absent.at("amigobot").radius_m, amigobot().radius_m);
+  EXPECT_DOUBLE_EQ(absent.at("pioneer2").radius_m, pioneer2().radius_m);
+  const auto types = read_robot_types(YAML::Load("{pioneer2: {radius_m: 0.3}, big: {base: pioneer2, radius_m: 0.4}}"),
+                                      "sim_world.robot_types", errors);
+  EXPECT_TRUE(errors.empty());
+  EXPECT_DOUBLE_EQ(types.at("pioneer2").radius_m, 0.3);
+  EXPECT_DOUBLE_EQ(types.at("big").radius_m, 0.4);
+  EXPECT_EQ(types.at("big").name, "big");
+}
+
+TEST(RobotTypes, BadEntriesAreNamedWithTheirKeyPath) {
+  ConfigErrors errors;
+  (void)read_robot_types(YAML::Load("[1, 2]"), "sim_world.robot_types", errors);
+  ASSERT_EQ(errors.all().size(), 1U);
+  EXPECT_EQ(errors.all()[0].path, "sim_world.robot_types");
+  ConfigErrors more;
+  (void)read_robot_types(YAML::Load("{amigobot: {radius_m: -1}}"), "sim_world.robot_types", more);
+  ASSERT_FALSE(more.empty());
+  EXPECT_EQ(more.all()[0].path, "sim_world.robot_types.amigobot.radius_m");
+}
+
+}  // namespace
+}  // namespace centibots::world
