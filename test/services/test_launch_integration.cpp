@@ -48,6 +48,12 @@ TEST(LaunchIntegration, TwentyProcessesFindEachOtherAndKilledOnesLeave) {
   auto r = run_command(kSource + "/scripts/launch --robots 15 --run-dir " + run_dir + " --build-dir " + build_dir +
                        " --ds-port " + std::to_string(ds_port) + " --domain " + std::to_string(domain) +
                        " --seed 7 --batch 5 --batch-pause 0.2 --set robot_agent.behaviour=idle");
+  // Whatever fails below (or in the launch), what was started is stopped by pid; the stop
+  // at the end is checked, this one only makes sure (scripts/stop twice is harmless).
+  struct StopAtExit {
+    std::string dir;
+    ~StopAtExit() { run_command(kSource + "/scripts/stop " + dir); }
+  } stop_at_exit{run_dir};
   ASSERT_EQ(r.status, 0) << r.err;
   std::set<std::string> expected;
   for (int i = 0; i < 15; ++i) expected.insert("robot_agent/" + std::to_string(i));
