@@ -71,19 +71,12 @@ bool FusionCore::update_end(const std::set<std::uint32_t>& live, double now_s) {
   bool all_complete = complete_mappers() >= enough;
   bool all_done = live.size() >= enough;
   double last_done_s = 0.0;
-  std::string missing;
   for (std::uint32_t id : live) {
     const auto it = mappers_.find(id);
     const bool done = it != mappers_.end() && it->second.done_heard_s;
     all_done = all_done && done;
     if (done) last_done_s = std::max(last_done_s, *it->second.done_heard_s);
-    if (it == mappers_.end() || !it->second.complete) {
-      all_complete = false;
-      if (done) {
-        missing += (missing.empty() ? "" : ", ") + std::to_string(id) + " (" +
-                   std::to_string(*it->second.done_scans - std::min(*it->second.done_scans, it->second.scans_fused)) + ")";
-      }
-    }
+    if (it == mappers_.end() || !it->second.complete) all_complete = false;
   }
   if (all_complete) {
     over_ = true;
@@ -92,6 +85,14 @@ bool FusionCore::update_end(const std::set<std::uint32_t>& live, double now_s) {
   }
   if (all_done && end_.done_grace_s && now_s - last_done_s >= *end_.done_grace_s) {
     over_ = true;
+    // Named only now, once: update_end runs every loop of the publisher.
+    std::string missing;
+    for (std::uint32_t id : live) {
+      const MapperRecord& m = mappers_.at(id);
+      if (m.complete) continue;
+      missing += (missing.empty() ? "" : ", ") + std::to_string(id) + " (" +
+                 std::to_string(*m.done_scans - std::min(*m.done_scans, m.scans_fused)) + ")";
+    }
     end_reason_ = "every mapper done " + std::to_string(std::lround(*end_.done_grace_s)) +
                   " s ago; scans still on the way from mapper " + missing;
     return true;
