@@ -60,6 +60,7 @@ def synthetic_run(d: Path) -> None:
     (rec / "dispatcher-0" / "events.jsonl").write_text("\n".join([
         event(35.0, "job_assigned", robot=2, job=0, team=0, detail="search_for"),
         event(50.0, "job_requeued", robot=1, job=1, team=0, detail="silent"),
+        event(52.0, "job_requeued", robot=2, job=0, team=0, detail="silent"),
         event(75.0, "replacement", robot=0, job=100000, team=0, detail="by 2")]) + "\n")
     (rec / "summary.json").write_text(json.dumps({
         "reason": "protect held", "end_s": 95.0, "search_jobs": 2, "search_jobs_done": 2, "guard_posts": 1,
@@ -117,7 +118,8 @@ class ReportTest(unittest.TestCase):
             self.assertEqual(s["failures"]["dead_bodies_at_end"], 1)
             self.assertEqual(len(s["failures"]["kills"]), 1)
             self.assertEqual(s["failures"]["replacements"], 1)  # from the dispatcher's record
-            self.assertEqual([r["sim_s"] for r in s["failures"]["jobs_requeued"]], [50.0])
+            self.assertEqual([r["sim_s"] for r in s["failures"]["jobs_requeued"]], [50.0, 52.0])
+            self.assertEqual(s["failures"]["jobs_requeued_by_reason"], {"silent": 2})
             self.assertAlmostEqual(s["map_vs_building"]["known_of_free"], 1.0)
             self.assertTrue(any("torn last line" in m for m in s["missing_inputs"]))
             for name in ("jobs.png", "timeline.png", "radio.png", "mapping.png", "map.png", "tg.png", "run.gif"):
@@ -130,6 +132,7 @@ class ReportTest(unittest.TestCase):
             self.assertIn("robot 2", md)
             self.assertIn("| search | 30.0 | 60.0 | 2/2 done", md)
             self.assertIn("50.0 s: job 1 taken back from robot 1 (team 0): silent", md)
+            self.assertIn("jobs re-queued: 2 (silent 2)", md)
 
     def test_a_run_folder_without_its_inputs_still_gets_a_summary(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -168,7 +171,8 @@ class RunOptionsTest(unittest.TestCase):
     def run_driver(self, *args: str):
         import subprocess
         return subprocess.run([sys.executable, str(REPO / "scripts" / "lib" / "report" / "run_mission.py"), *args],
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                              timeout=600)  # a guard against a hang, not a time limit: a loaded machine is slow
 
     def test_bad_options_are_named(self):
         for args, word in [(["--robots", "0"], "--robots"), (["--no-mapping", "--mappers", "3"], "--no-mapping"),

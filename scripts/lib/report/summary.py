@@ -111,6 +111,7 @@ def build(inp: RunInputs) -> dict:
         "failures_fired": [{"sim_s": e["time_s"], "detail": e.get("detail", "")} for e in ev if e["kind"] == "failure"],
         "dispatchers_lost": (s or {}).get("dispatchers_lost"),
         "jobs_requeued": requeues,
+        "jobs_requeued_by_reason": requeue_reasons(requeues),
         "replacements": sum(1 for e in ev if e["kind"] == "replacement"),
         "duplicate_completions": (s or {}).get("duplicate_completions"),
     }
@@ -178,7 +179,8 @@ def markdown(summary: dict, figures: list[tuple[str, str]], missing: list[str], 
           f"- processes killed by failure injection (kills.tsv): {len(f['kills'])}"
           + (" — " + ", ".join(f"{k.get('role')} {k.get('id')}" for k in f["kills"][:20]) if f["kills"] else ""),
           f"- failure-spec events: {len(f['failures_fired'])}; dispatchers lost: {_fmt(f['dispatchers_lost'])}",
-          f"- jobs re-queued: {len(f['jobs_requeued'])}" + "".join(f"\n  - {r['sim_s']:.1f} s: {_requeue_text(r)}" for r in f["jobs_requeued"][:10]),
+          f"- jobs re-queued: {len(f['jobs_requeued'])}" + _reason_counts_text(f.get("jobs_requeued_by_reason", {}))
+          + "".join(f"\n  - {r['sim_s']:.1f} s: {_requeue_text(r)}" for r in f["jobs_requeued"][:10]),
           f"- replacements: {f['replacements']}; duplicate completions: {_fmt(f['duplicate_completions'])}"]
     if f["robot_deaths"]:
         L.append("- robot deaths: " + ", ".join(f"{d['robot']} at {d['sim_s']:.0f} s" for d in f["robot_deaths"][:30])
@@ -207,6 +209,21 @@ def write(out_dir: Path, summary: dict, figures, missing, failed) -> None:
     doc["failed_steps"] = list(failed)
     (out_dir / "summary.json").write_text(json.dumps(doc, indent=1, default=str) + "\n")
     (out_dir / "summary.md").write_text(markdown(summary, figures, missing, failed))
+
+
+def requeue_reasons(requeues: list[dict]) -> dict[str, int]:
+    """How many re-queues each reason caused, most frequent first. A dispatcher's re-queue
+    names its reason (silent, disowned, replanned, taken over, done by another); the
+    commander's, which moves a dead dispatcher's jobs, counts as "dispatcher died"."""
+    counts: dict[str, int] = {}
+    for r in requeues:
+        reason = (r.get("detail") or "unknown") if r.get("job") is not None else "dispatcher died"
+        counts[reason] = counts.get(reason, 0) + 1
+    return dict(sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
+
+
+def _reason_counts_text(counts: dict[str, int]) -> str:
+    return " (" + ", ".join(f"{reason} {n}" for reason, n in counts.items()) + ")" if counts else ""
 
 
 def _requeue_text(r: dict) -> str:
