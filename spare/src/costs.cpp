@@ -38,6 +38,12 @@ void validate(const CostParams& p, const std::string& path, ConfigErrors& e) {
       e.add(key("c5_intervals[" + std::to_string(i) + "].max_ratio"), "bounds must increase");
     }
   }
+  // Finite costs: Allocation's inner loops multiply them by 0 or 1 (costs.cpp), and inf x 0 is NaN.
+  for (std::size_t i = 0; i < p.c5_intervals.size(); ++i) {
+    if (!std::isfinite(p.c5_intervals[i].cost)) e.add(key("c5_intervals[" + std::to_string(i) + "].cost"), "must be finite");
+  }
+  if (!std::isfinite(p.c5_far_cost)) e.add(key("c5_far_cost"), "must be finite");
+  if (!std::isfinite(p.c5_uncovered_cost)) e.add(key("c5_uncovered_cost"), "must be finite");
   if (!p.c5_intervals.empty() && p.c5_intervals.front().max_ratio < -1.0) {
     e.add(key("c5_intervals[0].max_ratio"), "must be >= -1 (d >= 0)");
   }
@@ -155,74 +161,77 @@ double CostModel::total(const std::vector<std::uint8_t>& alloc) const {
   return t;
 }
 
+// Bookkeeping invariant (what makes the inner loops branch-light): an unallocated vertex has
+// nn_ = -1, nn_d_ = -infinity and nn_c5_ = 0, so "v is nearer to u than u's nearest robot"
+// (nb.d < nn_d_[u]) is false for it without looking at on_, and nn_[u] == v only for
+// allocated u.
+namespace {
+constexpr float kNoRobot = -std::numeric_limits<float>::infinity();
+}
+
 Allocation::Allocation(const CostModel& model, std::vector<std::uint8_t> alloc)
     : m_(&model), on_(std::move(alloc)) {
   const auto n = static_cast<std::size_t>(model.size());
   on_.resize(n, 0);
   nn_.assign(n, -1);
-  nn_d_.assign(n, std::numeric_limits<float>::infinity());
-  nn_c5_.assign(n, model.far_c5());
+  nn_d_.assign(n, kNoRobot);
+  nn_c5_.assign(n, 0.0F);
   seen_by_.assign(n, 0);
   for (int v = 0; v < model.size(); ++v) {
     if (!allocated(v)) continue;
     ++count_;
     for (const int u : model.sees(v)) ++seen_by_[static_cast<std::size_t>(u)];
-    if (const CostModel::Near* nb = nearest(v, -1)) {
-      nn_[static_cast<std::size_t>(v)] = nb->v;
-      nn_d_[static_cast<std::size_t>(v)] = nb->d;
-      nn_c5_[static_cast<std::size_t>(v)] = nb->c5;
-    }
+    const auto sv = static_cast<std::size_t>(v);
+    const CostModel::Near* nb = nearest(v, -1);
+    nn_[sv] = nb != nullptr ? nb->v : -1;
+    nn_d_[sv] = nb != nullptr ? nb->d : std::numeric_limits<float>::infinity();
+    nn_c5_[sv] = nb != nullptr ? nb->c5 : model.far_c5();
   }
   cost_ = model.total(on_);
-}
-
-const CostModel::Near* Allocation::nearest(int v, int except) const {
-  for (const CostModel::Near& nb : m_->near(v)) {
-    if (nb.v != except && on_[static_cast<std::size_t>(nb.v)] != 0) return &nb;
-  }
-  return nullptr;
 }
 
 double Allocation::delta_toggle(int v) const {
   const auto& w = m_->weights();
   const auto sv = static_cast<std::size_t>(v);
+  const auto& near = m_->near(v);
+  const auto& sees = m_->sees(v);
+  const std::uint8_t* on = on_.data();
+  const std::int32_t* seen = seen_by_.data();
   double c5 = 0.0;
+  int charged = 0;  // vertices whose uncovered charge appears (+) or goes (-)
   double d = 0.0;
-  if (on_[sv] == 0) {
-    bool own = false;
-    for (const CostModel::Near& nb : m_->near(v)) {
+  if (on[sv] == 0) {
+    // v's own nearest robot: the first allocated vertex of near(v) (sorted by distance).
+    const CostModel::Near* own = nearest(v, -1);
+    c5 += own != nullptr ? own->c5 : m_->far_c5();
+    // Robots for which v becomes the nearest (false for unallocated ones, see above).
+    for (const CostModel::Near& nb : near) {
       const auto su = static_cast<std::size_t>(nb.v);
-      if (on_[su] == 0) continue;
-      if (!own) {
-        c5 += nb.c5;  // v's own nearest robot
-        own = true;
-      }
-      if (nb.d < nn_d_[su]) c5 += nb.c5 - nn_c5_[su];
+      c5 += static_cast<float>(nb.d < nn_d_[su]) * (nb.c5 - nn_c5_[su]);  // a select, not a branch
     }
-    if (!own) c5 += m_->far_c5();
     // Coverage: v and the vertices only v will see stop being charged.
-    if (seen_by_[sv] == 0) c5 -= m_->uncovered_cost();
-    for (const int u : m_->sees(v)) {
+    charged -= static_cast<int>(seen[sv] == 0);
+    for (const int u : sees) {
       const auto su = static_cast<std::size_t>(u);
-      if (seen_by_[su] == 0 && on_[su] == 0) c5 -= m_->uncovered_cost();
+      charged -= static_cast<int>((seen[su] == 0) & (on[su] == 0));
     }
     d = m_->static_weighted(v) + w[9] * c10_delta(+1);
   } else {
     c5 -= nn_c5_[sv];
-    for (const CostModel::Near& nb : m_->near(v)) {
+    for (const CostModel::Near& nb : near) {
+      if (nn_[static_cast<std::size_t>(nb.v)] != v) continue;
       const auto su = static_cast<std::size_t>(nb.v);
-      if (on_[su] == 0 || nn_[su] != v) continue;
       const CostModel::Near* next = nearest(nb.v, v);
       c5 += (next != nullptr ? next->c5 : m_->far_c5()) - nn_c5_[su];
     }
-    if (seen_by_[sv] == 0) c5 += m_->uncovered_cost();
-    for (const int u : m_->sees(v)) {
+    charged += static_cast<int>(seen[sv] == 0);
+    for (const int u : sees) {
       const auto su = static_cast<std::size_t>(u);
-      if (seen_by_[su] == 1 && on_[su] == 0) c5 += m_->uncovered_cost();
+      charged += static_cast<int>((seen[su] == 1) & (on[su] == 0));
     }
     d = -m_->static_weighted(v) + w[9] * c10_delta(-1);
   }
-  return d + w[4] * c5;
+  return d + w[4] * (c5 + charged * m_->uncovered_cost());
 }
 
 double Allocation::toggle(int v) {
@@ -230,36 +239,31 @@ double Allocation::toggle(int v) {
   // delta_toggle), so an accepted move costs a single walk over v's neighbourhood.
   const auto& w = m_->weights();
   const auto sv = static_cast<std::size_t>(v);
-  const double unc = m_->uncovered_cost();
+  const auto& near = m_->near(v);
+  const auto& sees = m_->sees(v);
   double c5 = 0.0;
+  int charged = 0;
   double d = 0.0;
   if (on_[sv] == 0) {
+    const CostModel::Near* own = nearest(v, -1);
     on_[sv] = 1;
-    nn_[sv] = -1;
-    nn_d_[sv] = std::numeric_limits<float>::infinity();
-    nn_c5_[sv] = m_->far_c5();
-    bool own = false;
-    for (const CostModel::Near& nb : m_->near(v)) {
-      const auto su = static_cast<std::size_t>(nb.v);
-      if (on_[su] == 0) continue;
-      if (!own) {
-        nn_[sv] = nb.v;
-        nn_d_[sv] = nb.d;
-        nn_c5_[sv] = nb.c5;
-        own = true;
-      }
-      if (nb.d < nn_d_[su]) {
-        c5 += nb.c5 - nn_c5_[su];
-        nn_[su] = v;
-        nn_d_[su] = nb.d;
-        nn_c5_[su] = nb.c5;
-      }
-    }
+    nn_[sv] = own != nullptr ? own->v : -1;
+    nn_d_[sv] = own != nullptr ? own->d : std::numeric_limits<float>::infinity();
+    nn_c5_[sv] = own != nullptr ? own->c5 : m_->far_c5();
     c5 += nn_c5_[sv];
-    if (seen_by_[sv] == 0) c5 -= unc;
-    for (const int u : m_->sees(v)) {
+    for (const CostModel::Near& nb : near) {
+      const auto su = static_cast<std::size_t>(nb.v);
+      // An allocated vertex that v is now nearest to; selects, not a branch (unpredictable).
+      const bool closer = nb.d < nn_d_[su];
+      c5 += static_cast<float>(closer) * (nb.c5 - nn_c5_[su]);
+      nn_[su] = closer ? v : nn_[su];
+      nn_d_[su] = closer ? nb.d : nn_d_[su];
+      nn_c5_[su] = closer ? nb.c5 : nn_c5_[su];
+    }
+    charged -= static_cast<int>(seen_by_[sv] == 0);
+    for (const int u : sees) {
       const auto su = static_cast<std::size_t>(u);
-      if (seen_by_[su]++ == 0 && on_[su] == 0) c5 -= unc;
+      charged -= static_cast<int>((seen_by_[su]++ == 0) & (on_[su] == 0));
     }
     d = m_->static_weighted(v) + w[9] * c10_delta(+1);
     ++count_;
@@ -267,9 +271,11 @@ double Allocation::toggle(int v) {
     on_[sv] = 0;
     c5 -= nn_c5_[sv];
     nn_[sv] = -1;
-    for (const CostModel::Near& nb : m_->near(v)) {
+    nn_d_[sv] = kNoRobot;
+    nn_c5_[sv] = 0.0F;
+    for (const CostModel::Near& nb : near) {
       const auto su = static_cast<std::size_t>(nb.v);
-      if (on_[su] == 0 || nn_[su] != v) continue;
+      if (nn_[su] != v) continue;
       const CostModel::Near* best = nearest(nb.v, -1);  // v is off already
       const float nc5 = best != nullptr ? best->c5 : m_->far_c5();
       c5 += nc5 - nn_c5_[su];
@@ -277,15 +283,15 @@ double Allocation::toggle(int v) {
       nn_d_[su] = best != nullptr ? best->d : std::numeric_limits<float>::infinity();
       nn_c5_[su] = nc5;
     }
-    if (seen_by_[sv] == 0) c5 += unc;
-    for (const int u : m_->sees(v)) {
+    charged += static_cast<int>(seen_by_[sv] == 0);
+    for (const int u : sees) {
       const auto su = static_cast<std::size_t>(u);
-      if (--seen_by_[su] == 0 && on_[su] == 0) c5 += unc;
+      charged += static_cast<int>((--seen_by_[su] == 0) & (on_[su] == 0));
     }
     d = -m_->static_weighted(v) + w[9] * c10_delta(-1);
     --count_;
   }
-  const double delta = d + w[4] * c5;
+  const double delta = d + w[4] * (c5 + charged * m_->uncovered_cost());
   cost_ += delta;
   return delta;
 }

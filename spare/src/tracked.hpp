@@ -102,8 +102,9 @@ long window_polish(const CostModel& m, Tracked& t, int window, int max_passes);
 /// cheapest subset; until a pass changes nothing or max_passes; never raises the cost.
 long coverage_windows(const CostModel& m, Tracked& t, int window, int robots, int max_passes);
 /// Iterated local search: `kicks` random local relocations, each followed by a window descent
-/// around it and undone when the cost rose, and more until `min_moves` toggles were made;
-/// never raises the cost. `stop` (checked every 32 kicks) ends it early.
+/// around it (the kicked robot's own window last) and undone when the cost rose, and more
+/// until `min_moves` toggles were made; never raises the cost. `stop` (checked every 32
+/// kicks) ends it early.
 long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks, long min_moves = 0,
                  const std::function<bool()>& stop = {});
 /// The result of an allocation, its cost fully recomputed.

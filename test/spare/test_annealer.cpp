@@ -1,6 +1,7 @@
 // Annealing: below random, no worse than greedy, reproducible, stoppable.
 #include <gtest/gtest.h>
 
+#include "centibots/common/rng.hpp"
 #include "centibots/spare/planner.hpp"
 #include "test_helpers.hpp"
 
@@ -394,6 +395,48 @@ TEST_F(Annealer, PolishLeavesNoImprovingToggleOrRelocation) {
         }
       }
     }
+  }
+}
+
+// Allocation keeps each robot's nearest robot and each vertex's seen count incrementally, and
+// leaves unallocated vertices with a sentinel nearest distance the inner loops rely on (no
+// test of on_ there). Through a long random walk of toggles on the office's TG, in both
+// missions, every toggle delta must equal that of an allocation rebuilt from the same flags
+// and the full recomputation, and the tracked cost must stay exact.
+TEST_F(Annealer, IncrementalBookkeepingMatchesARebuiltAllocation) {
+  for (const char* mission : {"search", "protect"}) {
+    const auto model = model_of(mission, 30);
+    ASSERT_TRUE(model);
+    const CostModel& m = *model;
+    const int n = m.size();
+    Allocation a(m, std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
+    Rng rng = make_rng(17, "bookkeeping");
+    int checked = 0;
+    for (int step = 0; step < 3000; ++step) {
+      // Mostly near a robot (dense neighbourhoods: many nearest robots change), sometimes anywhere.
+      int v = static_cast<int>(rng() % static_cast<std::uint64_t>(n));
+      if (a.count() > 0 && rng() % 2 == 0) {
+        for (int u = 0; u < n; ++u) {
+          if (a.allocated(u) && !m.near(u).empty()) {
+            v = m.near(u)[rng() % m.near(u).size()].v;
+            if (rng() % 3 == 0) break;
+          }
+        }
+      }
+      a.toggle(v);
+      if (step % 100 != 99) continue;
+      ASSERT_NEAR(a.cost(), m.total(a.flags()), 1e-6) << mission << " step " << step;
+      const Allocation rebuilt(m, a.flags());
+      for (int x = 0; x < n; ++x) {
+        std::vector<std::uint8_t> alt = a.flags();
+        alt[static_cast<std::size_t>(x)] ^= 1;
+        const double full = m.total(alt) - m.total(a.flags());
+        EXPECT_NEAR(a.delta_toggle(x), full, 1e-6) << mission << " step " << step << " vertex " << x;
+        EXPECT_NEAR(rebuilt.delta_toggle(x), full, 1e-6) << mission << " step " << step << " vertex " << x;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 0);
   }
 }
 

@@ -2,6 +2,8 @@
 // against full recomputation.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "centibots/spare/annealer.hpp"
 #include "centibots/spare/costs.hpp"
 #include "centibots/spare/spare_config.hpp"
@@ -139,6 +141,23 @@ TEST(CostsDefaults, SearchSendsARobotToAnUnseenDeadEndRoomBeyondTheCount) {
   EXPECT_LT(a.delta_toggle(3), 0.0);
   EXPECT_EQ(greedy_baseline(m).alloc[3], 1);
   EXPECT_EQ(anneal(m, AnnealOptions{}, 1)->alloc[3], 1);
+}
+
+// The incremental deltas multiply c5's costs by 0 or 1 (costs.cpp); an infinite cost would
+// make that NaN, so validation names it instead.
+TEST(CostsConfig, NonFiniteC5CostsAreRejected) {
+  CostParams p;
+  ConfigErrors ok;
+  validate(p, "costs", ok);
+  EXPECT_TRUE(ok.empty()) << ok.to_string();
+  p.c5_intervals[1].cost = std::numeric_limits<double>::infinity();
+  p.c5_far_cost = std::numeric_limits<double>::quiet_NaN();
+  p.c5_uncovered_cost = -std::numeric_limits<double>::infinity();
+  ConfigErrors e;
+  validate(p, "costs", e);
+  for (const char* k : {"costs.c5_intervals[1].cost", "costs.c5_far_cost", "costs.c5_uncovered_cost"}) {
+    EXPECT_NE(e.to_string().find(k), std::string::npos) << k << " in " << e.to_string();
+  }
 }
 
 TEST_F(Costs, IncrementalDeltasMatchFullRecomputation) {

@@ -139,8 +139,14 @@ class Allocation {
     const int want = m_->desired_robots();
     return std::abs(want - (count_ + change)) - std::abs(want - count_);
   }
-  // nearest allocated vertex other than v and `except` (null: none), from near(v)
-  [[nodiscard]] const CostModel::Near* nearest(int v, int except) const;
+  // nearest allocated vertex other than v and `except` (null: none), from near(v). Inline:
+  // every toggle of a robot calls it for each robot whose nearest that was.
+  [[nodiscard]] const CostModel::Near* nearest(int v, int except) const {
+    for (const CostModel::Near& nb : m_->near(v)) {
+      if (nb.v != except && on_[static_cast<std::size_t>(nb.v)] != 0) return &nb;
+    }
+    return nullptr;
+  }
 
   const CostModel* m_;
   std::vector<std::uint8_t> on_;
