@@ -1,5 +1,6 @@
 #include "centibots/robot/acts.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "centibots/robot/sweep_view.hpp"
@@ -7,6 +8,12 @@
 namespace centibots::robot {
 namespace {
 double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+/// search-for's camera sweep: all around, less what the camera sees at once (ActParams::
+/// camera_fov_rad), never less than nothing.
+double sweep_angle_rad(const ActParams& p) {
+  return 2.0 * M_PI - std::clamp(p.camera_fov_rad, 0.0, 2.0 * M_PI);
+}
 }  // namespace
 
 std::optional<Eigen::Vector2d> parking_spot(const PathPlanner& planner, const Eigen::Vector2d& here_m,
@@ -159,7 +166,7 @@ ActStatus RotateAct::step(const ActInput& in, Drive& drive) {
 
 // ---- SearchForAct
 SearchForAct::SearchForAct(const PathPlanner& planner, Eigen::Vector2d node_m, ActParams params)
-    : planner_(planner), params_(params), go_(planner, std::move(node_m), params), sweep_(2.0 * M_PI, params) {}
+    : planner_(planner), params_(params), go_(planner, std::move(node_m), params), sweep_(sweep_angle_rad(params), params) {}
 
 bool SearchForAct::sweep_from_here_will_do(const Eigen::Vector2d& here_m) const {
   if ((here_m - go_.goal()).norm() <= params_.search_at_node_m) return true;

@@ -117,6 +117,36 @@ TEST(SearchForAct, TravelsSweepsAndSeesTheOoi) {
   EXPECT_DOUBLE_EQ(act.ooi_seen_m()->x(), 9.0);
 }
 
+// The sweep turns all around (the paper's 360 degrees, the default) or, when asked, less the
+// camera's field of view: the view at its start and at its end covers the rest.
+TEST(SearchForAct, TheSweepTurnsAllAroundLessWhatTheCameraSeesAtOnce) {
+  for (const double fov_rad : {0.0, M_PI / 3.0}) {
+    Rig r;
+    r.params.camera_fov_rad = fov_rad;
+    SearchForAct act(r.planner, {2.5, 2.0}, r.params);
+    // The step that arrives starts the turn (and the tick after it turns): count from before.
+    double yaw = r.bot.s.odometry_pose.yaw_rad;
+    for (int i = 0; i < 50 && act.state() == SearchForAct::Phase::kTravelling; ++i) {
+      yaw = r.bot.s.odometry_pose.yaw_rad;
+      r.step(act);
+    }
+    ASSERT_EQ(act.state(), SearchForAct::Phase::kSweeping);
+    double turned = std::remainder(r.bot.s.odometry_pose.yaw_rad - yaw, 2.0 * M_PI);
+    yaw = r.bot.s.odometry_pose.yaw_rad;
+    ActStatus s = ActStatus::kRunning;
+    for (int i = 0; i < 300 && s == ActStatus::kRunning; ++i) {
+      s = r.step(act);
+      turned += std::remainder(r.bot.s.odometry_pose.yaw_rad - yaw, 2.0 * M_PI);
+      yaw = r.bot.s.odometry_pose.yaw_rad;
+    }
+    ASSERT_EQ(s, ActStatus::kSucceeded);
+    // The act stops the turn on the tick it measures enough: one tick's turn of slack.
+    const double step_rad = 0.1 * r.params.rotate_rate_radps;
+    EXPECT_GE(std::abs(turned), 2.0 * M_PI - fov_rad - 1e-9) << fov_rad;
+    EXPECT_LE(std::abs(turned), 2.0 * M_PI - fov_rad + step_rad + 1e-9) << fov_rad;
+  }
+}
+
 TEST(SearchForAct, UnreachableNodeFails) {
   Rig r;
   const PathPlanner closed(inflate_obstacles(test::room(false), 0.2));

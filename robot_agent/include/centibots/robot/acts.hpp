@@ -57,6 +57,13 @@ struct ActParams {
   double search_at_node_m = 0.5;
   /// The camera's range (world::CameraConfig, 5 m): how far the compared sweeps look.
   double camera_range_m = 5.0;
+  /// How much less than a full turn a search-for's sweep turns. 0 (the default) is the
+  /// paper's act: stop and rotate 360 degrees with the camera (the paper, section 3), which the
+  /// mission's lower bound counts too. The camera's horizontal field of view (the amigobot's
+  /// 60-degree lens, 1.047) still looks all around, since the camera sees half of it to
+  /// either side when the turn starts and ends; it saved about 1 s per job in issue 5's
+  /// bench (20 robots: 152.5 s against 157.1 over seeds 1-35, with keep_still_).
+  double camera_fov_rad = 0.0;
   double track_distance_m = 1.5;    ///< track keeps this far behind the target
   double track_lost_after_s = 10.0;
   double face_tolerance_rad = 0.1;
