@@ -1,9 +1,16 @@
 // SPARE benchmark (issue 3, item 2): per map, TG build time, annealing times, costs against
 // random and best-of-20, and camera coverage. A row per map, then one JSON line.
-//   bench_spare [--config FILE] [--quick] [--mission search|protect] MAP.yaml...
+//   bench_spare [--config FILE] [--quick] [--mission search|protect] [--placements] [--repeat N]
+//               MAP.yaml...
+// --placements: also, on stderr, per map, mission and timed seed, the exact cost (hex) and a
+// hash of the placements, to check that a speed-up leaves every result bit for bit the same.
+// --repeat N: each timed seed annealed N times, its time the fastest run's (on a shared
+// machine; for a profiler, the annealing then dominates the run).
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -49,6 +56,8 @@ int main(int argc, char** argv) {
   SpareConfig cfg;
   std::vector<std::string> maps;
   bool quick = false;  // --quick: skip the 20 long runs (best_of_20 = the short run)
+  bool placements = false;
+  int repeat = 1;
   // --mission NAME: anneal only that mission (for a profiler: callgrind --toggle-collect on
   // anneal then counts one mission's instructions; the other's columns show 0)
   std::vector<std::string> missions = {"search", "protect"};
@@ -56,6 +65,10 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--quick") {
       quick = true;
+    } else if (a == "--placements") {
+      placements = true;
+    } else if (a == "--repeat" && i + 1 < argc) {
+      repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--mission" && i + 1 < argc) {
       missions = {argv[++i]};
       if (missions[0] != "search" && missions[0] != "protect") {
@@ -150,12 +163,25 @@ int main(int argc, char** argv) {
       std::vector<double> costs;
       AnnealResult first;
       for (int s = 1; s <= 7; ++s) {
-        const double t0 = cpu_ms();
-        const double w0 = wall_ms();
-        auto r = anneal(**model, cfg.annealing, static_cast<std::uint64_t>(s));
-        times.push_back(cpu_ms() - t0);
-        walls.push_back(wall_ms() - w0);
+        double cpu = 0.0;
+        double wall = 0.0;
+        Expected<AnnealResult, SpareError> r = AnnealResult{};
+        for (int k = 0; k < repeat; ++k) {  // the fastest of `repeat` identical runs
+          const double t0 = cpu_ms();
+          const double w0 = wall_ms();
+          r = anneal(**model, cfg.annealing, static_cast<std::uint64_t>(s));
+          cpu = k == 0 ? cpu_ms() - t0 : std::min(cpu, cpu_ms() - t0);
+          wall = k == 0 ? wall_ms() - w0 : std::min(wall, wall_ms() - w0);
+        }
+        times.push_back(cpu);
+        walls.push_back(wall);
         costs.push_back(r->cost);
+        if (placements) {
+          std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the placed vertex ids
+          for (const int v : r->placements) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ULL;
+          std::fprintf(stderr, "placements %s %s seed %d cost %a robots %zu hash %016llx\n", name.c_str(),
+                       mission.c_str(), s, r->cost, r->placements.size(), static_cast<unsigned long long>(h));
+        }
         if (s == 1) first = *r;
       }
       row["sa_" + mission + "_ms"] = median(times);

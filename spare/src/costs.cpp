@@ -182,7 +182,7 @@ Allocation::Allocation(const CostModel& model, std::vector<std::uint8_t> alloc)
     ++count_;
     for (const int u : model.sees(v)) ++seen_by_[static_cast<std::size_t>(u)];
     const auto sv = static_cast<std::size_t>(v);
-    const CostModel::Near* nb = nearest(v, -1);
+    const CostModel::Near* nb = nearest(v);
     nn_[sv] = nb != nullptr ? nb->v : -1;
     nn_d_[sv] = nb != nullptr ? nb->d : std::numeric_limits<float>::infinity();
     nn_c5_[sv] = nb != nullptr ? nb->c5 : model.far_c5();
@@ -202,12 +202,12 @@ double Allocation::delta_toggle(int v) const {
   double d = 0.0;
   if (on[sv] == 0) {
     // v's own nearest robot: the first allocated vertex of near(v) (sorted by distance).
-    const CostModel::Near* own = nearest(v, -1);
+    const CostModel::Near* own = nearest(v);
     c5 += own != nullptr ? own->c5 : m_->far_c5();
     // Robots for which v becomes the nearest (false for unallocated ones, see above).
     for (const CostModel::Near& nb : near) {
       const auto su = static_cast<std::size_t>(nb.v);
-      c5 += static_cast<float>(nb.d < nn_d_[su]) * (nb.c5 - nn_c5_[su]);  // a select, not a branch
+      if (nb.d < nn_d_[su]) c5 += nb.c5 - nn_c5_[su];  // seldom (see toggle)
     }
     // Coverage: v and the vertices only v will see stop being charged.
     charged -= static_cast<int>(seen[sv] == 0);
@@ -245,7 +245,7 @@ double Allocation::toggle(int v) {
   int charged = 0;
   double d = 0.0;
   if (on_[sv] == 0) {
-    const CostModel::Near* own = nearest(v, -1);
+    const CostModel::Near* own = nearest(v);
     on_[sv] = 1;
     nn_[sv] = own != nullptr ? own->v : -1;
     nn_d_[sv] = own != nullptr ? own->d : std::numeric_limits<float>::infinity();
@@ -253,12 +253,16 @@ double Allocation::toggle(int v) {
     c5 += nn_c5_[sv];
     for (const CostModel::Near& nb : near) {
       const auto su = static_cast<std::size_t>(nb.v);
-      // An allocated vertex that v is now nearest to; selects, not a branch (unpredictable).
-      const bool closer = nb.d < nn_d_[su];
-      c5 += static_cast<float>(closer) * (nb.c5 - nn_c5_[su]);
-      nn_[su] = closer ? v : nn_[su];
-      nn_d_[su] = closer ? nb.d : nn_d_[su];
-      nn_c5_[su] = closer ? nb.c5 : nn_c5_[su];
+      // An allocated vertex that v is now nearest to. A branch: the compiler made the
+      // selects this was written with one anyway (conditional stores), and it is seldom
+      // taken (never for the unallocated majority), so the float product that added 0 for
+      // every other vertex is gone (the same sum: adding 0 changes nothing).
+      if (nb.d < nn_d_[su]) {
+        c5 += nb.c5 - nn_c5_[su];
+        nn_[su] = v;
+        nn_d_[su] = nb.d;
+        nn_c5_[su] = nb.c5;
+      }
     }
     charged -= static_cast<int>(seen_by_[sv] == 0);
     for (const int u : sees) {
@@ -276,7 +280,7 @@ double Allocation::toggle(int v) {
     for (const CostModel::Near& nb : near) {
       const auto su = static_cast<std::size_t>(nb.v);
       if (nn_[su] != v) continue;
-      const CostModel::Near* best = nearest(nb.v, -1);  // v is off already
+      const CostModel::Near* best = nearest(nb.v);  // v is off already
       const float nc5 = best != nullptr ? best->c5 : m_->far_c5();
       c5 += nc5 - nn_c5_[su];
       nn_[su] = best != nullptr ? best->v : -1;

@@ -147,6 +147,14 @@ class Allocation {
     }
     return nullptr;
   }
+  // nearest(v, -1) without the compare per vertex (most callers have no exception)
+  [[nodiscard]] const CostModel::Near* nearest(int v) const {
+    const std::uint8_t* on = on_.data();
+    for (const CostModel::Near& nb : m_->near(v)) {
+      if (on[static_cast<std::size_t>(nb.v)] != 0) return &nb;
+    }
+    return nullptr;
+  }
 
   const CostModel* m_;
   std::vector<std::uint8_t> on_;
