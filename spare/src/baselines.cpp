@@ -342,13 +342,11 @@ long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks
     for (const CostModel::Near& nb : near) seeds.push_back(nb.v);
     std::sort(seeds.begin(), seeds.end());
     seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
-    // The kicked robot's own window last: the windows around it adapt to the kick first.
-    // First (or in id order), it mostly moves the robot straight back and the kick fails.
-    // Over 31 seeds it lowered the mean search cost on 6 of the 8 benchmark maps tried
-    // (willow_garage 1965 -> 1939, ipa_office_a -1169 -> -1175; nav2_depot the same, the
-    // shipped office -1386 -> -1382) for about 5 % more time.
-    seeds.erase(std::find(seeds.begin(), seeds.end(), v));
-    seeds.push_back(v);
+    // In id order. The kicked robot's own window last (the windows around it adapting to the
+    // kick first) lowered the mean search cost over 31 seeds on 11 of 12 benchmark maps
+    // (willow_garage 1965 -> 1939) but raised the shipped office's (-1386 -> -1382), and the
+    // protect placement it gave there put guard posts beyond radio reach of the base in the
+    // twin (Twin.ProtectStageOccupiesEveryGuardPost: 11 of 16 held). Not taken.
     moves += 2 + window_descent(m, t, seeds, window, 3, &journal, scratch);
     if (t.a.cost() > start + 1e-6) {
       for (auto r = journal.toggled.rbegin(); r != journal.toggled.rend(); ++r) t.toggle(*r);
