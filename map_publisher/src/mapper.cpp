@@ -60,6 +60,7 @@ PlanningView build_planning_view(const OccupancyGrid& map, const MapperParams& p
   const double hard_m = params.robot_radius_m + params.clearance_margin_m;
   view.clearance_m = coarse_clearance_m(map, view.coarse, factor, opt);
   view.inflated = passable(view, hard_m);
+  view.squeezed = passable(view, params.robot_radius_m + 0.5 * view.coarse.resolution_m());
   view.weight.assign(view.clearance_m.size(), 1.0f);
   if (params.preferred_clearance_m > 0.0) {
     for (std::size_t i = 0; i < view.clearance_m.size(); ++i) {
@@ -236,27 +237,43 @@ MapperDecision MapperBehaviour::choose(const PlanningView& view, const Eigen::Ve
   double best = -std::numeric_limits<double>::infinity();
   std::optional<CellIndex> best_cell;
   std::optional<std::vector<Eigen::Vector2d>> path;
-  auto select = [&](const CostField& field) {
-    best = -std::numeric_limits<double>::infinity();
-    best_cell.reset();
-    for (std::size_t i = 0; i < view.frontiers.size(); ++i) {
-      // The frontier's cheapest reachable cell (or one within two cells of it: frontier cells
-      // hugging a wall are inflated away, the robot stops short and still sees them) that is
-      // not blacklisted: a long frontier, a room seen through its door, is not given up
-      // because the robot already stood at its near end.
-      float cost = std::numeric_limits<float>::infinity();
-      CellIndex cell;
-      for (const CellIndex& fc : view.frontiers[i].cells) {
-        for (int dy = -2; dy <= 2; ++dy) {
-          for (int dx = -2; dx <= 2; ++dx) {
-            const CellIndex c{fc.x + dx, fc.y + dy};
-            if (field.reachable(grid, c) && field.at(grid, c) < cost &&
-                !blacklisted(grid.cell_center(c))) {
-              cost = field.at(grid, c);
-              cell = c;
-            }
+  bool best_squeezed = false;
+  // The frontier's cheapest reachable cell on `field` (or one within two cells of it: frontier
+  // cells hugging a wall are inflated away, the robot stops short and still sees them) that
+  // is not blacklisted: a long frontier, a room seen through its door, is not given up
+  // because the robot already stood at its near end.
+  auto cheapest_cell = [&](const Frontier& f, const CostField& field, float& cost, CellIndex& cell) {
+    for (const CellIndex& fc : f.cells) {
+      for (int dy = -2; dy <= 2; ++dy) {
+        for (int dx = -2; dx <= 2; ++dx) {
+          const CellIndex c{fc.x + dx, fc.y + dy};
+          if (field.reachable(grid, c) && field.at(grid, c) < cost &&
+              !blacklisted(grid.cell_center(c))) {
+            cost = field.at(grid, c);
+            cell = c;
           }
         }
+      }
+    }
+  };
+  // `squeezed`: the cost field on view.squeezed, up to squeeze_reach_m. A frontier that only
+  // a robot squeezing by on its bare body radius gets near (the apex of an acute corner of
+  // walls) is a goal like any other for a robot near it, at that path's cost. Left for when
+  // no other frontier was left (the fallback below), it cost a mapper a trip back across
+  // the building at the end (ipa_office_a, 6 mappers: a 0.5 m frontier passed at 2 m at
+  // 80 s, fetched from 40 m at 257 s, the last 55 s of the run).
+  auto select = [&](const CostField& field, const CostField* squeezed) {
+    best = -std::numeric_limits<double>::infinity();
+    best_cell.reset();
+    best_squeezed = false;
+    for (std::size_t i = 0; i < view.frontiers.size(); ++i) {
+      float cost = std::numeric_limits<float>::infinity();
+      CellIndex cell;
+      cheapest_cell(view.frontiers[i], field, cost, cell);
+      bool on_squeezed = false;
+      if (!std::isfinite(cost) && squeezed != nullptr) {
+        cheapest_cell(view.frontiers[i], *squeezed, cost, cell);
+        on_squeezed = std::isfinite(cost);
       }
       if (!std::isfinite(cost)) continue;
       double score = utility[i] - params_.assignment.cost_weight * cost;
@@ -276,6 +293,7 @@ MapperDecision MapperBehaviour::choose(const PlanningView& view, const Eigen::Ve
         best = score;
         best_cell = cell;
         best_cost = cost;
+        best_squeezed = on_squeezed;
       }
     }
   };
@@ -285,20 +303,25 @@ MapperDecision MapperBehaviour::choose(const PlanningView& view, const Eigen::Ve
   // after it drove in, or in a room whose door jambs, fully mapped now, leave less than the
   // clearance it came in with) plans once more with the body's own radius only, to squeeze
   // back out, rather than ending its mapping where it stands.
-  auto plan_from = [&](const OccupancyGrid& g) {
+  auto plan_from = [&](const OccupancyGrid& g, bool with_squeezed) {
     skipped_taken = false;
     const CellIndex from = g.cell_at(p);
-    select(cost_field(g, from, 5, static_cast<float>(bound_m / params_.assignment.cost_weight),
-                      view.weight));
-    if (!best_cell || best < 0.0) {
-      select(cost_field(g, from, 5, std::numeric_limits<float>::infinity(), view.weight));
+    // Squeezing is for a frontier near the robot only: a bounded search (cheap), and no path
+    // off the clearance across the building while frontiers in the open are left.
+    std::optional<CostField> squeezed;
+    if (with_squeezed && params_.squeeze_reach_m > 0.0) {
+      squeezed = cost_field(view.squeezed, from, 5, static_cast<float>(params_.squeeze_reach_m),
+                            view.weight);
     }
-    if (best_cell) path = astar(g, from, *best_cell, 5, view.weight);
+    auto plan = [&](float max_cost_m) {
+      select(cost_field(g, from, 5, max_cost_m, view.weight), squeezed ? &*squeezed : nullptr);
+    };
+    plan(static_cast<float>(bound_m / params_.assignment.cost_weight));
+    if (!best_cell || best < 0.0) plan(std::numeric_limits<float>::infinity());
+    if (best_cell) path = astar(best_squeezed ? view.squeezed : g, from, *best_cell, 5, view.weight);
   };
-  plan_from(grid);
-  if (!path) {
-    plan_from(passable(view, params_.robot_radius_m + 0.5 * grid.resolution_m()));
-  }
+  plan_from(grid, true);
+  if (!path) plan_from(view.squeezed, false);
   if (!path) {
     if (best_cell) give_up_stuck(grid.cell_center(*best_cell));
     status_ = !best_cell && skipped_taken ? MapperStatus::kWaiting : MapperStatus::kNoFrontier;

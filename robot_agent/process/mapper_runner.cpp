@@ -11,6 +11,7 @@
 #include "centibots/mapping/mapping_messages.hpp"
 #include "centibots/mapping/planner.hpp"
 #include "centibots/mapping/scan_sync.hpp"
+#include "centibots/mapping/teammate_mask.hpp"
 #include "centibots/robot/make_way.hpp"
 #include "centibots/robot/messages.hpp"
 
@@ -49,6 +50,13 @@ MapperRunnerConfig read_mapper_runner_config(const YAML::Node& root, ConfigError
   r.get("sync_max_scans", batch);
   r.require(batch >= 1 && batch <= 1000, "sync_max_scans", "must be in 1..1000");
   c.sync_max_scans = static_cast<std::size_t>(std::clamp(batch, 1, 1000));
+  r.get("teammate_mask_margin_m", c.teammate_mask_margin_m);
+  r.require(!c.teammate_mask_margin_m || *c.teammate_mask_margin_m >= 0, "teammate_mask_margin_m",
+            "must be >= 0 (or null)");
+  r.get("teammate_pose_max_age_s", c.teammate_pose_max_age_s);
+  r.require(c.teammate_pose_max_age_s > 0, "teammate_pose_max_age_s", "must be > 0");
+  r.get("teammate_max_speed_mps", c.teammate_max_speed_mps);
+  r.require(c.teammate_max_speed_mps > 0, "teammate_max_speed_mps", "must be > 0");
   c.behaviour.time_budget_s = c.time_budget_s;
   return c;
 }
@@ -61,7 +69,7 @@ class MapperRunner {
                radio::Radio& radio, const radio::RadioLimits& radio_limits, mapping::LogOddsMap map, double start_s)
       : ctx_(ctx), config_(config), id_(static_cast<std::uint32_t>(robot_id)), body_(body), radio_(radio),
         map_(std::move(map)), behaviour_(id_, config.behaviour, start_s), uplink_(config.uplink),
-        max_body_bytes_(radio_limits.max_body_bytes) {
+        max_body_bytes_(radio_limits.max_body_bytes), teammates_(teammate_pose_params(config)) {
     radio_.on<mapping::ScanMessage>([this](const radio::Envelope&, const mapping::ScanMessage& s) { on_other_scan(s); });
     radio_.on<mapping::ScanBatch>([this](const radio::Envelope& e, const mapping::ScanBatch& b) {
       learn_peer(e.source);
@@ -108,9 +116,9 @@ class MapperRunner {
   void log_stats() {
     const auto u = uplink_.stats();
     ctx_.log().info("mapper {}: {} scans taken, {} acked, {} retransmitted, {} queued; {} scans of {} peers fused, "
-                    "{} held, {} handed on; {} goals, {} without frontier, {} back-offs; {}",
+                    "{} held, {} handed on; {} goals, {} without frontier, {} back-offs; {} beams on teammates masked; {}",
                     id_, scans_sent_, u.acked, u.retransmitted, uplink_.queued() + uplink_.in_flight(), others_fused_,
-                    peers_.size(), store_.size(), handed_on_, goals_, no_frontier_decisions_, backoffs_,
+                    peers_.size(), store_.size(), handed_on_, goals_, no_frontier_decisions_, backoffs_, masked_beams_,
                     done_reason_ ? "done: " + *done_reason_ : std::string("exploring"));
   }
 
@@ -122,8 +130,13 @@ class MapperRunner {
     // The scan's own pose (odometry when sim_world's odometry is noisy, the truth otherwise).
     const mapping::MapperPose at{laser->x_m, laser->y_m, laser->yaw_rad};
     if (!behaviour_.wants_scan(at, laser->stamp_s)) return;
+    std::vector<float> ranges = laser->ranges_m;
+    if (config_.teammate_mask_margin_m) {
+      masked_beams_ += mapping::mask_teammates(ranges, {at.x_m, at.y_m}, at.yaw_rad, laser->angle_min_rad,
+                                               laser->angle_increment_rad, teammates_.discs(laser->stamp_s));
+    }
     auto msg = behaviour_.make_scan(at, laser->stamp_s, laser->angle_min_rad, laser->angle_increment_rad,
-                                    laser->range_max_m, laser->ranges_m);
+                                    laser->range_max_m, ranges);
     ++scans_sent_;
     if (auto r = map_.fuse(msg); !r) {
       ctx_.log().warn("own scan {} not fused: {}", msg.sequence, r.error().to_string());
@@ -139,6 +152,7 @@ class MapperRunner {
   void on_other_scan(const mapping::ScanMessage& s) {
     if (s.robot == id_ || !store_.add(s)) return;
     learn_peer(static_cast<int>(s.robot));
+    teammates_.heard(s.robot, {s.x_m, s.y_m}, s.stamp_s, ctx_.clock().now_s());
     if (auto r = map_.fuse(s); r && *r == mapping::FuseResult::kFused) {
       dirty_ = true;
       ++others_fused_;
@@ -350,6 +364,16 @@ class MapperRunner {
   static constexpr double kBackoffMps = 0.15;
   static constexpr double kBackoffS = 2.0;
 
+  static mapping::TeammatePoseParams teammate_pose_params(const MapperRunnerConfig& c) {
+    mapping::TeammatePoseParams p;
+    p.body_radius_m = c.behaviour.robot_radius_m;
+    p.margin_m = c.teammate_mask_margin_m.value_or(0.0);
+    p.keyframe_travel_m = c.behaviour.scan_min_travel_m;
+    p.max_speed_mps = c.teammate_max_speed_mps;
+    p.max_age_s = c.teammate_pose_max_age_s;
+    return p;
+  }
+
   ProcessContext& ctx_;
   const MapperRunnerConfig& config_;
   std::uint32_t id_;
@@ -359,6 +383,9 @@ class MapperRunner {
   mapping::MapperBehaviour behaviour_;
   mapping::ScanUplink uplink_;
   std::size_t max_body_bytes_;
+  /// where the other mappers are, from their scans: their bodies are masked out of the own
+  mapping::TeammatePoses teammates_;
+  std::uint64_t masked_beams_ = 0;
   mapping::ScanStore store_;
   std::set<int> peers_;
   double next_sync_s_ = -1e18;

@@ -49,6 +49,15 @@ struct MapperRunnerConfig {
   double sync_period_s = 2.0;
   /// scans sent at most in answer to one digest
   std::size_t sync_max_scans = 120;
+  /// Beams ending on a teammate (where its scans heard over the radio put it, grown by how
+  /// far it may have moved since: mapping::TeammatePoses) are dropped before the own scan is
+  /// fused and sent, as the in-process explorer does (teammate_mask.hpp): bodies fused as
+  /// walls sealed doors. Null: teammates are fused like walls.
+  std::optional<double> teammate_mask_margin_m = 0.15;
+  /// a teammate not heard of for longer than this is not masked (sim seconds)
+  double teammate_pose_max_age_s = 6.0;
+  /// how fast a teammate may have driven since it was heard (sim_world's pioneer2)
+  double teammate_max_speed_mps = 0.75;
   mapping::ScanUplinkParams uplink;
   mapping::MapperParams behaviour;
 };

@@ -15,6 +15,8 @@ centibots_add_test(mapping_tests
     give_up_test.cpp
     teamwork_test.cpp
     convoy_test.cpp
+    teammate_poses_test.cpp
+    squeeze_test.cpp
   DEPS centibots::mapping centibots::mapping_sim
   LABELS mapping
   TIMEOUT 120)

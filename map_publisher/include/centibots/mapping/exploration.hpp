@@ -32,12 +32,27 @@ struct ExplorationParams {
   /// a mapper with no reachable frontier turns in place at this rate (rad/s) until it has
   /// one again (its laser sees 180 degrees), as the multi-process mapper does
   double idle_turn_radps = 0.6;
+  /// A mapper on its way that has not moved wedged_distance_m in wedged_s is pressed
+  /// against a teammate (sim_world's bodies are solid; the waypoint follower only drives
+  /// forward): it backs off at backoff_mps for backoff_s, then chooses again, as the
+  /// multi-process mapper does (mapper_runner's wedged). Without it two mappers that met
+  /// head-on in the open on ipa_office_a pushed on each other for 150 s.
+  double wedged_s = 15.0;
+  double wedged_distance_m = 0.2;
+  double backoff_s = 2.0;
+  double backoff_mps = 0.15;
   /// each mapper learns the goals the others reached (MapperBehaviour::teammate_reached);
   /// off: each finds out for itself that the unknown left there cannot be resolved
   bool share_reached = true;
   /// calls on_snapshot every this many sim seconds (and at the end)
   std::optional<double> snapshot_period_s;
   std::function<void(double time_s, const OccupancyGrid& map)> on_snapshot;
+  /// Diagnostics (mapping_bench --trace): called with every goal decision of a mapper, and
+  /// with every planning view built (the frontiers the mappers chose among).
+  std::function<void(double time_s, std::size_t mapper, const MapperPose& pose,
+                     const MapperDecision& decision)>
+      on_decision;
+  std::function<void(double time_s, const PlanningView& view)> on_view;
   /// polled every tick; true stops the run (result marked incomplete)
   std::function<bool()> cancel;
   MapperParams mapper;

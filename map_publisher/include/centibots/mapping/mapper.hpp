@@ -33,6 +33,15 @@ struct MapperParams {
   double planning_resolution_m = 0.1;
   /// frontiers shorter than this are ignored (sensor speckle, unreachable slivers)
   double min_frontier_length_m = 0.5;
+  /// A frontier the clearance keeps the robot from (no cell of view.inflated within two
+  /// planning cells of it) but that it gets near squeezing by on its body radius (the apex
+  /// of an acute corner of walls) is a goal like the others, at the squeezing path's cost,
+  /// when that cost is at most this (planner metres, weighted: a metre hugging a wall costs
+  /// up to 1 + clearance_weight): a robot near it takes it. 0: such frontiers are goals
+  /// only once no other frontier is reachable; with 6 mappers on ipa_office_a one of them
+  /// then drove 40 m back for one at the end. 5 m caught none of those (mapping_bench
+  /// --squeeze-reach-m: 6 mappers on ipa_office_a 311 s at 0, 5 and 10; 260 s at 20).
+  double squeeze_reach_m = 20.0;
   /// goal re-chosen at least this often, as the map grows under the robot
   double replan_period_s = 6.0;
   /// a goal that stopped being a frontier is replaced no sooner than this after choosing it
@@ -90,6 +99,9 @@ struct PlanningView {
   /// of `coarse`, whose walls are up to a cell thicker)
   std::vector<float> clearance_m;
   OccupancyGrid inflated;
+  /// passable at the body's radius plus half a cell: where a robot squeezes by, off the
+  /// clearance (MapperParams::squeeze_reach_m, and a robot the inflation closed in on)
+  OccupancyGrid squeezed;
   std::vector<float> weight;
   std::vector<Frontier> frontiers;
 };
