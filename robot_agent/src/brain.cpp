@@ -103,8 +103,7 @@ void RobotBrain::register_handlers() {
     // the others) by parking against the nearest wall, and wait there, still asking. Not at
     // the start: a hundred robots crowding there jam the doors when the protect stage sends
     // them out again, and spread out they keep the radio network up and are near new jobs.
-    // Not when it is back in reach after driving back: see keep_still_.
-    if (act_ || keep_still_) return;
+    if (act_) return;
     if (const auto spot = parking_spot(planner_, state_.odometry_pose.position(), config_.acts)) {
       act_ = std::make_unique<GoTo>(planner_, *spot, config_.acts);
     }
@@ -174,7 +173,6 @@ void RobotBrain::ask_for_work() {
 
 void RobotBrain::start_job(const Job& job) {
   job_ = job;
-  keep_still_ = false;
   const Eigen::Vector2d p(job.position_m.x_m, job.position_m.y_m);
   switch (job.kind) {
     case JobKind::search_for: {
@@ -375,7 +373,6 @@ void RobotBrain::step(double now_s) {
       // Back toward the start while checking connectivity; nearby jobs meanwhile.
       if (last_heard_s_ > returning_since_s_) {
         drop_job();
-        keep_still_ = true;
         break;
       }
       if (try_nearby()) break;

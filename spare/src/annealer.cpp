@@ -169,36 +169,26 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
   }
   if (o.polish && o.window_size > 1 && !deadline) {
     // The winner's windows (see detail::window_polish) and the single-move descent again
-    // (relocations beyond the window), the local search from there (each kick ends with its
-    // windows descended), the windows again only without kicks (see below), then the coverage
-    // windows, which end with the windows after any change. The coverage windows run once, at
-    // the end: before the kicks as well, they cost willow_garage twice the time (+1.7 ms, not
-    // +1.1) for a median gap of 0.086 instead of 0.098 over 21 seeds (tried again with the
-    // kicked robot's window last: no change in the mean over 31 seeds on ipa_lab_a, ipa_nlb
-    // and willow_garage).
+    // (relocations beyond the window), the local search from there, and the windows last, then
+    // the coverage windows, so the result is a local minimum of every window when
+    // window_passes let them converge. The coverage windows run once, at the end: before the
+    // kicks as well, they cost willow_garage twice the time (+1.7 ms, not +1.1) for a median
+    // gap of 0.086 instead of 0.098 over 21 seeds.
     Tracked w(m, best);
     moves += detail::window_polish(m, w, o.window_size, o.window_passes);
     moves += detail::polish(m, w, 50);
     // kicks_per_robot x N_R kicks, and more up to min_kick_moves toggles (see annealer.hpp).
     const long kicks = std::lround(o.kicks_per_robot * w.a.count());
-    long kicks_ran = 0;  // moves the local search made
     if (o.kicks_per_robot > 0) {
       const auto over = [&] {
         return (stop.cancel && stop.cancel()) || (stop.deadline && std::chrono::steady_clock::now() >= *stop.deadline);
       };
-      kicks_ran = detail::kick_search(m, w, f, o.window_size, kicks, o.min_kick_moves, over);
-      moves += kicks_ran;
+      moves += detail::kick_search(m, w, f, o.window_size, kicks, o.min_kick_moves, over);
       if (stop.cancel && stop.cancel()) return unexpected(SpareError{SpareError::Kind::kCancelled, "annealing cancelled"});
       deadline = stop.deadline && std::chrono::steady_clock::now() >= *stop.deadline;
       if (!deadline) moves += detail::polish(m, w, 50);
     }
-    // Without kicks, the windows again: the single-move descent after the first windows can
-    // leave a window that improves (WindowDescentLeavesNoCheaperWindow). After kicks, not: each
-    // kick ended with the windows around it descended and the others had not changed since
-    // the first windows; on ipa_lab_a, ipa_office_b and willow_garage (93 runs, and 31 more on
-    // willow_garage with the kicked robot's window last) this pass changed nothing, for 0.3 ms
-    // of willow_garage's ~6. The coverage descent runs the windows after any change it makes.
-    if (!deadline && kicks_ran == 0) moves += detail::window_polish(m, w, o.window_size, o.window_passes);
+    if (!deadline) moves += detail::window_polish(m, w, o.window_size, o.window_passes);
     if (!deadline) moves += coverage_descent(m, o, w);
     if (w.a.cost() < best_cost - 1e-9) best = w.a.flags();
   }

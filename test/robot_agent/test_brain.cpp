@@ -177,47 +177,6 @@ TEST(RobotBrain, ConnectivityLossReturnsTowardStart) {
   EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 1U);
 }
 
-// Idle with nothing to do, a robot parks against the nearest wall (out of the corridor) -
-// but not when it has just come back into reach after driving back: there it is at the edge
-// of the radio's reach, and other robots may relay through it.
-TEST(RobotBrain, BackInReachAfterDrivingBackItStaysWhereItHeardInsteadOfParking) {
-  for (const bool drove_back : {false, true}) {
-    BrainConfig c;
-    c.connectivity_wait_s = 5.0;
-    c.chooser.answer_timeout_s = 0.5;
-    c.chooser.retry_unreachable_after_s = 0.1;
-    World w(c);
-    // At the start either way (0.7 m from the room's corner walls: a parking spot in reach);
-    // the one that drives back comes from the far room.
-    w.bot.s.odometry_pose = {drove_back ? 8.0 : 1.0, drove_back ? 4.0 : 1.0, 0.0};
-    if (drove_back) {
-      w.bus.connected = false;
-      for (int i = 0; i < 300 && w.brain->mode() != RobotBrain::Mode::kReturning; ++i) w.run(0.1);
-      ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kReturning);
-      w.run(3.0);  // back at the start (the fake body jumps from waypoint to waypoint)
-      w.bus.connected = true;
-      for (int i = 0; i < 100 && w.brain->mode() == RobotBrain::Mode::kReturning; ++i) w.run(0.1);
-      ASSERT_NE(w.brain->mode(), RobotBrain::Mode::kReturning);
-      ASSERT_LT((w.bot.s.odometry_pose.position() - Eigen::Vector2d(1.0, 1.0)).norm(), 0.5);
-    }
-    const Eigen::Vector2d heard_at = w.bot.s.odometry_pose.position();
-    const int follows = w.bot.follow_calls;
-    w.run(10.0);  // idle, asking: "no jobs" every time
-    const bool parked = w.bot.follow_calls > follows;
-    EXPECT_EQ(parked, !drove_back) << "drove back: " << drove_back;
-    if (drove_back) {
-      EXPECT_LT((w.bot.s.odometry_pose.position() - heard_at).norm(), 1e-9);
-      // A job ends it: after it, the robot parks when idle again.
-      w.dispatcher.add_jobs({job(1, 2.0, 3.0)});
-      for (int i = 0; i < 600 && w.dispatcher.jobs().count(dispatch::JobState::done) < 1; ++i) w.run(0.1);
-      ASSERT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 1U);
-      const int after_job = w.bot.follow_calls;
-      w.run(10.0);
-      EXPECT_GT(w.bot.follow_calls, after_job) << "parks again once it has worked";
-    }
-  }
-}
-
 TEST(RobotBrain, LowBatteryGivesJobBackAndHeadsHome) {
   World w;
   w.dispatcher.add_jobs({job(1, 8.0, 4.0)});

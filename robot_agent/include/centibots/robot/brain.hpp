@@ -130,12 +130,6 @@ class RobotBrain {
   double now_s_ = 0.0;
   double last_heard_s_ = 0.0;
   double returning_since_s_ = 0.0;
-  /// Back in reach after driving back (kReturning): it stays where it heard the dispatcher
-  /// again, not parking against a wall while idle. It is at the edge of the radio's reach
-  /// there, where robots farther out relay through it; a park of up to a metre may cut
-  /// the link (issue 5's bench: one such park cut eight robots off for 40 s). Cleared by
-  /// the next job.
-  bool keep_still_ = false;
   double next_status_s_ = 0.0;
   double next_request_s_ = 0.0;
   double next_done_resend_s_ = 0.0;
