@@ -343,8 +343,15 @@ class MapperRunner {
 
   bool go_home(const mapping::MapperPose& pose) {
     rebuild_view(0.0);
-    const auto& g = view_->inflated;
-    auto path = mapping::astar(g, g.cell_at({pose.x_m, pose.y_m}), g.cell_at(*home_), 5);
+    const auto plan_on = [&](const OccupancyGrid& g) {
+      return mapping::astar(g, g.cell_at({pose.x_m, pose.y_m}), g.cell_at(*home_), 5);
+    };
+    // With the body's own radius when the clearance leaves no way: a mapper that squeezed in
+    // to a frontier (MapperParams::squeeze_reach_m) squeezes out again. Without this, one
+    // turned in place from 754 s to the mapping stage's cut, holding 2092 scans (100 robots,
+    // seed 7, 2026-12-21).
+    auto path = plan_on(view_->inflated);
+    if (!path) path = plan_on(view_->squeezed);
     if (!path) {
       if (home_tries_++ == 0) ctx_.log().info("no path home on the own map: turning here and trying again every {:.0f} s", kHomeRetryS);
       return false;
