@@ -44,10 +44,7 @@ Expected<ExplorationResult, std::string> run_exploration(const OccupancyGrid& tr
   std::vector<bool> has_scan(mappers.size(), false);
   std::vector<FrontierClaim> claims;
   std::vector<Eigen::Vector2d> teammates;
-  // per mapper: where and when it last moved wedged_distance_m, and the end of its back-off
-  std::vector<Eigen::Vector2d> moved_from(mappers.size(), Eigen::Vector2d::Zero());
-  std::vector<double> moved_at_s(mappers.size(), 0.0);
-  std::vector<std::optional<double>> backoff_until_s(mappers.size());
+  std::vector<WedgeWatch> wedges(mappers.size(), WedgeWatch(params.wedge));
   std::optional<PlanningView> view;
   double view_time_s = -1e18;
   bool map_changed = true;
@@ -125,27 +122,15 @@ Expected<ExplorationResult, std::string> run_exploration(const OccupancyGrid& tr
       }
       const auto state = w.robot(static_cast<world::RobotId>(i));
       const MapperPose pose = pose_of(i);
-      const Eigen::Vector2d at(pose.x_m, pose.y_m);
-      bool force = false;
-      if (backoff_until_s[i]) {
-        if (t < *backoff_until_s[i]) {
-          all_done = false;
-          continue;
-        }
-        backoff_until_s[i].reset();
-        force = true;
-        moved_from[i] = at;
-        moved_at_s[i] = t;
-      } else if (mappers[i].status() != MapperStatus::kExploring ||
-                 (at - moved_from[i]).norm() >= params.wedged_distance_m) {
-        moved_from[i] = at;
-        moved_at_s[i] = t;
-      } else if (t - moved_at_s[i] >= params.wedged_s) {
-        w.set_velocity(static_cast<world::RobotId>(i), {-params.backoff_mps, 0.0});
-        backoff_until_s[i] = t + params.backoff_s;
+      const auto wedge = wedges[i].step(t, {pose.x_m, pose.y_m}, mappers[i].status() == MapperStatus::kExploring);
+      if (wedge == WedgeWatch::Step::kBackOffNow) {
+        w.set_velocity(static_cast<world::RobotId>(i), {-params.wedge.backoff_mps, 0.0});
+      }
+      if (wedge == WedgeWatch::Step::kBackOffNow || wedge == WedgeWatch::Step::kBackingOff) {
         all_done = false;
         continue;
       }
+      const bool force = wedge == WedgeWatch::Step::kBackedOff;
       if (force ||
           mappers[i].needs_goal(t, pose, state->waypoints_done, view ? &view->coarse : nullptr)) {
         refresh_view();

@@ -12,6 +12,7 @@
 #include "centibots/mapping/planner.hpp"
 #include "centibots/mapping/scan_sync.hpp"
 #include "centibots/mapping/teammate_mask.hpp"
+#include "centibots/mapping/wedge_watch.hpp"
 #include "centibots/robot/make_way.hpp"
 #include "centibots/robot/messages.hpp"
 
@@ -271,31 +272,20 @@ class MapperRunner {
     if (done_reason_) ctx_.log().info("mapping ends for this robot at {:.1f} s: {}", now_s, *done_reason_);
   }
 
-  /// A robot on its way (`driving`) that has not moved for kWedgedS is pressed against a wall
-  /// or a teammate (sim_world stalls the wheels; the follower only drives forward, so it
-  /// pushes on, and every periodic replan restarted the behaviour's stuck timer): back off a
-  /// little, then choose again (force_decision_). True while backing off.
+  /// Wedged on its way (mapping::WedgeWatch): back off a little, asking the robots around to
+  /// make way, then choose again (force_decision_). True while backing off.
   bool wedged(double now_s, const mapping::MapperPose& pose, bool driving) {
     const Eigen::Vector2d p(pose.x_m, pose.y_m);
-    if (backoff_until_s_) {
-      if (now_s < *backoff_until_s_) return true;
-      backoff_until_s_.reset();
-      force_decision_ = true;
-      moved_from_ = p;
-      moved_at_s_ = now_s;
-      return false;
+    switch (wedge_.step(now_s, p, driving)) {
+      case mapping::WedgeWatch::Step::kFree: return false;
+      case mapping::WedgeWatch::Step::kBackingOff: return true;
+      case mapping::WedgeWatch::Step::kBackedOff: force_decision_ = true; return false;
+      case mapping::WedgeWatch::Step::kBackOffNow: break;
     }
-    if (!driving || (p - moved_from_).norm() >= kWedgedDistanceM) {
-      moved_from_ = p;
-      moved_at_s_ = now_s;
-      return false;
-    }
-    if (now_s - moved_at_s_ < kWedgedS) return false;
     ++backoffs_;
-    ctx_.log().info("wedged at ({:.2f}, {:.2f}) for {:.0f} s: backing off", p.x(), p.y(), now_s - moved_at_s_);
+    ctx_.log().info("wedged at ({:.2f}, {:.2f}) for {:.0f} s: backing off", p.x(), p.y(), wedge_.stuck_for_s());
     ask_to_make_way(p);
-    body_.velocity(-kBackoffMps, 0.0);
-    backoff_until_s_ = now_s + kBackoffS;
+    body_.velocity(-wedge_.params().backoff_mps, 0.0);
     return true;
   }
 
@@ -365,11 +355,7 @@ class MapperRunner {
   static constexpr double kSearchTurnRadps = 0.6;
   /// How often a path home is looked for again (sim seconds).
   static constexpr double kHomeRetryS = 10.0;
-  static constexpr double kWedgedDistanceM = 0.2;
   static constexpr double kHomeReachedM = 1.0;
-  static constexpr double kWedgedS = 15.0;
-  static constexpr double kBackoffMps = 0.15;
-  static constexpr double kBackoffS = 2.0;
 
   static mapping::TeammatePoseParams teammate_pose_params(const MapperRunnerConfig& c) {
     mapping::TeammatePoseParams p;
@@ -391,6 +377,7 @@ class MapperRunner {
   mapping::ScanUplink uplink_;
   std::size_t max_body_bytes_;
   /// where the other mappers are, from their scans: their bodies are masked out of the own
+  /// scans before those are fused and sent
   mapping::TeammatePoses teammates_;
   std::uint64_t masked_beams_ = 0;
   mapping::ScanStore store_;
@@ -414,9 +401,7 @@ class MapperRunner {
   bool home_path_set_ = false;
   double next_home_try_s_ = -1e18;
   int home_tries_ = 0;
-  Eigen::Vector2d moved_from_ = Eigen::Vector2d::Zero();
-  double moved_at_s_ = 0.0;
-  std::optional<double> backoff_until_s_;
+  mapping::WedgeWatch wedge_;
   /// the waypoints the body follows now (the way idle robots are asked to clear)
   std::vector<Eigen::Vector2d> path_m_;
   bool force_decision_ = false;

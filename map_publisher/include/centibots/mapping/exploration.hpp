@@ -12,6 +12,7 @@
 #include "centibots/mapping/log_odds_map.hpp"
 #include "centibots/mapping/map_quality.hpp"
 #include "centibots/mapping/mapper.hpp"
+#include "centibots/mapping/wedge_watch.hpp"
 
 namespace centibots::mapping {
 
@@ -32,15 +33,8 @@ struct ExplorationParams {
   /// a mapper with no reachable frontier turns in place at this rate (rad/s) until it has
   /// one again (its laser sees 180 degrees), as the multi-process mapper does
   double idle_turn_radps = 0.6;
-  /// A mapper on its way that has not moved wedged_distance_m in wedged_s is pressed
-  /// against a teammate (sim_world's bodies are solid; the waypoint follower only drives
-  /// forward): it backs off at backoff_mps for backoff_s, then chooses again, as the
-  /// multi-process mapper does (mapper_runner's wedged). Without it two mappers that met
-  /// head-on in the open on ipa_office_a pushed on each other for 150 s.
-  double wedged_s = 15.0;
-  double wedged_distance_m = 0.2;
-  double backoff_s = 2.0;
-  double backoff_mps = 0.15;
+  /// a mapper wedged on its way backs off, then chooses again, as the mapper process does
+  WedgeParams wedge;
   /// each mapper learns the goals the others reached (MapperBehaviour::teammate_reached);
   /// off: each finds out for itself that the unknown left there cannot be resolved
   bool share_reached = true;
