@@ -36,6 +36,7 @@ spare:
     min_kick_moves: 20000          # then more kicks up to this many toggles (small TGs)
     coverage_window_size: 7        # windows around unseen vertices (see annealer.hpp)
     coverage_window_robots: 3
+    crossover_parents: 1           # runs combined by partition crossover (see annealer.hpp)
     initial_acceptance: 0.03
     relocate_probability: 0.6
     relocate_local_fraction: 1.0

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "tracked.hpp"
 
@@ -24,6 +25,7 @@ void read_config(ConfigReader& r, AnnealOptions& o) {
   r.get("min_kick_moves", o.min_kick_moves);
   r.get("coverage_window_size", o.coverage_window_size);
   r.get("coverage_window_robots", o.coverage_window_robots);
+  r.get("crossover_parents", o.crossover_parents);
 }
 
 void validate(const AnnealOptions& o, const std::string& path, ConfigErrors& e) {
@@ -41,6 +43,9 @@ void validate(const AnnealOptions& o, const std::string& path, ConfigErrors& e) 
   }
   if (o.coverage_window_robots < 0) {
     e.add(key("coverage_window_robots"), "must be >= 0, got " + std::to_string(o.coverage_window_robots));
+  }
+  if (o.crossover_parents < 1) {
+    e.add(key("crossover_parents"), "must be >= 1, got " + std::to_string(o.crossover_parents));
   }
   if (o.min_kick_moves < 0) e.add(key("min_kick_moves"), "must be >= 0, got " + std::to_string(o.min_kick_moves));
   if (o.window_passes < 0) e.add(key("window_passes"), "must be >= 0, got " + std::to_string(o.window_passes));
@@ -112,15 +117,23 @@ double initial_temperature(const Tracked& t, Fast& f, int n, double p0) {
   return ups > 0 ? (sum / ups) / -std::log(p0) : 1.0;
 }
 
-}  // namespace
+// What one annealing run reached (cancelled: nothing usable).
+struct Run {
+  std::vector<std::uint8_t> best;
+  double cost = 0.0;
+  bool deadline = false;
+  bool cancelled = false;
+};
 
-Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOptions& o, std::uint64_t seed,
-                                          const StopWhen& stop) {
+// One annealing run and its local search (see annealer.hpp), from f's stream. `greedy`
+// gives the polished greedy allocation (computed on the first call: it does not depend on
+// the seed, so several runs share it). Without finish_windows the last window pass and the
+// coverage windows are left out (the crossover's caller runs them once, on the child).
+Run one_run(const CostModel& m, const AnnealOptions& o, Fast& f, const StopWhen& stop,
+            const std::function<const Tracked*()>& greedy, long& moves, bool finish_windows) {
   const int n = m.size();
-  if (n == 0) return unexpected(SpareError{SpareError::Kind::kNoGraph, "the TG has no vertex"});
-  Fast f{derive_seed(seed, "spare.anneal")};
   const bool count_matters = m.weights()[9] != 0.0;
-  long moves = 0;
+  Run run;
   Tracked t(m, o.greedy_start ? std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0)
                               : detail::random_allocation(m, f, count_matters));
   if (o.greedy_start) moves += detail::greedy_fill(m, t);
@@ -131,7 +144,8 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
   const double dt = t0 / o.cooling_steps;
   const long per_level = std::max<long>(std::lround(n * o.picks_per_vertex),
                                         (o.min_moves + o.cooling_steps - 1) / o.cooling_steps);
-  std::vector<std::uint8_t> best = t.a.flags();
+  std::vector<std::uint8_t>& best = run.best;
+  best = t.a.flags();
   double best_cost = t.a.cost();
   bool deadline = false;
   for (int step = 0; step < o.cooling_steps; ++step) {
@@ -141,7 +155,10 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
       best_cost = t.a.cost();
       best = t.a.flags();
     }
-    if (stop.cancel && stop.cancel()) return unexpected(SpareError{SpareError::Kind::kCancelled, "annealing cancelled"});
+    if (stop.cancel && stop.cancel()) {
+      run.cancelled = true;
+      return run;
+    }
     if (stop.deadline && std::chrono::steady_clock::now() >= *stop.deadline) {
       deadline = true;
       break;
@@ -159,12 +176,10 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
   }
   if (o.greedy_guard && !deadline && !o.greedy_start) {
     // Never worse than the greedy baseline: its allocation, polished, competes at the end.
-    Tracked g(m, std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
-    moves += detail::greedy_fill(m, g);
-    if (o.polish) moves += detail::polish(m, g, 50);
-    if (g.a.cost() < best_cost - 1e-9) {
-      best_cost = g.a.cost();
-      best = g.a.flags();
+    const Tracked* g = greedy();
+    if (g->a.cost() < best_cost - 1e-9) {
+      best_cost = g->a.cost();
+      best = g->a.flags();
     }
   }
   if (o.polish && o.window_size > 1 && !deadline) {
@@ -184,15 +199,73 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
         return (stop.cancel && stop.cancel()) || (stop.deadline && std::chrono::steady_clock::now() >= *stop.deadline);
       };
       moves += detail::kick_search(m, w, f, o.window_size, kicks, o.min_kick_moves, over);
-      if (stop.cancel && stop.cancel()) return unexpected(SpareError{SpareError::Kind::kCancelled, "annealing cancelled"});
+      if (stop.cancel && stop.cancel()) {
+        run.cancelled = true;
+        return run;
+      }
       deadline = stop.deadline && std::chrono::steady_clock::now() >= *stop.deadline;
       if (!deadline) moves += detail::polish(m, w, 50);
     }
-    if (!deadline) moves += detail::window_polish(m, w, o.window_size, o.window_passes);
-    if (!deadline) moves += coverage_descent(m, o, w);
-    if (w.a.cost() < best_cost - 1e-9) best = w.a.flags();
+    if (!deadline && finish_windows) moves += detail::window_polish(m, w, o.window_size, o.window_passes);
+    if (!deadline && finish_windows) moves += coverage_descent(m, o, w);
+    if (w.a.cost() < best_cost - 1e-9) {
+      best_cost = w.a.cost();
+      best = w.a.flags();
+    }
   }
-  AnnealResult r = detail::finish(m, std::move(best), moves);
+  run.cost = best_cost;
+  run.deadline = deadline;
+  return run;
+}
+
+}  // namespace
+
+Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOptions& o, std::uint64_t seed,
+                                          const StopWhen& stop) {
+  const int n = m.size();
+  if (n == 0) return unexpected(SpareError{SpareError::Kind::kNoGraph, "the TG has no vertex"});
+  long moves = 0;
+  std::optional<Tracked> greedy;
+  const auto greedy_of = [&]() -> const Tracked* {
+    if (!greedy) {
+      greedy.emplace(m, std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
+      moves += detail::greedy_fill(m, *greedy);
+      if (o.polish) moves += detail::polish(m, *greedy, 50);
+    }
+    return &*greedy;
+  };
+  // crossover_parents runs, each on its own stream (run 0's is that of a single run, so 1
+  // gives the single run's placement), combined into `child` one by one.
+  const int parents = std::max(1, o.crossover_parents);
+  AnnealOptions share = o;
+  share.kicks_per_robot = o.kicks_per_robot / parents;
+  share.min_kick_moves = o.min_kick_moves / parents;
+  std::optional<Tracked> child;
+  bool deadline = false;
+  for (int p = 0; p < parents && !deadline; ++p) {
+    Fast f{derive_seed(seed, "spare.anneal", static_cast<std::uint64_t>(p))};
+    Run run = one_run(m, parents == 1 ? o : share, f, stop, greedy_of, moves, parents == 1);
+    if (run.cancelled) return unexpected(SpareError{SpareError::Kind::kCancelled, "annealing cancelled"});
+    deadline = run.deadline;
+    if (!child) {
+      child.emplace(m, std::move(run.best));
+    } else {
+      // From the cheaper parent, the other's places where they are cheaper.
+      if (run.cost < child->a.cost() - 1e-9) {
+        std::vector<std::uint8_t> other = child->a.flags();
+        child.emplace(m, std::move(run.best));
+        run.best = std::move(other);
+      }
+      moves += detail::partition_crossover(m, *child, run.best);
+    }
+  }
+  if (parents > 1 && !deadline && o.polish && o.window_size > 1) {
+    moves += detail::polish(m, *child, 50);
+    moves += detail::window_polish(m, *child, o.window_size, o.window_passes);
+    moves += detail::polish(m, *child, 50);
+    moves += coverage_descent(m, o, *child);
+  }
+  AnnealResult r = detail::finish(m, child->a.flags(), moves);
   r.deadline_reached = deadline;
   return r;
 }

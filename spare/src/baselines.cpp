@@ -5,6 +5,7 @@
 #include <bit>
 #include <cstdlib>
 #include <numeric>
+#include <string>
 
 #include "centibots/spare/annealer.hpp"
 #include "tracked.hpp"
@@ -355,6 +356,65 @@ long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks
   return moves;
 }
 
+long partition_crossover(const CostModel& m, Tracked& t, const std::vector<std::uint8_t>& other) {
+  // Two allocations that are each a local minimum mostly differ in separate places; with the
+  // count beyond N_R* in both (c10 then adds w10 per robot wherever it is), the cost is about
+  // a sum over places, so taking each place from the parent cheaper there gives a child
+  // cheaper than both. Places: union-find over the differing vertices, joined when one is
+  // near the other (c5's horizon) or one sees the other (coverage). Not every interaction
+  // (two robots can share a nearest robot, or a vertex both see), so each place is applied
+  // alone and kept only when the exact cost fell: the joins for every interaction
+  // (for_each_affected) left 5 to 12 places of willow_garage's ~100 differences and a
+  // child little better than its parents (mean of 4 seeds with 4 parents 1927, against
+  // 1886 with these joins; 31 seeds: 1887, a single run 1965).
+  const int n = m.size();
+  const auto sn = static_cast<std::size_t>(n);
+  std::vector<int> parent(sn, -1);
+  std::vector<int> diff;
+  for (int v = 0; v < n; ++v) {
+    if (t.a.allocated(v) != (other[static_cast<std::size_t>(v)] != 0)) {
+      parent[static_cast<std::size_t>(v)] = v;
+      diff.push_back(v);
+    }
+  }
+  const auto find = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x) {
+      const int up = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      parent[static_cast<std::size_t>(x)] = up;
+      x = up;
+    }
+    return x;
+  };
+  const auto join = [&](int x, int y) {
+    if (parent[static_cast<std::size_t>(y)] < 0) return;  // not a difference
+    const int a = find(x);
+    const int b = find(y);
+    if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+  };
+  for (const int x : diff) {
+    for (const int y : m.near_rev(x)) join(x, y);
+    for (const int y : m.seen_from(x)) join(x, y);
+    for (const int u : m.sees(x)) join(x, u);
+  }
+  // Each place (in the order of its smallest vertex) toggled to other's version, kept when
+  // the cost fell.
+  std::vector<std::vector<int>> groups(sn);
+  for (const int v : diff) groups[static_cast<std::size_t>(find(v))].push_back(v);
+  long moves = 0;
+  for (const int root : diff) {
+    const auto& g = groups[static_cast<std::size_t>(root)];
+    if (g.empty()) continue;
+    const double before = t.a.cost();
+    for (const int v : g) t.toggle(v);
+    moves += static_cast<long>(g.size());
+    if (t.a.cost() > before - 1e-9) {
+      for (const int v : g) t.toggle(v);
+      moves += static_cast<long>(g.size());
+    }
+  }
+  return moves;
+}
+
 AnnealResult finish(const CostModel& m, std::vector<std::uint8_t> alloc, long moves) {
   AnnealResult r;
   r.cost = m.total(alloc);
@@ -385,6 +445,20 @@ AnnealResult random_baseline(const CostModel& m, std::uint64_t seed, int samples
 AnnealResult greedy_baseline(const CostModel& m) {
   detail::Tracked t(m, std::vector<std::uint8_t>(static_cast<std::size_t>(m.size()), 0));
   const long moves = detail::greedy_fill(m, t);
+  return detail::finish(m, t.a.flags(), moves);
+}
+
+Expected<AnnealResult, SpareError> crossover(const CostModel& m, const std::vector<std::uint8_t>& a,
+                                             const std::vector<std::uint8_t>& b) {
+  const auto n = static_cast<std::size_t>(m.size());
+  if (a.size() != n || b.size() != n) {
+    return unexpected(SpareError{SpareError::Kind::kBadRequest, "crossover: allocations of " + std::to_string(a.size()) +
+                                                                    " and " + std::to_string(b.size()) + " vertices for a TG of " +
+                                                                    std::to_string(n)});
+  }
+  const bool a_first = m.total(a) <= m.total(b);
+  detail::Tracked t(m, a_first ? a : b);
+  const long moves = detail::partition_crossover(m, t, a_first ? b : a);
   return detail::finish(m, t.a.flags(), moves);
 }
 

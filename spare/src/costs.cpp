@@ -176,11 +176,12 @@ Allocation::Allocation(const CostModel& model, std::vector<std::uint8_t> alloc)
   nn_.assign(n, -1);
   nn_d_.assign(n, kNoRobot);
   nn_c5_.assign(n, 0.0F);
-  seen_by_.assign(n, 0);
+  cover_.assign(n, 0);
   for (int v = 0; v < model.size(); ++v) {
     if (!allocated(v)) continue;
     ++count_;
-    for (const int u : model.sees(v)) ++seen_by_[static_cast<std::size_t>(u)];
+    cover_[static_cast<std::size_t>(v)] += 1;
+    for (const int u : model.sees(v)) cover_[static_cast<std::size_t>(u)] += 2;
     const auto sv = static_cast<std::size_t>(v);
     const CostModel::Near* nb = nearest(v);
     nn_[sv] = nb != nullptr ? nb->v : -1;
@@ -196,7 +197,7 @@ double Allocation::delta_toggle(int v) const {
   const auto& near = m_->near(v);
   const auto& sees = m_->sees(v);
   const std::uint8_t* on = on_.data();
-  const std::int32_t* seen = seen_by_.data();
+  const std::int32_t* cover = cover_.data();
   double c5 = 0.0;
   int charged = 0;  // vertices whose uncovered charge appears (+) or goes (-)
   double d = 0.0;
@@ -210,11 +211,8 @@ double Allocation::delta_toggle(int v) const {
       if (nb.d < nn_d_[su]) c5 += nb.c5 - nn_c5_[su];  // seldom (see toggle)
     }
     // Coverage: v and the vertices only v will see stop being charged.
-    charged -= static_cast<int>(seen[sv] == 0);
-    for (const int u : sees) {
-      const auto su = static_cast<std::size_t>(u);
-      charged -= static_cast<int>((seen[su] == 0) & (on[su] == 0));
-    }
+    charged -= static_cast<int>(cover[sv] == 0);
+    for (const int u : sees) charged -= static_cast<int>(cover[static_cast<std::size_t>(u)] == 0);
     d = m_->static_weighted(v) + w[9] * c10_delta(+1);
   } else {
     c5 -= nn_c5_[sv];
@@ -224,11 +222,8 @@ double Allocation::delta_toggle(int v) const {
       const CostModel::Near* next = nearest(nb.v, v);
       c5 += (next != nullptr ? next->c5 : m_->far_c5()) - nn_c5_[su];
     }
-    charged += static_cast<int>(seen[sv] == 0);
-    for (const int u : sees) {
-      const auto su = static_cast<std::size_t>(u);
-      charged += static_cast<int>((seen[su] == 1) & (on[su] == 0));
-    }
+    charged += static_cast<int>(cover[sv] == 1);  // allocated, seen by no other
+    for (const int u : sees) charged += static_cast<int>(cover[static_cast<std::size_t>(u)] == 2);
     d = -m_->static_weighted(v) + w[9] * c10_delta(-1);
   }
   return d + w[4] * (c5 + charged * m_->uncovered_cost());
@@ -264,10 +259,12 @@ double Allocation::toggle(int v) {
         nn_c5_[su] = nb.c5;
       }
     }
-    charged -= static_cast<int>(seen_by_[sv] == 0);
+    charged -= static_cast<int>(cover_[sv] == 0);
+    cover_[sv] += 1;
     for (const int u : sees) {
-      const auto su = static_cast<std::size_t>(u);
-      charged -= static_cast<int>((seen_by_[su]++ == 0) & (on_[su] == 0));
+      auto& c = cover_[static_cast<std::size_t>(u)];
+      charged -= static_cast<int>(c == 0);
+      c += 2;
     }
     d = m_->static_weighted(v) + w[9] * c10_delta(+1);
     ++count_;
@@ -287,10 +284,12 @@ double Allocation::toggle(int v) {
       nn_d_[su] = best != nullptr ? best->d : std::numeric_limits<float>::infinity();
       nn_c5_[su] = nc5;
     }
-    charged += static_cast<int>(seen_by_[sv] == 0);
+    cover_[sv] -= 1;
+    charged += static_cast<int>(cover_[sv] == 0);
     for (const int u : sees) {
-      const auto su = static_cast<std::size_t>(u);
-      charged += static_cast<int>((--seen_by_[su] == 0) & (on_[su] == 0));
+      auto& c = cover_[static_cast<std::size_t>(u)];
+      c -= 2;
+      charged += static_cast<int>(c == 0);
     }
     d = -m_->static_weighted(v) + w[9] * c10_delta(-1);
     --count_;

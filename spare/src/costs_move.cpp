@@ -78,9 +78,10 @@ double Allocation::delta_relocate(int u, int v) const {
     }
     const auto charged_change = [&](std::size_t x) {
       const int change = seen_mark_[x] == stamp_ ? seen_change_[x] : 0;
-      const bool was = seen_by_[x] == 0 && on_[x] == 0;
+      const int seen_by = cover_[x] >> 1;
+      const bool was = cover_[x] == 0;
       const bool on_after = x == sv ? true : (x == su ? false : on_[x] != 0);
-      const bool now = seen_by_[x] + change == 0 && !on_after;
+      const bool now = seen_by + change == 0 && !on_after;
       return static_cast<double>(now) - static_cast<double>(was);
     };
     // Every vertex whose charge can change: u, v and what either sees (once each).

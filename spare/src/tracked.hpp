@@ -107,6 +107,10 @@ long coverage_windows(const CostModel& m, Tracked& t, int window, int robots, in
 /// kicks) ends it early.
 long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks, long min_moves = 0,
                  const std::function<bool()>& stop = {});
+/// Partition crossover: the vertices where t and `other` differ, grouped into places (joined
+/// when near each other or one sees the other), and each place set to other's version when
+/// that lowers t's cost. Never raises the cost.
+long partition_crossover(const CostModel& m, Tracked& t, const std::vector<std::uint8_t>& other);
 /// The result of an allocation, its cost fully recomputed.
 AnnealResult finish(const CostModel& m, std::vector<std::uint8_t> alloc, long moves);
 

@@ -1,6 +1,9 @@
 // Annealing: below random, no worse than greedy, reproducible, stoppable.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <utility>
+
 #include "centibots/common/rng.hpp"
 #include "centibots/spare/planner.hpp"
 #include "test_helpers.hpp"
@@ -398,11 +401,12 @@ TEST_F(Annealer, PolishLeavesNoImprovingToggleOrRelocation) {
   }
 }
 
-// Allocation keeps each robot's nearest robot and each vertex's seen count incrementally, and
-// leaves unallocated vertices with a sentinel nearest distance the inner loops rely on (no
-// test of on_ there). Through a long random walk of toggles on the office's TG, in both
+// Allocation keeps each robot's nearest robot and each vertex's seen count (packed with its
+// own flag) incrementally, and leaves unallocated vertices with a sentinel nearest distance
+// the inner loops rely on (no test of on_ there). Through a long random walk of toggles on the office's TG, in both
 // missions, every toggle delta must equal that of an allocation rebuilt from the same flags
-// and the full recomputation, and the tracked cost must stay exact.
+// and the full recomputation (and so must a relocation's, delta_relocate, onto each free
+// vertex next to a robot), and the tracked cost must stay exact.
 TEST_F(Annealer, IncrementalBookkeepingMatchesARebuiltAllocation) {
   for (const char* mission : {"search", "protect"}) {
     const auto model = model_of(mission, 30);
@@ -434,9 +438,122 @@ TEST_F(Annealer, IncrementalBookkeepingMatchesARebuiltAllocation) {
         EXPECT_NEAR(a.delta_toggle(x), full, 1e-6) << mission << " step " << step << " vertex " << x;
         EXPECT_NEAR(rebuilt.delta_toggle(x), full, 1e-6) << mission << " step " << step << " vertex " << x;
         ++checked;
+        // A relocation of a robot onto x (the coverage counts and nearest robots of both ends).
+        if (a.allocated(x)) continue;
+        for (const CostModel::Near& nb : m.near(x)) {
+          if (!a.allocated(nb.v)) continue;
+          alt[static_cast<std::size_t>(nb.v)] = 0;
+          EXPECT_NEAR(a.delta_relocate(nb.v, x), m.total(alt) - m.total(a.flags()), 1e-6)
+              << mission << " step " << step << " robot " << nb.v << " to " << x;
+          break;
+        }
       }
     }
     EXPECT_GT(checked, 0);
+  }
+}
+
+// The partition crossover takes each place where two allocations differ from the parent
+// cheaper there. Two copies of a local minimum, each with a different robot removed far from
+// the other (each removal uphill): the child must be the local minimum itself, the removal
+// of one parent undone with the other's robot and the other's removal left out.
+TEST_F(Annealer, CrossoverTakesEachPlaceFromTheParentCheaperThere) {
+  for (const char* mission : {"search", "protect"}) {
+    const auto model = model_of(mission, 30);
+    ASSERT_TRUE(model);
+    const CostModel& m = *model;
+    auto best = anneal(m, planner_->config().annealing, 3);
+    ASSERT_TRUE(best);
+    const Allocation a(m, best->alloc);
+    // The pair of robots farthest apart whose removal is uphill and that neither are near
+    // nor see each other.
+    int x = -1;
+    int y = -1;
+    for (const int u : best->placements) {
+      for (const int v : best->placements) {
+        if (u >= v || !(a.delta_toggle(u) > 1e-6) || !(a.delta_toggle(v) > 1e-6)) continue;
+        const auto listed = [](const auto& list, int w) { return std::find(list.begin(), list.end(), w) != list.end(); };
+        bool near = false;
+        for (const CostModel::Near& nb : m.near(u)) near = near || nb.v == v;
+        if (near || listed(m.sees(u), v) || listed(m.sees(v), u)) continue;
+        if (x < 0 || planner_->distance_m(u, v) > planner_->distance_m(x, y)) {
+          x = u;
+          y = v;
+        }
+      }
+    }
+    ASSERT_GE(x, 0) << mission;
+    ASSERT_GT(planner_->distance_m(x, y), 4.0 * planner_->config().costs.sensor_range_m) << mission;
+    std::vector<std::uint8_t> without_x = best->alloc;
+    std::vector<std::uint8_t> without_y = best->alloc;
+    without_x[static_cast<std::size_t>(x)] = 0;
+    without_y[static_cast<std::size_t>(y)] = 0;
+    for (const auto& [p, q] : {std::pair{without_x, without_y}, std::pair{without_y, without_x}}) {
+      auto child = crossover(m, p, q);
+      ASSERT_TRUE(child);
+      EXPECT_EQ(child->alloc, best->alloc) << mission;
+      EXPECT_NEAR(child->cost, best->cost, 1e-6) << mission;
+    }
+  }
+}
+
+// Between any two results: the child is exact, never above the cheaper parent, and equal to
+// both wherever they agree; allocations of the wrong size are a typed error.
+TEST_F(Annealer, CrossoverIsNeverAboveTheCheaperParentAndKeepsWhatTheyShare) {
+  for (const char* mission : {"search", "protect"}) {
+    const auto model = model_of(mission, 30);
+    ASSERT_TRUE(model);
+    const CostModel& m = *model;
+    AnnealOptions quick = planner_->config().annealing;
+    quick.kicks_per_robot = 0.5;
+    quick.min_kick_moves = 0;
+    for (std::uint64_t seed : {1U, 3U, 5U}) {
+      auto p = anneal(m, quick, seed);
+      auto q = anneal(m, quick, seed + 1);
+      ASSERT_TRUE(p && q);
+      auto child = crossover(m, p->alloc, q->alloc);
+      ASSERT_TRUE(child);
+      EXPECT_NEAR(child->cost, m.total(child->alloc), 1e-6);
+      EXPECT_LE(child->cost, std::min(p->cost, q->cost) + 1e-9) << mission << " seed " << seed;
+      for (int v = 0; v < m.size(); ++v) {
+        const auto sv = static_cast<std::size_t>(v);
+        if (p->alloc[sv] == q->alloc[sv]) {
+          EXPECT_EQ(child->alloc[sv], p->alloc[sv]) << mission << " vertex " << v;
+        }
+      }
+    }
+    auto bad = crossover(m, std::vector<std::uint8_t>(3, 0), std::vector<std::uint8_t>(static_cast<std::size_t>(m.size()), 0));
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error().kind, SpareError::Kind::kBadRequest);
+  }
+}
+
+// crossover_parents > 1 (annealing runs combined by the crossover): the same seed gives the
+// same placement, the cost is exact and no worse than greedy, and cancel and deadline still
+// stop it (cancel: kCancelled; deadline: the best so far).
+TEST_F(Annealer, CrossoverParentsStayReproducibleExactAndStoppable) {
+  for (const char* mission : {"search", "protect"}) {
+    const auto model = model_of(mission, 30);
+    ASSERT_TRUE(model);
+    const CostModel& m = *model;
+    AnnealOptions o = planner_->config().annealing;
+    o.crossover_parents = 3;
+    const double greedy = greedy_baseline(m).cost;
+    for (std::uint64_t seed : {1U, 2U}) {
+      auto a = anneal(m, o, seed);
+      auto b = anneal(m, o, seed);
+      ASSERT_TRUE(a && b);
+      EXPECT_EQ(a->alloc, b->alloc) << mission << " seed " << seed;
+      EXPECT_NEAR(a->cost, m.total(a->alloc), 1e-6);
+      EXPECT_LE(a->cost, greedy + 1e-9) << mission << " seed " << seed;
+    }
+    auto cancelled = anneal(m, o, 1, StopWhen{std::nullopt, [] { return true; }});
+    ASSERT_FALSE(cancelled);
+    EXPECT_EQ(cancelled.error().kind, SpareError::Kind::kCancelled);
+    auto late = anneal(m, o, 1, StopWhen{std::chrono::steady_clock::now(), nullptr});
+    ASSERT_TRUE(late);
+    EXPECT_TRUE(late->deadline_reached);
+    EXPECT_NEAR(late->cost, m.total(late->alloc), 1e-6);
   }
 }
 

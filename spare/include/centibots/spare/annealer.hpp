@@ -79,6 +79,17 @@ struct AnnealOptions {
   /// unseen and did not change; 0 or 1: none
   int coverage_window_size = 7;
   int coverage_window_robots = 3;
+  /// annealing runs, each from its own stream of the seed and with 1 / crossover_parents of
+  /// the kicks (kicks_per_robot and min_kick_moves), combined by a partition crossover
+  /// (detail::partition_crossover: where two runs differ, each place is taken from the run
+  /// cheaper there), then the descents and the coverage windows once on the result. 1: a
+  /// single run, as before. The result differs in many places from a single run's: on
+  /// willow_garage, whose coverage needs 150 robots for N_R* = 62, two runs differ in ~100
+  /// vertices. Over 31 seeds (mean search cost; ms on a loaded machine), 1 / 3 / 4 runs:
+  /// willow_garage 1965 / 1896 / 1887 (6.5 / 9.2 / 11 ms), ipa_lab_a -374 / -388 / -390,
+  /// the shipped office -1386 / -1391 / -1389. The annealing and the windows are paid per
+  /// run, so 3 runs cost ~1.5x the time of one: off by default (sa_search_ms <= 5).
+  int crossover_parents = 1;
 };
 
 void read_config(ConfigReader& reader, AnnealOptions& options);
@@ -106,5 +117,12 @@ AnnealResult random_baseline(const CostModel& model, std::uint64_t seed, int sam
 
 /// Adds the vertex with the best delta while it lowers the cost.
 AnnealResult greedy_baseline(const CostModel& model);
+
+/// The partition crossover of two allocations (AnnealOptions::crossover_parents): from the
+/// cheaper one, each place where they differ set to the other's version when that lowers
+/// the cost. Never above the cheaper parent; equal to both where they agree. kBadRequest when
+/// an allocation's size is not the model's.
+Expected<AnnealResult, SpareError> crossover(const CostModel& model, const std::vector<std::uint8_t>& a,
+                                             const std::vector<std::uint8_t>& b);
 
 }  // namespace centibots::spare

@@ -161,7 +161,9 @@ class Allocation {
   std::vector<std::int32_t> nn_;  // nearest allocated neighbour of allocated vertices
   std::vector<float> nn_d_;
   std::vector<float> nn_c5_;  // c5 of allocated vertices (cached)
-  std::vector<std::int32_t> seen_by_;  // how many allocated vertices see each vertex
+  // per vertex, 2 x (how many allocated vertices see it) + (1 when allocated): 0 exactly when
+  // the vertex is charged c5's deallocate value, so the coverage loops read one array
+  std::vector<std::int32_t> cover_;
   int count_ = 0;
   double cost_ = 0.0;
   // delta_relocate's scratch, stamped per call (no clearing)
