@@ -7,6 +7,7 @@ centibots_add_library(mapping
     src/assignment.cpp
     src/frontier.cpp
     src/fusion_core.cpp
+    src/home_trail.cpp
     src/log_odds_map.cpp
     src/map_quality.cpp
     src/map_state.cpp

@@ -7,6 +7,7 @@
 #include "centibots/common/map_io.hpp"
 #include "centibots/common/radio_addresses.hpp"
 #include "centibots/common/radio_queue.hpp"
+#include "centibots/mapping/home_trail.hpp"
 #include "centibots/mapping/log_odds_map.hpp"
 #include "centibots/mapping/mapping_messages.hpp"
 #include "centibots/mapping/planner.hpp"
@@ -104,6 +105,7 @@ class MapperRunner {
     if (!home_) home_ = Eigen::Vector2d(s->x_m, s->y_m);
     const robot::BodyState state = body_.state();
     const mapping::MapperPose pose{s->x_m, s->y_m, s->yaw_rad};
+    trail_.record({pose.x_m, pose.y_m});
     take_scan();
     for (const auto& scan : uplink_.to_send(now_s)) radio_.send(radio::kMapPublisherAddress, scan);
     if (now_s >= next_sync_s_) {
@@ -306,9 +308,14 @@ class MapperRunner {
         next_home_try_s_ = now_s;
       }
     }
-    if (config_.return_home && home_ && !map_final_ && !home_path_set_ && now_s >= next_home_try_s_) {
+    // On the trail back, a plan home on the map is looked for again every kHomeRetryS and
+    // taken when one appears (the map keeps growing, parked robots move off).
+    const bool retry_on_trail = home_path_set_ && on_trail_;
+    if (config_.return_home && home_ && !map_final_ && (!home_path_set_ || retry_on_trail) &&
+        now_s >= next_home_try_s_) {
       next_home_try_s_ = now_s + kHomeRetryS;
-      home_path_set_ = go_home(pose);
+      const bool set = go_home(pose, retry_on_trail);
+      home_path_set_ = home_path_set_ || set;
       if (!home_path_set_) body_.velocity(0.0, kSearchTurnRadps);
     }
     if (done_acked_ || map_final_ || !uplink_.idle() || now_s - last_done_sent_s_ < config_.done_repeat_s) return;
@@ -331,23 +338,41 @@ class MapperRunner {
     radio_.send(radio::kNeighbours, m);
   }
 
-  bool go_home(const mapping::MapperPose& pose) {
+  /// Sets the way home (mapping::plan_home): a plan on the inflated map, else at the body's
+  /// own radius (a mapper that squeezed in to a frontier squeezes out again), each to home or,
+  /// home blocked by the robots parked round it, the nearest free cell reachable next to it;
+  /// else back along the own trail. `on_trail_only_plans`: already on the trail, only a plan
+  /// on the map replaces it. False when nothing was set.
+  bool go_home(const mapping::MapperPose& pose, bool on_trail_only_plans) {
     rebuild_view(0.0);
-    const auto plan_on = [&](const OccupancyGrid& g) {
-      return mapping::astar(g, g.cell_at({pose.x_m, pose.y_m}), g.cell_at(*home_), 5);
-    };
-    // With the body's own radius when the clearance leaves no way: a mapper that squeezed in
-    // to a frontier (MapperParams::squeeze_reach_m) squeezes out again. Without this, one
-    // turned in place from 754 s to the mapping stage's cut, holding 2092 scans (100 robots,
-    // seed 7, 2026-12-21).
-    auto path = plan_on(view_->inflated);
-    if (!path) path = plan_on(view_->squeezed);
-    if (!path) {
-      if (home_tries_++ == 0) ctx_.log().info("no path home on the own map: turning here and trying again every {:.0f} s", kHomeRetryS);
+    const mapping::HomePlan plan = mapping::plan_home(*view_, {pose.x_m, pose.y_m}, *home_, trail_);
+    const bool on_trail = plan.route == mapping::HomeRoute::kTrailJoined || plan.route == mapping::HomeRoute::kTrail;
+    if (on_trail_only_plans && (on_trail || plan.route == mapping::HomeRoute::kNone)) return false;
+    if (plan.route == mapping::HomeRoute::kNone) {
+      if (home_tries_++ == 0)
+        ctx_.log().info("no path home on the own map and no trail: turning here and trying again every {:.0f} s",
+                        kHomeRetryS);
       return false;
     }
-    follow(mapping::thin_path(*path, config_.behaviour.waypoint_stride_m));
-    ctx_.log().info("driving home to ({:.2f}, {:.2f})", home_->x(), home_->y());
+    follow(mapping::thin_path(plan.path_m, config_.behaviour.waypoint_stride_m));
+    if (plan.route != last_home_route_ || !on_trail) {
+      const double off_m = (plan.goal_m - *home_).norm();
+      if (plan.route == mapping::HomeRoute::kTrailJoined) {
+        ctx_.log().info("no path home on the own map: driving back along the own trail ({} poses), joining it at "
+                        "({:.2f}, {:.2f})", trail_.points().size(), plan.joined_at_m.x(), plan.joined_at_m.y());
+      } else if (plan.route == mapping::HomeRoute::kTrail) {
+        ctx_.log().info("no path home on the own map, and none to the own trail: driving the own trail back from "
+                        "here ({} poses)", trail_.points().size());
+      } else if (off_m > 0) {
+        ctx_.log().info("home ({:.2f}, {:.2f}) is not free on the own map: driving to ({:.2f}, {:.2f}), {:.2f} m off "
+                        "it, by {}", home_->x(), home_->y(), plan.goal_m.x(), plan.goal_m.y(), off_m,
+                        mapping::to_string(plan.route));
+      } else {
+        ctx_.log().info("driving home to ({:.2f}, {:.2f}) by {}", home_->x(), home_->y(), mapping::to_string(plan.route));
+      }
+    }
+    last_home_route_ = plan.route;
+    on_trail_ = on_trail;
     return true;
   }
 
@@ -401,6 +426,11 @@ class MapperRunner {
   bool home_path_set_ = false;
   double next_home_try_s_ = -1e18;
   int home_tries_ = 0;
+  /// the robot's own poses from home on: a way home it has driven (mapping::HomeTrail)
+  mapping::HomeTrail trail_;
+  mapping::HomeRoute last_home_route_ = mapping::HomeRoute::kNone;
+  /// the way home being followed is (part of) the trail
+  bool on_trail_ = false;
   mapping::WedgeWatch wedge_;
   /// the waypoints the body follows now (the way idle robots are asked to clear)
   std::vector<Eigen::Vector2d> path_m_;

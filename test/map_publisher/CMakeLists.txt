@@ -17,6 +17,7 @@ centibots_add_test(mapping_tests
     convoy_test.cpp
     teammate_poses_test.cpp
     squeeze_test.cpp
+    home_trail_test.cpp
   DEPS centibots::mapping centibots::mapping_sim
   LABELS mapping
   TIMEOUT 120)
