@@ -22,6 +22,9 @@ dispatcher:
     enabled: false
     replace_below_battery: 0.25
     guard_silent_after_s: 10.0
+    # A guard known alive only from news a relieved guard carried back (its post is beyond the
+    # base's radio reach) is re-checked, by sending a replacement, this long after the news.
+    out_of_reach_recheck_s: 600.0
 chooser:
   answer_timeout_s: 3.0
   retry_unreachable_after_s: 20.0

@@ -16,6 +16,7 @@ mission:
   max_sim_s: 7200.0
   connectivity_wait_s: 120.0   # paper 4.2: an idle robot that hears nothing waits 2 min, then heads back
   report_carry_after_s: 15.0   # ours: with completions nobody confirmed, head back after 15 s (0: off)
+  link_regain_after_s: 13.0    # ours: idle and unheard 13 s, drive back into reach and stay there as a link (0: off)
   make_way_clearance_m: 0.9    # ours: idle robots this close to a jammed robot's way move off it (0: off)
 map_publisher:
   mode: fuse
@@ -56,6 +57,7 @@ dispatcher:
   protect:
     replace_below_battery: 0.25
     guard_silent_after_s: 60.0
+    out_of_reach_recheck_s: 600.0   # a guard known alive only from carried news (post beyond reach)
 chooser:
   answer_timeout_s: 3.0
   retry_unreachable_after_s: 20.0

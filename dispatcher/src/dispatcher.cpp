@@ -43,6 +43,8 @@ std::vector<Outgoing> Dispatcher::handle(const Incoming& message, double now_s) 
           on_claim(m, now_s, out);
         else if constexpr (std::is_same_v<T, JobAbandoned>)
           on_abandoned(m, now_s, out);
+        else if constexpr (std::is_same_v<T, PostHandover>)
+          on_handover(m, now_s, out);
       },
       message);
   return out;
@@ -291,6 +293,19 @@ void Dispatcher::on_status(const RobotStatus& m, double now_s, Out& out) {
   // guard post and another post stays empty.
   const bool someone_else = (state == JobState::assigned || state == JobState::done) &&
                             book_.holder(*m.current_job) != m.robot;
+  if (someone_else && config_.protect.enabled) {
+    const Job* job = book_.find(*m.current_job);
+    const bool post = job != nullptr && (job->kind == JobKind::guard || job->kind == JobKind::replace);
+    // A guard on its post (working) whose job went to another robot while it was out of
+    // reach: it got there, the other is still on its way. Its status beat its JobDone here;
+    // it completes the job (the other is told), rather than leave a post it holds.
+    if (post && state == JobState::assigned && m.task_status == TaskStatus::working) {
+      on_done(JobDone{m.robot, *m.current_job}, now_s, out);
+      return;
+    }
+    // Carried news made it the post's holder (PostHandover): the book's holder is stale.
+    if (post && roster_.holds(m.robot, *m.current_job)) return;
+  }
   if (someone_else) {
     out.emplace_back(JobRevoked{m.robot, *m.current_job, RevokeReason::reminder});
     return;
@@ -309,6 +324,9 @@ void Dispatcher::on_request(const JobRequest& m, double now_s, Out& out) {
   }
   RobotRecord& r = robots_.heard(m.robot, now_s);
   r.client = true;
+  // A guard never asks for work: one that asks has left its post (relieved on the spot, its
+  // news lost; or it gave the post up). Its post is vacant, not its for good.
+  if (config_.protect.enabled) roster_.left_post(m.robot);
   // Managed: the request carries the freshest position. Auction-as-managed: the request may
   // be tiny and the dispatcher ranks from what it overheard (paper 4.2); a position in the
   // request is used only when no status was ever heard.
@@ -379,11 +397,30 @@ void Dispatcher::on_done(const JobDone& m, double now_s, Out& out) {
   if (RobotRecord* r = robots_.find(m.robot)) ++r->jobs_done;
   if (holder && *holder != m.robot) out.emplace_back(JobRevoked{*holder, m.job, RevokeReason::done_by_other});
   if (config_.protect.enabled) {
-    if (job->kind == JobKind::guard) roster_.post_taken(*job, m.robot);
+    if (job->kind == JobKind::guard) roster_.post_taken(*job, m.robot, now_s);
     if (job->kind == JobKind::replace) {
-      if (auto relieve = roster_.replacement_arrived(*job, m.robot)) out.emplace_back(*relieve);
+      if (auto relieve = roster_.replacement_arrived(*job, m.robot, now_s)) out.emplace_back(*relieve);
     }
   }
+}
+
+void Dispatcher::on_handover(const PostHandover& m, double now_s, Out& out) {
+  robots_.heard(m.robot, now_s);
+  const Job* job = book_.find(m.job);
+  if (!config_.protect.enabled || job == nullptr ||
+      (job->kind != JobKind::guard && job->kind != JobKind::replace)) {
+    ++stats_.unknown_completions;
+    return;
+  }
+  ++stats_.handovers_heard;
+  // The holder did the job (got to the post): recorded as its completion, the first report
+  // winning as for JobDone, but the holder itself is not heard now (only seen at seen_at_s).
+  const auto holder = book_.holder(m.job);
+  if (book_.complete(m.job, m.holder, now_s)) {
+    if (RobotRecord* r = robots_.find(m.holder)) ++r->jobs_done;
+    if (holder && *holder != m.holder) out.emplace_back(JobRevoked{*holder, m.job, RevokeReason::done_by_other});
+  }
+  roster_.handed_over(*job, m.robot, m.holder, m.seen_at_s);
 }
 
 void Dispatcher::on_claim(const JobClaim& m, double now_s, Out& out) {

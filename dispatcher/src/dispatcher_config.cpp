@@ -76,6 +76,7 @@ DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::strin
       p.get("enabled", c.protect.enabled);
       p.get("replace_below_battery", c.protect.replace_below_battery);
       p.get("guard_silent_after_s", c.protect.guard_silent_after_s);
+      p.get("out_of_reach_recheck_s", c.protect.out_of_reach_recheck_s);
     }
   }  // readers report unknown keys here
   validate(c, path, errors);
@@ -128,6 +129,11 @@ void validate(const DispatcherConfig& c, const std::string& path, ConfigErrors& 
     errors.add(join(path, "protect.replace_below_battery"), "must be in [0, 1], got " + num(b));
   }
   positive(c.protect.guard_silent_after_s, "protect.guard_silent_after_s");
+  if (!(c.protect.out_of_reach_recheck_s >= c.protect.guard_silent_after_s)) {
+    errors.add(join(path, "protect.out_of_reach_recheck_s"),
+               "must be >= protect.guard_silent_after_s (" + num(c.protect.guard_silent_after_s) +
+                   "), got " + num(c.protect.out_of_reach_recheck_s));
+  }
 }
 
 ChooserConfig read_chooser_config(const YAML::Node& node, const std::string& path,

@@ -12,6 +12,7 @@ void Dispatcher::on_query(const OpenJobsQuery& m, double now_s, Out& out) {
     return;
   }
   robots_.heard(m.robot, now_s).client = true;
+  if (config_.protect.enabled) roster_.left_post(m.robot);  // as on_request: a guard never asks
   if (resend_held(m.robot, out)) return;
   auto open = offerable(m.robot, now_s);
   if (open.empty()) {
@@ -104,7 +105,13 @@ void Dispatcher::requeue_silent(double now_s, Out& out) {
 }
 
 void Dispatcher::replace_guards(double now_s, Out& out) {
-  for (const Job& j : roster_.needs_replacement(robots_, now_s)) {
+  GuardQueueState queue;
+  queue.under_way = [this](JobId id) {
+    const auto st = book_.state(id);
+    return st == JobState::open || st == JobState::assigned;
+  };
+  for (const Job& j : book_.open_jobs()) queue.guard_posts_open = queue.guard_posts_open || j.kind == JobKind::guard;
+  for (const Job& j : roster_.needs_replacement(robots_, now_s, queue)) {
     if (book_.add(j)) ++stats_.replacements_created;
   }
   // Each open replace job goes at once to the closest idle robot that is fit for the post.

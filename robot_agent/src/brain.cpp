@@ -1,5 +1,6 @@
 #include "centibots/robot/brain.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "centibots/common/radio_addresses.hpp"
@@ -44,8 +45,11 @@ bool RobotBrain::heard_recently() const {
 bool RobotBrain::should_head_back() const {
   if (!heard_recently()) return true;  // paper 4.2: the 2-minute wait is over
   // Finished work nobody has heard of is worth nothing until it is reported.
-  return config_.report_carry_after_s > 0.0 && !unconfirmed_done_.empty() &&
-         now_s_ - last_heard_s_ >= config_.report_carry_after_s;
+  if (config_.report_carry_after_s > 0.0 && !unconfirmed_done_.empty() &&
+      now_s_ - last_heard_s_ >= config_.report_carry_after_s)
+    return true;
+  // An idle robot out of reach is no link for anyone: back into reach, it is one.
+  return config_.link_regain_after_s > 0.0 && now_s_ - last_heard_s_ >= config_.link_regain_after_s;
 }
 
 void RobotBrain::heard_from(const radio::Envelope& e) {
@@ -60,12 +64,23 @@ void RobotBrain::heard_from(const radio::Envelope& e) {
   for (auto& p : unconfirmed_done_) {
     if (p.job.team == team && now_s_ - p.sent_s > config_.done_confirm_window_s) send_done(p);
   }
+  std::erase_if(carried_news_, [&](const PendingNews& p) {
+    return p.team == team && p.sent_s < now_s_ && now_s_ - p.sent_s <= config_.done_confirm_window_s;
+  });
+  for (auto& p : carried_news_) {
+    if (p.team == team && now_s_ - p.sent_s > config_.done_confirm_window_s) send_news(p);
+  }
 }
 
 void RobotBrain::send_done(PendingDone& p) {
   // A send the radio refused (no route out of range) does not count as sent.
   const int to = radio::kDispatcherBase + static_cast<int>(p.job.team);
   if (radio_.send(to, JobDoneMsg({config_.robot, p.job.id})) == radio::SendResult::kSent) p.sent_s = now_s_;
+}
+
+void RobotBrain::send_news(PendingNews& p) {
+  const int to = radio::kDispatcherBase + static_cast<int>(p.team);
+  if (radio_.send(to, PostHandoverMsg(p.news)) == radio::SendResult::kSent) p.sent_s = now_s_;
 }
 
 void RobotBrain::register_handlers() {
@@ -103,7 +118,9 @@ void RobotBrain::register_handlers() {
     // the others) by parking against the nearest wall, and wait there, still asking. Not at
     // the start: a hundred robots crowding there jam the doors when the protect stage sends
     // them out again, and spread out they keep the radio network up and are near new jobs.
-    if (act_) return;
+    // Not when back in reach after driving back as a link (keep_still_): parking may take
+    // it out of reach again.
+    if (act_ || keep_still_) return;
     if (const auto spot = parking_spot(planner_, state_.odometry_pose.position(), config_.acts)) {
       act_ = std::make_unique<GoTo>(planner_, *spot, config_.acts);
     }
@@ -134,8 +151,13 @@ void RobotBrain::register_handlers() {
   });
   radio_.on<JobRevokedMsg>([this](const radio::Envelope& e, const JobRevokedMsg& m) {
     heard_from(e);
-    if (job_ && job_->id == m.job && (mode_ == Mode::kWorking || mode_ == Mode::kGuarding))
+    if (job_ && job_->id == m.job && (mode_ == Mode::kWorking || mode_ == Mode::kGuarding)) {
+      // A guard that leaves its post no longer claims it: its completion report would
+      // tell the dispatcher it holds a post nobody holds.
+      if (mode_ == Mode::kGuarding)
+        std::erase_if(unconfirmed_done_, [&](const PendingDone& p) { return p.job.id == m.job; });
       drop_job();
+    }
   });
   radio_.on<RelieveMsg>([this](const radio::Envelope& e, const RelieveMsg&) {
     heard_from(e);
@@ -143,6 +165,7 @@ void RobotBrain::register_handlers() {
     if (mode_ == Mode::kGuarding) go(Mode::kHeadingHome, config_.start_m);
   });
   radio_.on<MakeWay>([this](const radio::Envelope&, const MakeWay& m) { make_way(m); });
+  radio_.on<PostRelief>([this](const radio::Envelope&, const PostRelief& m) { on_post_relief(m); });
   radio_.on<OoiAck>([this](const radio::Envelope&, const OoiAck&) {
     last_heard_s_ = now_s_;
     ooi_acked_ = true;
@@ -155,6 +178,7 @@ void RobotBrain::register_handlers() {
 
 void RobotBrain::send_request(dispatch::TeamId team) {
   const int to = radio::kDispatcherBase + static_cast<int>(team);
+  for (auto& p : carried_news_) send_news(p);  // first: who holds our old post, then our work
   for (auto& p : unconfirmed_done_) send_done(p);
   mode_ = Mode::kWaiting;
   if (config_.mode == dispatch::DispatchMode::auction) {
@@ -173,6 +197,7 @@ void RobotBrain::ask_for_work() {
 
 void RobotBrain::start_job(const Job& job) {
   job_ = job;
+  keep_still_ = false;
   const Eigen::Vector2d p(job.position_m.x_m, job.position_m.y_m);
   switch (job.kind) {
     case JobKind::search_for: {
@@ -240,6 +265,9 @@ void RobotBrain::finish_job(bool succeeded) {
   ++jobs_done_;
   if (job.kind == JobKind::guard || job.kind == JobKind::replace) {
     mode_ = Mode::kGuarding;  // the act keeps holding the post
+    on_post_since_s_ = now_s_;
+    announce_until_s_ = now_s_ + config_.relieve_announce_s;
+    announce_post();
     return;
   }
   drop_job();
@@ -337,8 +365,9 @@ void RobotBrain::step(double now_s) {
   if (ooi_m_ && !ooi_acked_) report_ooi();
   // A guard never asks again, so its lost JobDone (no route yet: the backbone is still
   // forming) would never be repeated: re-send unconfirmed completions periodically.
-  if (!unconfirmed_done_.empty() && now_s >= next_done_resend_s_) {
+  if ((!unconfirmed_done_.empty() || !carried_news_.empty()) && now_s >= next_done_resend_s_) {
     next_done_resend_s_ = now_s + config_.request_retry_s;
+    for (auto& p : carried_news_) send_news(p);
     for (auto& p : unconfirmed_done_) send_done(p);
   }
   // Low battery: give the job back and head home; a guard waits for its replacement.
@@ -368,21 +397,27 @@ void RobotBrain::step(double now_s) {
       if (st != ActStatus::kRunning) finish_job(st == ActStatus::kSucceeded);
       break;
     }
-    case Mode::kGuarding: act_->step(in, drive_); break;
+    case Mode::kGuarding:
+      act_->step(in, drive_);
+      if (now_s >= next_announce_s_ && now_s < announce_until_s_) announce_post();
+      break;
     case Mode::kReturning:
       // Back toward the start while checking connectivity; nearby jobs meanwhile.
       if (last_heard_s_ > returning_since_s_) {
         drop_job();
+        keep_still_ = config_.link_regain_after_s > 0.0;
         break;
       }
       if (try_nearby()) break;
       if (act_ && act_->step(in, drive_) != ActStatus::kRunning) act_.reset();
       if (now_s >= next_request_s_) {
         next_request_s_ = now_s + config_.request_retry_s;
-        if (const auto team = chooser_.begin_request(now_s)) {
-          send_request(*team);
-          mode_ = Mode::kReturning;
-        }
+        // With every dispatcher in the chooser's back-off (asked out of reach, unanswered),
+        // ask the preferred one anyway: being heard is what the robot drives back for, and
+        // waiting out the back-off (retry_unreachable_after_s) takes it that much farther in.
+        const auto team = chooser_.begin_request(now_s);
+        send_request(team ? *team : chooser_.preferred());
+        mode_ = Mode::kReturning;
       }
       break;
     case Mode::kHeadingHome:
@@ -405,6 +440,43 @@ void RobotBrain::step(double now_s) {
       if (state_.battery_level >= config_.battery_home_below) ask_for_work();
       break;
   }
+}
+
+void RobotBrain::announce_post() {
+  next_announce_s_ = now_s_ + config_.request_retry_s;
+  PostRelief m{config_.robot, job_->id, job_->team, job_->position_m, on_post_since_s_, job_->replaces};
+  radio_.send(radio::kNeighbours, m);  // the guard we relieve is next to us
+}
+
+void RobotBrain::on_post_relief(const PostRelief& m) {
+  // The holder is alive as long as it keeps announcing: news we carry of it stays fresh.
+  for (auto& p : carried_news_)
+    if (p.news.holder == m.robot && p.news.job == m.job) p.news.seen_at_s = std::max(p.news.seen_at_s, now_s_);
+  if (mode_ != Mode::kGuarding || !job_ || m.robot == config_.robot || m.team != job_->team) return;
+  // The same post: a replace job copies its guard job's position exactly.
+  constexpr double kSamePostM = 0.01;
+  if (std::hypot(m.post_m.x_m - job_->position_m.x_m, m.post_m.y_m - job_->position_m.y_m) > kSamePostM) return;
+  // replace(agent1, agent2) (paper section 3): the one that came last holds the post (it was
+  // sent to, as a replacement or for a guard job re-queued while we were out of reach), the
+  // one that came first leaves. Ties go by id, so exactly one of two stays.
+  const bool first = on_post_since_s_ < m.on_post_since_s ||
+                     (on_post_since_s_ == m.on_post_since_s && config_.robot < m.robot);
+  if (!first) return;
+  if (event_log_)
+    event_log_("relieved at the post of job " + std::to_string(job_->id) + " by robot " + std::to_string(m.robot) +
+               " (job " + std::to_string(m.job) + "); carrying the news back");
+  // The news says the post is held (by the holder): our own report of reaching it is stale.
+  std::erase_if(unconfirmed_done_, [&](const PendingDone& p) { return p.job.id == job_->id; });
+  carried_news_.push_back({{config_.robot, m.robot, m.job, now_s_}, job_->team, -1.0e9});
+  send_news(carried_news_.back());  // the base may be in reach after all
+  // The lists that came with our guard job are long stale (the posts around were taken since):
+  // going back we take only what a dispatcher gives us.
+  nearby_known_.clear();
+  ahead_.clear();
+  drive_.stop();
+  // Back toward the start while checking connectivity, like a robot that lost it (paper 4.2);
+  // home if the battery is low (we may have been replaced for it).
+  go(state_.battery_level < config_.battery_home_below ? Mode::kHeadingHome : Mode::kReturning, config_.start_m);
 }
 
 void RobotBrain::step_aside(const ActInput& in) {

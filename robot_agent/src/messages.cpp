@@ -140,6 +140,27 @@ void from_json(const json& j, ClaimRejectedMsg& m) {
   m.reason = static_cast<dispatch::ClaimRejectReason>(j.at("why").get<int>());
   get_opt(j, "holder", m.holder);
 }
+void to_json(json& j, const PostHandoverMsg& m) {
+  j = json{{"r", m.robot}, {"by", m.holder}, {"job", m.job}, {"t", m.seen_at_s}};
+}
+void from_json(const json& j, PostHandoverMsg& m) {
+  m.robot = j.at("r").get<dispatch::RobotId>();
+  m.holder = j.at("by").get<dispatch::RobotId>();
+  m.job = j.at("job").get<dispatch::JobId>();
+  m.seen_at_s = j.at("t").get<double>();
+}
+void to_json(json& j, const PostRelief& m) {
+  j = json{{"r", m.robot}, {"job", m.job}, {"team", m.team}, {"p", pt(m.post_m)}, {"t", m.on_post_since_s}};
+  put_opt(j, "replaces", m.replaces);
+}
+void from_json(const json& j, PostRelief& m) {
+  m.robot = j.at("r").get<std::uint32_t>();
+  m.job = j.at("job").get<dispatch::JobId>();
+  m.team = j.at("team").get<dispatch::TeamId>();
+  m.post_m = pt(j.at("p"));
+  m.on_post_since_s = j.at("t").get<double>();
+  get_opt(j, "replaces", m.replaces);
+}
 void to_json(json& j, const RelieveMsg& m) {
   j = json{{"r", m.robot}, {"by", m.replaced_by}, {"post", m.post}};
 }
@@ -208,6 +229,9 @@ void on_incoming(radio::Radio& radio,
   });
   radio.on<JobAbandonedMsg>([handler](const radio::Envelope& e, const JobAbandonedMsg& m) {
     handler(e, dispatch::Incoming{static_cast<const dispatch::JobAbandoned&>(m)});
+  });
+  radio.on<PostHandoverMsg>([handler](const radio::Envelope& e, const PostHandoverMsg& m) {
+    handler(e, dispatch::Incoming{static_cast<const dispatch::PostHandover&>(m)});
   });
 }
 

@@ -62,6 +62,18 @@ TEST(DispatchConfig, EveryBadFieldIsReportedWithItsKeyPath) {
   EXPECT_TRUE(has(errors, "dispatcher.protect.guard_silent_after_s: must be > 0")) << text;
 }
 
+TEST(DispatchConfig, TheOutOfReachRecheckIsReadAndMayNotBeShorterThanTheSilence) {
+  ConfigErrors errors;
+  const auto c = read_dispatcher_config(
+      YAML::Load("{protect: {guard_silent_after_s: 60, out_of_reach_recheck_s: 900}}"), "dispatcher", errors);
+  EXPECT_TRUE(errors.empty()) << errors.to_string();
+  EXPECT_DOUBLE_EQ(c.protect.out_of_reach_recheck_s, 900.0);
+  read_dispatcher_config(YAML::Load("{protect: {guard_silent_after_s: 60, out_of_reach_recheck_s: 30}}"),
+                         "dispatcher", errors);
+  EXPECT_TRUE(has(errors, "dispatcher.protect.out_of_reach_recheck_s: must be >= protect.guard_silent_after_s"))
+      << errors.to_string();
+}
+
 TEST(DispatchConfig, TypeErrorsAndChooserErrorsNameTheirKeys) {
   ConfigErrors errors;
   read_dispatcher_config(YAML::Load("{requeue_after_s: soon, start: {x_m: far}}"), "dispatcher",

@@ -90,5 +90,191 @@ TEST(Protect, WithNoIdleRobotTheReplacementWaitsAndGoesFirst) {
   EXPECT_EQ(a[0].job.kind, JobKind::replace);
 }
 
+// ---- Posts beyond the base's radio reach: news carried back by the relieved guard (ours).
+
+/// guarded(), then robot 1 falls silent at its post (out of reach): a replace job goes to
+/// robot 2, which falls silent too on its way out. Returns the replace job.
+Job replacement_under_way(Dispatcher& d) {
+  for (double t = 22.0; t <= 31.0; t += 1.0) d.handle(status(2, 8, 0), t);
+  const auto a = of_type<JobAssignment>(d.tick(31.5));
+  EXPECT_EQ(a.size(), 1U);
+  EXPECT_EQ(a.at(0).robot, 2U);
+  return a.at(0).job;
+}
+
+TEST(Protect, NewsCarriedBackByTheRelievedGuardUpdatesTheRosterAndFreesIt) {
+  Dispatcher d = guarded();
+  d.add_jobs({job_at(2, 0, 5)});  // work for the relieved guard
+  const Job r = replacement_under_way(d);
+  ASSERT_TRUE(d.guards().is_guarding(1));
+  // Robot 2 relieved robot 1 on the spot at 50 s; robot 1 brings the news back at 60 s.
+  const auto out = d.handle(PostHandover{1, 2, r.id, 50.0}, 60.0);
+  EXPECT_TRUE(of_type<Relieve>(out).empty());  // robot 1 knows: it was relieved there
+  EXPECT_EQ(d.guards().occupant(1), 2U);
+  EXPECT_EQ(d.guards().occupied_posts(), 1U);
+  EXPECT_FALSE(d.guards().is_guarding(1));
+  EXPECT_EQ(d.jobs().state(r.id), JobState::done);
+  EXPECT_EQ(d.jobs().holder(r.id), 2U);
+  EXPECT_EQ(d.stats().handovers_heard, 1U);
+  // The relieved guard is an ordinary idle robot again: it gets work.
+  const auto a = of_type<JobAssignment>(d.handle(request(1, 0, 0), 61.0));
+  ASSERT_EQ(a.size(), 1U);
+  EXPECT_EQ(a[0].job.id, 2U);
+  // Robot 2's own report, heard late, changes nothing.
+  d.handle(JobDone{2, r.id}, 70.0);
+  EXPECT_EQ(d.guards().occupant(1), 2U);
+}
+
+TEST(Protect, ARelievedGuardIsFitToReplaceAnother) {
+  Dispatcher d = guarded();
+  const Job r = replacement_under_way(d);
+  d.handle(PostHandover{1, 2, r.id, 50.0}, 60.0);
+  // Robot 1 is back at the base, idle; robot 3 (far) and robot 1 are fit.
+  d.add_jobs({job_at(5, 1, 1, JobKind::guard)});
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(3, -40, 0), 61.0)).size(), 1U);  // 3 takes post 5
+  d.handle(JobDone{3, 5}, 62.0);
+  d.handle(status(3, 1, 1, 0.1, TaskStatus::working), 63.0);  // weak: replaced
+  d.handle(status(1, 0, 0), 63.0);
+  const auto a = of_type<JobAssignment>(d.tick(63.0));
+  ASSERT_EQ(a.size(), 1U);
+  EXPECT_EQ(a[0].robot, 1U);
+  EXPECT_EQ(a[0].job.replaces, 3U);
+}
+
+TEST(Protect, AHolderKnownAliveFromCarriedNewsIsRecheckedOnlyAfterOutOfReachRecheck) {
+  DispatcherConfig c = protect_config();
+  c.protect.out_of_reach_recheck_s = 100.0;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
+  of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
+  d.handle(JobDone{1, 1}, 20.0);
+  const Job r = replacement_under_way(d);
+  d.handle(PostHandover{1, 2, r.id, 50.0}, 60.0);
+  // Robot 2 is never heard: silence is all its post gives. No replacement for it before the
+  // re-check, although it is silent far longer than guard_silent_after_s.
+  for (double t = 61.0; t <= 150.0; t += 1.0) {
+    d.handle(status(1, 0, 0), t);
+    EXPECT_TRUE(of_type<JobAssignment>(d.tick(t)).empty()) << t;
+  }
+  EXPECT_EQ(d.stats().replacements_created, 1U);
+  // Then a replacement goes out to see (a guard that died there must still be replaced).
+  d.handle(status(1, 0, 0), 150.5);
+  const auto a = of_type<JobAssignment>(d.tick(150.5));
+  ASSERT_EQ(a.size(), 1U);
+  EXPECT_EQ(a[0].robot, 1U);
+  EXPECT_EQ(a[0].job.replaces, 2U);
+}
+
+TEST(Protect, TheRecheckOfAPostBeyondReachWaitsWhileAPostHasNoGuard) {
+  DispatcherConfig c = protect_config();
+  c.protect.out_of_reach_recheck_s = 100.0;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
+  of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
+  d.handle(JobDone{1, 1}, 20.0);
+  const Job r = replacement_under_way(d);
+  d.handle(PostHandover{1, 2, r.id, 50.0}, 60.0);
+  d.add_jobs({job_at(5, -20, 0, JobKind::guard)});  // a post nobody holds yet
+  for (double t = 61.0; t <= 200.0; t += 1.0) d.handle(status(1, 0, 0), t);
+  EXPECT_TRUE(of_type<JobAssignment>(d.tick(200.0)).empty());
+  EXPECT_EQ(d.stats().replacements_created, 1U);
+  // Robot 1 takes the empty post; then the re-check goes out, to the next idle robot.
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(1, 0, 0), 201.0)).size(), 1U);
+  d.handle(status(3, 0, 0), 201.0);
+  const auto a = of_type<JobAssignment>(d.tick(201.0));
+  ASSERT_EQ(a.size(), 1U);
+  EXPECT_EQ(a[0].robot, 3U);
+  EXPECT_EQ(a[0].job.replaces, 2U);
+}
+
+TEST(Protect, FresherNewsOfTheHolderPostponesTheRecheck) {
+  DispatcherConfig c = protect_config();
+  c.protect.out_of_reach_recheck_s = 100.0;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
+  of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
+  d.handle(JobDone{1, 1}, 20.0);
+  const Job r = replacement_under_way(d);
+  d.handle(PostHandover{1, 2, r.id, 50.0}, 60.0);
+  d.handle(PostHandover{1, 2, r.id, 90.0}, 95.0);  // the same news again, the holder seen later
+  for (double t = 96.0; t <= 189.0; t += 1.0) {
+    d.handle(status(1, 0, 0), t);
+    EXPECT_TRUE(of_type<JobAssignment>(d.tick(t)).empty()) << t;
+  }
+  d.handle(status(1, 0, 0), 190.5);
+  EXPECT_EQ(of_type<JobAssignment>(d.tick(190.5)).size(), 1U);
+}
+
+TEST(Protect, OldNewsArrivingLateDoesNotUndoANewerHandover) {
+  Dispatcher d = guarded();
+  const Job r = replacement_under_way(d);
+  // Robot 3 took over from robot 2 at 80 s (a second replacement, say); its news is back first.
+  d.handle(PostHandover{2, 3, r.id, 80.0}, 90.0);
+  ASSERT_EQ(d.guards().occupant(1), 3U);
+  // Robot 1's older news (relieved by robot 2 at 50 s) arrives only now.
+  d.handle(PostHandover{1, 2, r.id, 50.0}, 95.0);
+  EXPECT_EQ(d.guards().occupant(1), 3U);
+  EXPECT_FALSE(d.guards().is_guarding(1));
+  EXPECT_FALSE(d.guards().is_guarding(2));
+}
+
+TEST(Protect, AGuardThatAsksForWorkHasLeftItsPostWhichGetsAGuardAgain) {
+  Dispatcher d = guarded();
+  // Robot 1 asks for work: a guard never does, so it has left (its news lost on the way).
+  d.handle(request(1, 5, 0), 22.0);
+  EXPECT_FALSE(d.guards().is_guarding(1));
+  EXPECT_EQ(d.guards().occupied_posts(), 0U);
+  d.handle(status(2, 8, 0), 22.0);
+  const auto a = of_type<JobAssignment>(d.tick(22.5));
+  ASSERT_EQ(a.size(), 1U);
+  EXPECT_EQ(a[0].job.kind, JobKind::replace);
+  EXPECT_EQ(a[0].job.position_m, (Point2{10, 0}));
+  EXPECT_FALSE(a[0].job.replaces.has_value());  // nobody to relieve there
+  d.handle(JobDone{a[0].robot, a[0].job.id}, 30.0);
+  EXPECT_EQ(d.guards().occupant(1), a[0].robot);
+}
+
+TEST(Protect, AGuardOnItsPostKeepsItWhenTheJobWentToAnotherRobotMeanwhile) {
+  Dispatcher d(protect_config(), testing::euclid());  // requeue_after_s = 100
+  d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0)).size(), 1U);
+  // Robot 1 is out of reach on its way: the job goes back in the queue, to robot 2.
+  d.tick(101.0);
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(2, 0, 0), 102.0)).size(), 1U);
+  // Robot 1 is heard again, on the post (working): its status arrives before its JobDone.
+  RobotStatus s = status(1, 10, 0, 0.9, TaskStatus::working);
+  s.current_job = 1;
+  const auto out = d.handle(s, 110.0);
+  const auto revoked = of_type<JobRevoked>(out);
+  ASSERT_EQ(revoked.size(), 1U);
+  EXPECT_EQ(revoked[0].robot, 2U);  // the one still on its way is told, not the guard
+  EXPECT_EQ(d.guards().occupant(1), 1U);
+  EXPECT_EQ(d.jobs().state(1), JobState::done);
+}
+
+TEST(Protect, NewsOfAGuardJobWhoseCompletionWasNeverHeardRecordsThePost) {
+  Dispatcher d(protect_config(), testing::euclid());
+  d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0)).size(), 1U);
+  d.tick(101.0);  // robot 1 silent: the guard job is re-queued ...
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(2, 0, 0), 102.0)).size(), 1U);  // ... to robot 2
+  // Robot 2 got there and relieved robot 1, whose JobDone was never heard.
+  d.handle(PostHandover{1, 2, 1, 130.0}, 140.0);
+  EXPECT_EQ(d.guards().occupant(1), 2U);
+  EXPECT_EQ(d.jobs().state(1), JobState::done);
+  EXPECT_EQ(d.jobs().holder(1), 2U);
+}
+
+TEST(Protect, NewsOfAJobThatIsNoPostIsIgnored) {
+  Dispatcher d = guarded();
+  d.add_jobs({job_at(9, 3, 3)});
+  d.handle(PostHandover{2, 3, 9, 30.0}, 31.0);  // a search job
+  d.handle(PostHandover{2, 3, 12345, 30.0}, 31.0);  // unknown
+  EXPECT_EQ(d.stats().handovers_heard, 0U);
+  EXPECT_EQ(d.stats().unknown_completions, 2U);
+  EXPECT_EQ(d.guards().occupant(1), 1U);
+  EXPECT_TRUE(d.jobs().is_open(9));
+}
+
 }  // namespace
 }  // namespace centibots::dispatch

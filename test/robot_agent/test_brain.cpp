@@ -40,6 +40,11 @@ class QueueBus {
       for (auto& [a, e] : ends) {
         const bool base = radio::is_base_station(a);
         if (a == f.source || !e->rx) continue;
+        // A robot beyond the base's reach neither hears the base nor is heard by it; robots
+        // still hear each other.
+        const bool cut = reaches_base && radio::is_base_station(a) != radio::is_base_station(f.source) &&
+                         !reaches_base(radio::is_base_station(a) ? f.source : a);
+        if (cut) continue;
         if (f.destination == a || radio::is_broadcast(f.destination) ||
             (base && f.destination == radio::kAllBaseServices))
           e->rx(f);
@@ -47,6 +52,8 @@ class QueueBus {
     }
   }
   bool connected = true;
+  /// Unset: every robot reaches the base station.
+  std::function<bool(int robot)> reaches_base;
   std::deque<radio::Frame> queue;
   std::map<int, std::unique_ptr<End>> ends;
 };
@@ -175,6 +182,58 @@ TEST(RobotBrain, ConnectivityLossReturnsTowardStart) {
   w.dispatcher.add_jobs({job(1, 3.0, 3.0)});
   w.run(30.0);
   EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 1U);
+}
+
+TEST(RobotBrain, AnIdleRobotOutOfReachDrivesBackAsALinkAndStaysThere) {
+  // Nothing to do and nothing to report, out of reach: with link_regain_after_s it drives
+  // back toward the start long before the paper's wait is out; it asks on its way whatever
+  // the chooser's back-off, so back in reach it hears a dispatcher within request_retry_s;
+  // and then it stays where it heard it (a link for robots farther out) instead of parking.
+  // (link_regain_after_s is above the chooser's retry_empty_after_s: an idle robot in reach
+  // hears a dispatcher only that often.)
+  BrainConfig paper;
+  paper.connectivity_wait_s = 120.0;
+  BrainConfig c = paper;
+  c.link_regain_after_s = 15.0;
+  {  // the paper's behaviour: it waits the 2 minutes out where it is
+    World w(paper);
+    w.bot.s.odometry_pose = {8.0, 4.0, 0.0};
+    w.bus.connected = false;
+    w.run(16.0);
+    EXPECT_NE(w.brain->mode(), RobotBrain::Mode::kReturning) << w.brain->mode_name();
+    EXPECT_LT((w.bot.s.odometry_pose.position() - Eigen::Vector2d(8.0, 4.0)).norm(), 1e-9);
+  }
+  // Back in reach at several moments after it turned back (the fake body is home at once):
+  // some fall in the chooser's back-off from its unanswered asks.
+  for (const double unheard_s : {1.0, 4.0, 7.0, 10.0, 13.0, 16.0, 19.0, 22.0}) {
+    SCOPED_TRACE(unheard_s);
+    World w(c);
+    w.bot.s.odometry_pose = {8.0, 4.0, 0.0};
+    w.bus.connected = false;
+    w.run(14.0);
+    EXPECT_NE(w.brain->mode(), RobotBrain::Mode::kReturning);
+    w.run(2.0);
+    ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kReturning) << w.brain->mode_name();
+    w.run(unheard_s);
+    ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kReturning) << w.brain->mode_name();
+    w.bus.connected = true;
+    const double back_in_reach_s = w.t;
+    while (w.t < back_in_reach_s + 30.0 && w.brain->mode() == RobotBrain::Mode::kReturning) w.run(0.1);
+    ASSERT_NE(w.brain->mode(), RobotBrain::Mode::kReturning) << "it never heard the dispatcher";
+    EXPECT_LE(w.t - back_in_reach_s, c.request_retry_s + 0.5)
+        << "it waited out the chooser's back-off before asking";
+    if (unheard_s != 1.0) continue;
+    const Eigen::Vector2d heard_at = w.bot.s.odometry_pose.position();
+    w.run(30.0);  // NoJob answers meanwhile: idle, in reach, and it does not park
+    EXPECT_TRUE(w.brain->mode() == RobotBrain::Mode::kIdle ||
+                w.brain->mode() == RobotBrain::Mode::kWaiting) << w.brain->mode_name();
+    EXPECT_EQ(w.brain->act(), nullptr);
+    EXPECT_LT((w.bot.s.odometry_pose.position() - heard_at).norm(), 1e-9);
+    // A job ends the link role: it goes.
+    w.dispatcher.add_jobs({job(1, 3.0, 3.0)});
+    w.run(30.0);
+    EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 1U);
+  }
 }
 
 TEST(RobotBrain, LowBatteryGivesJobBackAndHeadsHome) {
@@ -358,6 +417,163 @@ TEST(RobotBrain, MakeWayIsIgnoredByRobotsOffTheWayByGuardsAndWhenMalformed) {
   w.run(10.0);
   EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
   EXPECT_LT((w.bot.s.odometry_pose.position() - post).norm(), 0.05);
+}
+
+// ---- replace(agent1, agent2) beyond the base's radio reach (ours): the relief on the spot.
+
+/// Two robots and a protect-stage dispatcher; the base reaches only the left of the wall at
+/// x = 5 m (test::room), the guard post is beyond it at (8, 4).
+struct PostBeyondReach {
+  double t = 0.0;
+  QueueBus bus;
+  PathPlanner planner{inflate_obstacles(test::room(true), 0.2)};
+  std::shared_ptr<dispatch::EuclideanTravelCost> cost = std::make_shared<dispatch::EuclideanTravelCost>();
+  test::FakeRobot bot1, bot2;
+  radio::Radio radio1{bus.attach(1), {}, [this] { return t; }};
+  radio::Radio radio2{bus.attach(2), {}, [this] { return t; }};
+  radio::Radio disp_radio{bus.attach(radio::kDispatcherBase), {}, [this] { return t; }};
+  dispatch::Dispatcher dispatcher{config(), cost};
+  std::unique_ptr<RobotBrain> brain1, brain2;
+  std::vector<std::string> events1;
+
+  static dispatch::DispatcherConfig config() {
+    dispatch::DispatcherConfig c;
+    c.strategy = dispatch::StrategyKind::closest;
+    c.nearby.enabled = false;
+    c.requeue_after_s = 1000.0;
+    c.protect.enabled = true;
+    c.protect.guard_silent_after_s = 10.0;
+    c.protect.out_of_reach_recheck_s = 1000.0;
+    return c;
+  }
+  PostBeyondReach() {
+    bus.reaches_base = [this](int robot) {
+      const auto& b = robot == 1 ? bot1 : bot2;
+      return b.s.odometry_pose.x_m < 5.0;
+    };
+    bot1.s.odometry_pose = {1.0, 1.0, 0.0};
+    bot2.s.odometry_pose = {1.0, 2.0, 0.0};
+    BrainConfig c;
+    c.start_m = {1.0, 1.0};
+    c.robot = 1;
+    brain1 = std::make_unique<RobotBrain>(c, planner, cost, bot1, bot1, radio1);
+    brain1->set_event_log([this](const std::string& e) { events1.push_back(e); });
+    c.robot = 2;
+    brain2 = std::make_unique<RobotBrain>(c, planner, cost, bot2, bot2, radio2);
+    on_incoming(disp_radio, [this](const radio::Envelope&, const dispatch::Incoming& in) {
+      for (const auto& o : dispatcher.handle(in, t)) send_outgoing(disp_radio, o);
+    });
+  }
+  void run(double seconds) {
+    for (double end = t + seconds; t < end; t += 0.1) {
+      brain1->step(t);
+      brain2->step(t);
+      bus.pump();
+      for (const auto& o : dispatcher.tick(t)) send_outgoing(disp_radio, o);
+      bus.pump();
+      bot1.tick(0.1);
+      bot2.tick(0.1);
+    }
+  }
+  /// Runs until `done` holds or `seconds` pass; true when it held.
+  template <class F>
+  bool run_until(F done, double seconds) {
+    for (double end = t + seconds; t < end && !done();) run(0.1);
+    return done();
+  }
+};
+
+TEST(RobotBrain, AReplacementAtAPostBeyondReachRelievesTheGuardWhoCarriesTheNewsBack) {
+  PostBeyondReach w;
+  constexpr dispatch::JobId kPost = 7;
+  w.dispatcher.add_jobs({job(kPost, 8.0, 4.0, dispatch::JobKind::guard)});
+  // Robot 1 asks first and gets the post (robot 2 is told there is nothing). Its arrival is
+  // heard this once (as if relayed by a robot passing by): the roster has it on the post.
+  w.bus.reaches_base = nullptr;
+  ASSERT_TRUE(w.run_until([&] { return w.dispatcher.guards().occupant(kPost) == 1U; }, 30.0));
+  ASSERT_EQ(w.brain1->mode(), RobotBrain::Mode::kGuarding);
+  w.bus.reaches_base = [&w](int robot) { return (robot == 1 ? w.bot1 : w.bot2).s.odometry_pose.x_m < 5.0; };
+  // Robot 1 falls silent: after guard_silent_after_s robot 2 is sent to replace it.
+  ASSERT_TRUE(w.run_until([&] { return w.brain2->job() && w.brain2->job()->kind == dispatch::JobKind::replace; }, 30.0));
+  EXPECT_EQ(w.brain2->job()->replaces, 1U);
+  const auto replace_job = w.brain2->job()->id;
+  // Robot 2 arrives (its JobDone is never heard) and relieves robot 1 on the spot.
+  ASSERT_TRUE(w.run_until([&] { return w.brain1->mode() != RobotBrain::Mode::kGuarding; }, 60.0))
+      << "the old guard was not relieved";
+  EXPECT_EQ(w.brain2->mode(), RobotBrain::Mode::kGuarding);
+  EXPECT_EQ(w.brain1->mode(), RobotBrain::Mode::kReturning) << w.brain1->mode_name();
+  ASSERT_EQ(w.events1.size(), 1U);
+  EXPECT_NE(w.events1[0].find("relieved"), std::string::npos) << w.events1[0];
+  // It goes back toward the start and, in reach, brings the news: the roster learns that
+  // robot 2 holds the post although it never heard robot 2 there.
+  ASSERT_TRUE(w.run_until([&] { return w.dispatcher.guards().occupant(kPost) == 2U; }, 60.0));
+  EXPECT_EQ(w.dispatcher.jobs().state(replace_job), dispatch::JobState::done);
+  EXPECT_EQ(w.dispatcher.stats().handovers_heard, 1U);
+  EXPECT_FALSE(w.dispatcher.guards().is_guarding(1));
+  // Robot 2 holds the post, alone; robot 1 is free for work (it takes the next job).
+  w.dispatcher.add_jobs({job(9, 3.0, 3.0)});
+  ASSERT_TRUE(w.run_until([&] { return w.dispatcher.jobs().state(9) == dispatch::JobState::done; }, 60.0));
+  EXPECT_EQ(w.dispatcher.jobs().holder(9), 1U);
+  EXPECT_EQ(w.brain2->mode(), RobotBrain::Mode::kGuarding);
+  EXPECT_GT(w.bot2.s.odometry_pose.x_m, 5.0);
+  EXPECT_LT(w.bot1.s.odometry_pose.x_m, 5.0);
+  // No rotation: the silent holder of a post known to be beyond reach is not replaced again.
+  w.run(100.0);
+  EXPECT_EQ(w.dispatcher.stats().replacements_created, 1U);
+  EXPECT_EQ(w.brain2->mode(), RobotBrain::Mode::kGuarding);
+}
+
+TEST(RobotBrain, AReliefFromAnotherPostOrFromANewerGuardIsIgnored) {
+  World w;
+  radio::Radio other{w.bus.attach(2), {}, [&w] { return w.t; }};
+  w.run(5.0);  // idle first: it reaches its post well after t = 1 s
+  w.dispatcher.add_jobs({job(7, 3.0, 3.0, dispatch::JobKind::guard)});
+  w.run(20.0);
+  ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
+  PostRelief m;
+  m.robot = 2;
+  m.job = 42;
+  m.post_m = {6.0, 3.0};  // another post
+  m.on_post_since_s = w.t;
+  other.send(radio::kNeighbours, m);
+  w.bus.pump();
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
+  m.post_m = {3.0, 3.0};  // ours, but robot 2 got there before us: robot 2 is the one to go
+  m.on_post_since_s = 1.0;
+  other.send(radio::kNeighbours, m);
+  w.bus.pump();
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
+  m.team = 3;  // ours and newer, but another team's post
+  m.on_post_since_s = w.t;
+  other.send(radio::kNeighbours, m);
+  w.bus.pump();
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
+  m.team = 0;  // ours, newer: relieved
+  other.send(radio::kNeighbours, m);
+  w.bus.pump();
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kReturning);
+}
+
+TEST(RobotBrain, AGuardThatReachesItsPostAnnouncesItToTheRobotsNextToIt) {
+  World w;
+  radio::Radio other{w.bus.attach(2), {}, [&w] { return w.t; }};
+  std::vector<PostRelief> heard;
+  other.on<PostRelief>([&](const radio::Envelope& e, const PostRelief& m) {
+    EXPECT_EQ(e.destination, radio::kNeighbours);
+    heard.push_back(m);
+  });
+  w.dispatcher.add_jobs({job(7, 3.0, 3.0, dispatch::JobKind::guard)});
+  w.run(20.0 + BrainConfig{}.relieve_announce_s);
+  ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
+  ASSERT_FALSE(heard.empty());
+  EXPECT_EQ(heard[0].robot, 1U);
+  EXPECT_EQ(heard[0].job, 7U);
+  EXPECT_EQ(heard[0].post_m, (dispatch::Point2{3.0, 3.0}));
+  // A few times over relieve_announce_s, then no more.
+  const auto n = heard.size();
+  EXPECT_GE(n, 2U);
+  w.run(20.0);
+  EXPECT_EQ(heard.size(), n);
 }
 
 TEST(MakeWay, TheSpotOffAWayThroughADoorIsClearOfItInSightAndNear) {

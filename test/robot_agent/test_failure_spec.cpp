@@ -65,6 +65,17 @@ TEST(MissionConfig, MakeWayClearanceIsReadAndValidated) {
         << bad;
 }
 
+TEST(MissionConfig, LinkRegainIsReadAndValidated) {
+  ConfigErrors ok;
+  EXPECT_DOUBLE_EQ(read_mission_config(YAML::Load("mission: {}"), ok).link_regain_after_s, 0.0);
+  EXPECT_DOUBLE_EQ(read_mission_config(YAML::Load("mission: {link_regain_after_s: 13}"), ok).link_regain_after_s, 13.0);
+  EXPECT_TRUE(ok.empty()) << ok.to_string();
+  for (const char* bad : {"-1", "soon"})
+    EXPECT_TRUE(has_error(errors_of(std::string("mission: {link_regain_after_s: ") + bad + "}"),
+                          "mission.link_regain_after_s"))
+        << bad;
+}
+
 struct BadCase {
   std::string item;   ///< one list entry
   std::string path;   ///< the key path the error must name

@@ -40,6 +40,48 @@ TEST(Twin, ProtectStageOccupiesEveryGuardPost) {
   EXPECT_EQ(r->guard_posts_occupied, r->guard_posts) << r->final_modes;
   EXPECT_TRUE(r->protect_complete_s.has_value());
   EXPECT_EQ(r->record.count(EventKind::kOoiFound), 1U);
+  // Ground truth, not the rosters: a robot at every post, no post with two.
+  EXPECT_EQ(r->guard_posts_held_truth, r->guard_posts) << r->final_modes;
+  EXPECT_EQ(r->guard_posts_doubled_truth, 0U) << r->final_modes;
+}
+
+// A short radio (12 m) puts guard posts beyond the base station's reach: their guards are
+// never heard there. A replacement relieves the guard it finds on the spot, and the relieved
+// guard carries the news back (PostHandover), so the protect stage ends with a robot at every
+// post and none with two, and without rotating robots through the silent posts.
+TEST(Twin, ProtectHoldsEveryPostOnceWithPostsBeyondTheBasesRadioReach) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    SCOPED_TRACE(seed);
+    auto c = office(20);
+    c.congestion = false;
+    c.radio_range_m = 12.0;
+    c.seed = seed;
+    const auto r = run_twin(c);
+    ASSERT_TRUE(r.has_value()) << r.error();
+    ASSERT_GT(r->guard_posts, 0U);
+    EXPECT_GT(r->handovers_heard, 0U) << "no post was beyond reach: the test tests nothing";
+    ASSERT_TRUE(r->protect_complete_s.has_value()) << r->final_modes;
+    EXPECT_EQ(r->guard_posts_occupied, r->guard_posts) << r->final_modes;
+    EXPECT_EQ(r->guard_posts_held_truth, r->guard_posts) << r->final_modes;
+    EXPECT_EQ(r->guard_posts_doubled_truth, 0U) << r->final_modes;
+    EXPECT_LT(r->replacements_created, r->guard_posts);  // no rotation through silent posts
+  }
+}
+
+// With congestion the guards' reports and the re-queued guard jobs race each other; the
+// rosters must still match where the robots really are (before: the rosters said every post
+// was held while, for seed 4, only 9 of 16 were).
+TEST(Twin, WithCongestionTheProtectStageHoldsEveryPostInGroundTruth) {
+  for (std::uint64_t seed : {1, 3, 4}) {
+    SCOPED_TRACE(seed);
+    auto c = office(20);
+    c.seed = seed;
+    const auto r = run_twin(c);
+    ASSERT_TRUE(r.has_value()) << r.error();
+    ASSERT_TRUE(r->protect_complete_s.has_value()) << r->final_modes;
+    EXPECT_EQ(r->guard_posts_held_truth, r->guard_posts) << r->final_modes;
+    EXPECT_EQ(r->guard_posts_doubled_truth, 0U) << r->final_modes;
+  }
 }
 
 TEST(Twin, SameSeedSameRecord) {

@@ -71,6 +71,8 @@ class Mission {
   void on_incoming(TeamSlot& t, const dispatch::Incoming& in);
   void add_jobs(const std::vector<dispatch::TeamJobs>& split);
   std::size_t occupied_posts() const;
+  /// Ground truth: how many robots guard each guard post (TwinResult::guard_posts_held_truth).
+  std::vector<std::size_t> guards_per_post() const;
   bool search_done_in_field() const;
   void check_deaths();
   void fire_due_failures(double t);
@@ -324,6 +326,7 @@ Expected<bool, std::string> Mission::setup() {
     bc.strategy = c_.strategy;
     bc.connectivity_wait_s = c_.connectivity_wait_s;
     bc.report_carry_after_s = c_.report_carry_after_s;
+    bc.link_regain_after_s = c_.link_regain_after_s;
     bc.make_way.clearance_m = c_.make_way_clearance_m;
     r.brain = std::make_unique<robot::RobotBrain>(bc, path_planner_, cost_, *r.body, *r.body, *r.radio);
     if (c_.brain_events) {
@@ -356,6 +359,13 @@ void Mission::on_incoming(TeamSlot& t, const dispatch::Incoming& in) {
       commander_->on_completion(d->job);
     }
   }
+  if (const auto* h = std::get_if<dispatch::PostHandover>(&in)) {
+    if (completed_.insert(h->job).second) {
+      record_.add({now(), EventKind::kJobCompleted, h->holder, h->job, t.team,
+                   "news carried by robot " + std::to_string(h->robot)});
+      commander_->on_completion(h->job);
+    }
+  }
   emit(t, t.dispatcher->handle(in, now()));
 }
 
@@ -368,6 +378,28 @@ std::size_t Mission::occupied_posts() const {
   std::size_t n = 0;
   for (const auto& t : teams_)
     if (t.alive) n += t.dispatcher->guards().occupied_posts();
+  return n;
+}
+
+std::vector<std::size_t> Mission::guards_per_post() const {
+  const auto& posts = commander_->guard_jobs();
+  std::vector<std::size_t> n(posts.size(), 0);
+  // A guard stands within near_enough_m of its post (it may stop short in a crowd), parked up
+  // to guard_park_shift_m aside; its post is the one its job is at (replace jobs copy it).
+  const robot::ActParams acts;
+  const double reach_m = acts.near_enough_m + acts.guard_park_shift_m + acts.goal_tolerance_m;
+  for (const auto& r : robots_) {
+    if (!r.alive || r.brain->mode() != robot::RobotBrain::Mode::kGuarding || !r.brain->job()) continue;
+    const auto s = world_->robot(r.id);
+    if (!s || !s->alive) continue;
+    const auto& at = r.brain->job()->position_m;
+    for (std::size_t i = 0; i < posts.size(); ++i) {
+      const auto& p = posts[i].position_m;
+      if (std::hypot(p.x_m - at.x_m, p.y_m - at.y_m) > 1e-6) continue;
+      if (std::hypot(s->pose.x_m - p.x_m, s->pose.y_m - p.y_m) <= reach_m) ++n[i];
+      break;
+    }
+  }
   return n;
 }
 
@@ -440,6 +472,14 @@ Expected<TwinResult, std::string> Mission::run() {
   for (const auto& j : commander_->search_jobs()) result.search_jobs_done += completed_.count(j.id);
   result.guard_posts = commander_->guard_jobs().size();
   result.guard_posts_occupied = occupied_posts();
+  for (std::size_t g : guards_per_post()) {
+    result.guard_posts_held_truth += g >= 1 ? 1 : 0;
+    result.guard_posts_doubled_truth += g >= 2 ? 1 : 0;
+  }
+  for (const auto& t : teams_) {
+    result.replacements_created += t.dispatcher->stats().replacements_created;
+    result.handovers_heard += t.dispatcher->stats().handovers_heard;
+  }
   result.robots_killed = killed_;
   result.dispatchers_killed = dispatchers_killed_;
   result.batteries_drained = drained_;
@@ -479,6 +519,7 @@ Expected<TwinResult, std::string> run_twin(const TwinConfig& config, const Occup
   world::World::Params params;
   params.grid = grid;
   params.config.congestion = config.congestion;
+  if (config.radio_range_m) params.config.radio.range_m = *config.radio_range_m;
   params.master_seed = config.seed;
   auto w = world::World::create(params);
   if (!w) return unexpected("world: " + w.error().message);

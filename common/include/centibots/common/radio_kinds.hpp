@@ -12,6 +12,7 @@ inline constexpr std::uint16_t kRobotStatus = 100;
 inline constexpr std::uint16_t kOoiReport = 101;
 inline constexpr std::uint16_t kOoiAck = 102;
 inline constexpr std::uint16_t kMakeWay = 103;  // robot -> robots nearby (robot/make_way.hpp)
+inline constexpr std::uint16_t kPostRelief = 104;  // robot -> robots nearby (robot/messages.hpp)
 // 200..299: dispatching (dispatcher library)
 inline constexpr std::uint16_t kDispatchBase = 200;
 // robot -> dispatcher (robot_agent/include/centibots/robot/messages.hpp)
@@ -21,6 +22,7 @@ inline constexpr std::uint16_t kBid = 203;
 inline constexpr std::uint16_t kJobDone = 204;
 inline constexpr std::uint16_t kJobClaim = 205;
 inline constexpr std::uint16_t kJobAbandoned = 206;
+inline constexpr std::uint16_t kPostHandover = 207;
 // dispatcher -> robot
 inline constexpr std::uint16_t kJobAssignment = 210;
 inline constexpr std::uint16_t kNoJob = 211;

@@ -47,6 +47,8 @@ struct DispatchStats {
   std::size_t claims_accepted = 0;
   std::size_t claims_rejected = 0;
   std::size_t replacements_created = 0;
+  /// Carried news of a post handed over beyond radio reach (PostHandover) that reached us.
+  std::size_t handovers_heard = 0;
   std::size_t reassigned_jobs = 0;  ///< held jobs given to a much closer robot (partition)
 };
 
@@ -86,6 +88,7 @@ class Dispatcher {
   void on_done(const JobDone& m, double now_s, Out& out);
   void on_claim(const JobClaim& m, double now_s, Out& out);
   void on_abandoned(const JobAbandoned& m, double now_s, Out& out);
+  void on_handover(const PostHandover& m, double now_s, Out& out);
 
   /// Partition, managed modes: held jobs whose holder is still far away (stuck in a crowd)
   /// and that `robot` at `from_m` could reach in under half the holder's travel.

@@ -61,6 +61,14 @@ struct ProtectConfig {
   double replace_below_battery = 0.25;
   /// A guard not heard from for this long is presumed dead and replaced.
   double guard_silent_after_s = 10.0;
+  /// A guard known alive only from news carried back by the guard it relieved (its post is
+  /// beyond the base's radio reach: dispatch::PostHandover) is presumed alive this long after
+  /// that news instead. Silence is all such a post ever gives: taken for death after
+  /// guard_silent_after_s, it would send a replacement every guard_silent_after_s, each
+  /// relieving the last, a rotation without end. A guard that dies there is still replaced,
+  /// this long after the news at the latest (the replacement holds the post on arrival),
+  /// once no post is left without a guard (spare robots go there first).
+  double out_of_reach_recheck_s = 600.0;
 };
 
 struct DispatcherConfig {

@@ -69,8 +69,20 @@ struct JobAbandoned {
   JobId job = 0;
 };
 
-using Incoming =
-    std::variant<RobotStatus, JobRequest, OpenJobsQuery, Bid, JobDone, JobClaim, JobAbandoned>;
+/// Protect stage, news carried back (ours; paper section 3's replace(agent1, agent2) at a post
+/// beyond the base's radio reach): `robot` was relieved at its post by `holder`, which came
+/// there on job `job` (a guard or a replace job) and was alive at `seen_at_s`. The holder
+/// told it over one hop (robot::PostRelief); the relieved guard brings the news back, so the
+/// dispatcher learns who holds the post without ever hearing the holder itself.
+struct PostHandover {
+  RobotId robot = 0;   ///< the relieved guard, who reports
+  RobotId holder = 0;  ///< who holds the post now
+  JobId job = 0;       ///< the job the holder came on
+  double seen_at_s = 0.0;
+};
+
+using Incoming = std::variant<RobotStatus, JobRequest, OpenJobsQuery, Bid, JobDone, JobClaim,
+                              JobAbandoned, PostHandover>;
 
 // ---- dispatcher -> robot ---------------------------------------------------------------
 

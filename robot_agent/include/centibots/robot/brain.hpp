@@ -4,7 +4,9 @@
 // function, bid), execute them as acts, report JobDone, send status every second, report
 // the OOI. Connectivity loss (4.2): after connectivity_wait_s with no answer, drive back
 // toward the start while asking, and take nearby jobs meanwhile. Low battery: give the job
-// back (guards wait for their replacement) and head home.
+// back (guards wait for their replacement) and head home. A guard relieved on the spot by a
+// robot that reached its post after it (PostRelief, one hop) drives back the same way, carrying
+// the news of who holds the post (PostHandover) until a dispatcher answers.
 // Driven by step(now_s) from one thread; the radio's handlers must run on the same thread.
 #include <functional>
 #include <memory>
@@ -40,6 +42,11 @@ struct BrainConfig {
   /// Completions unconfirmed, nothing to do, nothing heard this long: head back to report
   /// them now rather than after connectivity_wait_s (ours; 0 turns it off).
   double report_carry_after_s = 15.0;
+  /// Idle (nothing to do, nothing to report) and nothing heard this long: drive back toward
+  /// the start until a dispatcher is heard, and stay there, as a radio link for the robots
+  /// still out (the paper's blended link role, 4.2; ours, issue 5). 0: off, the paper's wait of
+  /// connectivity_wait_s where the robot stands.
+  double link_regain_after_s = 0.0;
   double request_retry_s = 2.0;        ///< nobody had jobs: ask again after this long
   double battery_home_below = 0.15;    ///< charge in [0, 1]
   double ooi_retry_s = 2.0;
@@ -49,6 +56,10 @@ struct BrainConfig {
   /// (the radio's latency is milliseconds): one sent earlier, while out of range, may have been
   /// lost though the answer came, and is sent again.
   double done_confirm_window_s = 1.0;
+  /// A robot that reaches a guard post tells the robots next to it so (PostRelief, one hop),
+  /// at once and every request_retry_s for this long: a guard that held the post before it is
+  /// relieved on the spot, whether or not either is in reach of the base (ours).
+  double relieve_announce_s = 10.0;
 };
 
 class RobotBrain {
@@ -93,6 +104,11 @@ class RobotBrain {
   void step_aside(const ActInput& in);
   /// Another robot asked us to clear its way (make_way.hpp).
   void make_way(const MakeWay& m);
+  /// Guarding: tell the robots next to us that we hold our post now (PostRelief).
+  void announce_post();
+  /// Another robot has reached a post: if it is ours and we got there first, we are relieved,
+  /// leave and carry the news back (replace(agent1, agent2) done on the spot).
+  void on_post_relief(const PostRelief& m);
   [[nodiscard]] bool heard_recently() const;
   [[nodiscard]] bool should_head_back() const;
   [[nodiscard]] static dispatch::TeamId team_of(const radio::Envelope& e);
@@ -124,12 +140,27 @@ class RobotBrain {
   };
   std::vector<PendingDone> unconfirmed_done_;
   void send_done(PendingDone& p);
+  /// News of posts handed over to us on the spot, carried until a dispatcher of the post's
+  /// team answers (confirmed like completions, done_confirm_window_s).
+  struct PendingNews {
+    dispatch::PostHandover news;
+    dispatch::TeamId team = 0;
+    double sent_s = 0.0;
+  };
+  std::vector<PendingNews> carried_news_;
+  void send_news(PendingNews& p);
+  double on_post_since_s_ = 0.0;  ///< when we reached the post we guard
+  double announce_until_s_ = 0.0;
+  double next_announce_s_ = 0.0;
   std::uint32_t jobs_done_ = 0;
   BodyState state_;
   std::vector<Sighting> sightings_;
   double now_s_ = 0.0;
   double last_heard_s_ = 0.0;
   double returning_since_s_ = 0.0;
+  /// Back in reach after driving back: stay put (no parking), it may be the link for robots
+  /// farther out; cleared by the next job.
+  bool keep_still_ = false;
   double next_status_s_ = 0.0;
   double next_request_s_ = 0.0;
   double next_done_resend_s_ = 0.0;

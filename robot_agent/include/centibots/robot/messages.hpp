@@ -26,6 +26,7 @@ CENTIBOTS_ROBOT_WIRE(BidMsg, dispatch::Bid, kBid)
 CENTIBOTS_ROBOT_WIRE(JobDoneMsg, dispatch::JobDone, kJobDone)
 CENTIBOTS_ROBOT_WIRE(JobClaimMsg, dispatch::JobClaim, kJobClaim)
 CENTIBOTS_ROBOT_WIRE(JobAbandonedMsg, dispatch::JobAbandoned, kJobAbandoned)
+CENTIBOTS_ROBOT_WIRE(PostHandoverMsg, dispatch::PostHandover, kPostHandover)
 CENTIBOTS_ROBOT_WIRE(JobAssignmentMsg, dispatch::JobAssignment, kJobAssignment)
 CENTIBOTS_ROBOT_WIRE(NoJobMsg, dispatch::NoJob, kNoJob)
 CENTIBOTS_ROBOT_WIRE(OpenJobsOfferMsg, dispatch::OpenJobsOffer, kOpenJobsOffer)
@@ -57,8 +58,24 @@ struct MakeWay {
   std::uint32_t robot = 0;
   std::vector<dispatch::Point2> way_m;
 };
+/// replace(agent1, agent2) done on the spot (ours): a robot that has reached a guard post tells
+/// the robots next to it (radio::kNeighbours, one hop, no route to the base needed) that it
+/// holds the post now. A guard still holding that post that got there earlier is relieved:
+/// it leaves and carries the news back (dispatch::PostHandover).
+struct PostRelief {
+  static constexpr std::uint16_t kKind = radio::kinds::kPostRelief;
+  static constexpr const char* kName = "PostRelief";
+  std::uint32_t robot = 0;  ///< the new guard
+  dispatch::JobId job = 0;  ///< the job it came on (guard or replace)
+  dispatch::TeamId team = 0;
+  dispatch::Point2 post_m;
+  double on_post_since_s = 0.0;  ///< when it reached the post
+  std::optional<std::uint32_t> replaces;  ///< Job::replaces, for the logs
+};
 void to_json(nlohmann::json& j, const MakeWay& m);
 void from_json(const nlohmann::json& j, MakeWay& m);
+void to_json(nlohmann::json& j, const PostRelief& m);
+void from_json(const nlohmann::json& j, PostRelief& m);
 void to_json(nlohmann::json& j, const OoiReport& m);
 void from_json(const nlohmann::json& j, OoiReport& m);
 void to_json(nlohmann::json& j, const OoiAck& m);

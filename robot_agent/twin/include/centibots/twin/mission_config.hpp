@@ -42,6 +42,11 @@ struct MissionConfig {
   /// this long, drive back toward the start at once to report them (ours; 0: the paper's
   /// behaviour, wait connectivity_wait_s like any idle robot).
   double report_carry_after_s = 15.0;
+  /// Robots: idle with nothing to report and nothing heard for this long, drive back toward
+  /// the start until a dispatcher is heard and stay there as a radio link (ours, issue 5;
+  /// longer than the chooser's retry_empty_after_s, or idle robots in reach, which hear a
+  /// dispatcher only that often, would leave their posts; 0: the paper's connectivity_wait_s).
+  double link_regain_after_s = 0.0;
   /// Robots: an idle robot this close to the way of a robot jammed against it moves off it
   /// (robot/make_way.hpp; ours, 0: off, as in the paper).
   double make_way_clearance_m = 0.9;

@@ -21,6 +21,9 @@ struct TwinConfig {
   dispatch::DispatchMode mode = dispatch::DispatchMode::managed;
   dispatch::StrategyKind strategy = dispatch::StrategyKind::clustering;
   bool congestion = true;
+  /// The radio's range with no wall in between (world::RadioConfig::range_m); unset: the
+  /// world's default. A short range puts guard posts beyond the base station's reach.
+  std::optional<double> radio_range_m;
   std::uint64_t seed = 1;
   /// Failure injection (failure_spec.hpp). The twin honours kill of robot_agent and
   /// dispatcher, drain_battery and radio_blackout; kills of other roles are listed in
@@ -50,6 +53,7 @@ struct TwinConfig {
   /// its radio short, so robots head back sooner by default).
   double connectivity_wait_s = 30.0;
   double report_carry_after_s = 15.0;  ///< MissionConfig::report_carry_after_s
+  double link_regain_after_s = 0.0;    ///< MissionConfig::link_regain_after_s
   double make_way_clearance_m = 0.9;   ///< MissionConfig::make_way_clearance_m
   /// Print what the brains tell (why a job was given back, where) to stderr, with sim time.
   bool brain_events = false;
@@ -69,7 +73,15 @@ struct TwinResult {
   std::size_t search_jobs = 0;
   std::size_t search_jobs_done = 0;
   std::size_t guard_posts = 0;
-  std::size_t guard_posts_occupied = 0;
+  std::size_t guard_posts_occupied = 0;  ///< as the dispatchers' rosters have it
+  /// Ground truth at the end: guard posts with at least one robot guarding there (a live
+  /// robot in guarding mode whose body stands within guard_reach_m of the post), and posts
+  /// with two or more.
+  std::size_t guard_posts_held_truth = 0;
+  std::size_t guard_posts_doubled_truth = 0;
+  std::size_t replacements_created = 0;  ///< replace jobs, summed over the dispatchers
+  /// News of posts handed over beyond radio reach that reached a dispatcher (PostHandover).
+  std::size_t handovers_heard = 0;
   std::size_t robots_killed = 0;
   std::size_t dispatchers_killed = 0;
   std::size_t batteries_drained = 0;
