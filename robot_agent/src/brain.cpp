@@ -252,7 +252,7 @@ void RobotBrain::finish_job(bool succeeded) {
                  std::to_string(std::lround(p.y_m)) + "): " +
                  std::string(act_ ? act_->failure() : std::string_view("no act")));
     }
-    if (const auto* search = dynamic_cast<const SearchForAct*>(act_.get()); search && search->view_refused())
+    if (act_ && act_->refused_view())
       ++view_refusals_[job.id];
     radio_.send(to, JobAbandonedMsg({config_.robot, job.id}));
     drop_job();

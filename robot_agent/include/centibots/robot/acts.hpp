@@ -78,6 +78,9 @@ class Act {
   [[nodiscard]] virtual std::string_view phase() const = 0;
   /// Why the act failed, once it has (for the robot's log); empty otherwise.
   [[nodiscard]] virtual std::string_view failure() const { return {}; }
+  /// Failed by stopping short of a search node without its camera view (a crowd round the
+  /// node): the brain counts these per job, and each new try asks for less of the view.
+  [[nodiscard]] virtual bool refused_view() const { return false; }
   /// The cells of the path the act drives along now, when it drives (make_way.hpp).
   [[nodiscard]] virtual const std::vector<Eigen::Vector2d>* planned_path() const { return nullptr; }
 };
@@ -161,7 +164,7 @@ class SearchForAct final : public Act {
   /// True when the node was not reached and was swept from where the robot stopped.
   [[nodiscard]] bool swept_from_sight() const { return from_sight_; }
   /// True when the act failed because a sweep from where it stopped would not do.
-  [[nodiscard]] bool view_refused() const { return view_refused_; }
+  [[nodiscard]] bool refused_view() const override { return view_refused_; }
   /// Why a sweep short of the node was refused (for the robot's log), or the drive's failure.
   [[nodiscard]] std::string_view failure() const override {
     return view_refused_ ? "stopped short of the node, without its view" : go_.failure();
