@@ -102,6 +102,25 @@ Job replacement_under_way(Dispatcher& d) {
   return a.at(0).job;
 }
 
+// Robot 1 guarded post 1 at (10, 0) and was relieved there, beyond reach, by robot 2 (its
+// replacement job); robot 1 carried the news back at 60 s (robot 2 seen alive at 50 s).
+// Posts known beyond reach are re-checked after 100 s.
+struct HandedOver {
+  Dispatcher d;
+  Job replace;  ///< robot 2's replace job
+};
+HandedOver handed_over_beyond_reach() {
+  DispatcherConfig c = protect_config();
+  c.protect.out_of_reach_recheck_s = 100.0;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
+  of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
+  d.handle(JobDone{1, 1}, 20.0);
+  const Job r = replacement_under_way(d);
+  d.handle(PostHandover{1, 2, r.id, 50.0}, 60.0);
+  return {std::move(d), r};
+}
+
 TEST(Protect, NewsCarriedBackByTheRelievedGuardUpdatesTheRosterAndFreesIt) {
   Dispatcher d = guarded();
   d.add_jobs({job_at(2, 0, 5)});  // work for the relieved guard
@@ -142,14 +161,7 @@ TEST(Protect, ARelievedGuardIsFitToReplaceAnother) {
 }
 
 TEST(Protect, AHolderKnownAliveFromCarriedNewsIsRecheckedOnlyAfterOutOfReachRecheck) {
-  DispatcherConfig c = protect_config();
-  c.protect.out_of_reach_recheck_s = 100.0;
-  Dispatcher d(c, testing::euclid());
-  d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
-  of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
-  d.handle(JobDone{1, 1}, 20.0);
-  const Job r = replacement_under_way(d);
-  d.handle(PostHandover{1, 2, r.id, 50.0}, 60.0);
+  auto [d, r] = handed_over_beyond_reach();
   // Robot 2 is never heard: silence is all its post gives. No replacement for it before the
   // re-check, although it is silent far longer than guard_silent_after_s.
   for (double t = 61.0; t <= 150.0; t += 1.0) {
@@ -166,14 +178,7 @@ TEST(Protect, AHolderKnownAliveFromCarriedNewsIsRecheckedOnlyAfterOutOfReachRech
 }
 
 TEST(Protect, TheRecheckOfAPostBeyondReachWaitsWhileAPostHasNoGuard) {
-  DispatcherConfig c = protect_config();
-  c.protect.out_of_reach_recheck_s = 100.0;
-  Dispatcher d(c, testing::euclid());
-  d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
-  of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
-  d.handle(JobDone{1, 1}, 20.0);
-  const Job r = replacement_under_way(d);
-  d.handle(PostHandover{1, 2, r.id, 50.0}, 60.0);
+  auto [d, r] = handed_over_beyond_reach();
   d.add_jobs({job_at(5, -20, 0, JobKind::guard)});  // a post nobody holds yet
   for (double t = 61.0; t <= 200.0; t += 1.0) d.handle(status(1, 0, 0), t);
   EXPECT_TRUE(of_type<JobAssignment>(d.tick(200.0)).empty());
@@ -188,14 +193,7 @@ TEST(Protect, TheRecheckOfAPostBeyondReachWaitsWhileAPostHasNoGuard) {
 }
 
 TEST(Protect, FresherNewsOfTheHolderPostponesTheRecheck) {
-  DispatcherConfig c = protect_config();
-  c.protect.out_of_reach_recheck_s = 100.0;
-  Dispatcher d(c, testing::euclid());
-  d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
-  of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0));
-  d.handle(JobDone{1, 1}, 20.0);
-  const Job r = replacement_under_way(d);
-  d.handle(PostHandover{1, 2, r.id, 50.0}, 60.0);
+  auto [d, r] = handed_over_beyond_reach();
   d.handle(PostHandover{1, 2, r.id, 90.0}, 95.0);  // the same news again, the holder seen later
   for (double t = 96.0; t <= 189.0; t += 1.0) {
     d.handle(status(1, 0, 0), t);
