@@ -258,6 +258,13 @@ ActStatus GuardAct::step(const ActInput& in, Drive& drive) {
   return phase_ == Phase::kFailed ? ActStatus::kFailed : ActStatus::kRunning;
 }
 
+bool GuardAct::hold_at(const Eigen::Vector2d& spot) {
+  if (phase_ != Phase::kOnPost && phase_ != Phase::kParking) return false;
+  park_.emplace(planner_, spot, params_);
+  phase_ = Phase::kParking;
+  return true;
+}
+
 // ---- VideoAct
 std::string_view VideoAct::phase() const {
   return phase_ == Phase::kFacing ? "facing" : "filming";

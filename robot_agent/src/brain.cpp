@@ -498,10 +498,11 @@ void RobotBrain::ask_way() {
 }
 
 void RobotBrain::make_way(const MakeWay& m) {
-  // Only a robot with nothing to do moves (idle, asking for work, or home): a guard holds its
-  // post, a worker has its own way to go.
+  // A robot with nothing to do moves (idle, asking for work, or home), and so does a guard,
+  // within reach of its post; a worker has its own way to go.
   const bool free_to_move = mode_ == Mode::kIdle || mode_ == Mode::kWaiting || mode_ == Mode::kHome;
-  if (config_.make_way.clearance_m <= 0.0 || !free_to_move) return;
+  const bool guarding = mode_ == Mode::kGuarding && act_ && job_;
+  if (config_.make_way.clearance_m <= 0.0 || !(free_to_move || guarding)) return;
   if (m.robot == config_.robot || m.way_m.empty() || m.way_m.size() > config_.make_way.max_points) return;
   std::vector<Eigen::Vector2d> way;
   for (const auto& p : m.way_m) {
@@ -510,10 +511,30 @@ void RobotBrain::make_way(const MakeWay& m) {
   }
   const Eigen::Vector2d here = state_.odometry_pose.position();
   if (distance_to_way(here, way) >= config_.make_way.clearance_m) return;  // not in its way
+  if (guarding) {
+    guard_make_way(here, way, m.robot);
+    return;
+  }
   if (const auto spot = spot_off_way(planner_, here, way, config_.make_way)) {
     act_ = std::make_unique<GoTo>(planner_, *spot, config_.acts);
     if (event_log_) event_log_("making way for robot " + std::to_string(m.robot));
   }
+}
+
+void RobotBrain::guard_make_way(const Eigen::Vector2d& here, const std::vector<Eigen::Vector2d>& way,
+                                std::uint32_t asker) {
+  // A guard parked against the wall beside a door blocks the door (the wall side of its post
+  // may be the door's jamb): in the twin's 100-robot protect stage (seed 7) one such guard
+  // kept a post behind the door empty from 275 s to 495 s, four robots in turn jammed against
+  // it. It moves off the way as an idle robot does, but no farther from its post than a guard
+  // stands anyway (ActParams::near_enough_m + guard_park_shift_m), and keeps guarding there.
+  MakeWayParams p = config_.make_way;
+  p.max_move_m = std::min(p.max_move_m, config_.acts.guard_park_shift_m + p.clearance_m);
+  const auto spot = spot_off_way(planner_, here, way, p);
+  if (!spot) return;
+  const Eigen::Vector2d post(job_->position_m.x_m, job_->position_m.y_m);
+  if ((*spot - post).norm() > config_.acts.near_enough_m + config_.acts.guard_park_shift_m) return;
+  if (act_->hold_at(*spot) && event_log_) event_log_("guard making way for robot " + std::to_string(asker));
 }
 
 }  // namespace centibots::robot

@@ -395,7 +395,7 @@ TEST(RobotBrain, AnIdleRobotOnAnothersWayMovesOffIt) {
   EXPECT_GE(distance_to_way(now, way), MakeWayParams{}.clearance_m - ActParams{}.goal_tolerance_m);
 }
 
-TEST(RobotBrain, MakeWayIsIgnoredByRobotsOffTheWayByGuardsAndWhenMalformed) {
+TEST(RobotBrain, MakeWayIsIgnoredByRobotsOffTheWayAndWhenMalformed) {
   World w;
   radio::Radio other{w.bus.attach(2), {}, [&w] { return w.t; }};
   w.run(10.0);
@@ -408,15 +408,30 @@ TEST(RobotBrain, MakeWayIsIgnoredByRobotsOffTheWayByGuardsAndWhenMalformed) {
   w.bus.pump();
   EXPECT_EQ(w.brain->act(), before);
 
-  // A guard holds its post whoever asks.
-  w.dispatcher.add_jobs({job(7, 3.0, 3.0, dispatch::JobKind::guard)});
+}
+
+TEST(RobotBrain, AGuardOnAnothersWayMovesOffItWithinReachOfItsPostAndGuardsOn) {
+  World w;
+  radio::Radio other{w.bus.attach(2), {}, [&w] { return w.t; }};
+  const Eigen::Vector2d post(3.0, 3.0);
+  w.dispatcher.add_jobs({job(7, post.x(), post.y(), dispatch::JobKind::guard)});
   w.run(30.0);
   ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
-  const Eigen::Vector2d post = w.bot.s.odometry_pose.position();
-  other.send(radio::kBroadcast, way_over({{post.x() - 1.0, post.y()}, {post.x() + 1.0, post.y()}}));
-  w.run(10.0);
+  const Eigen::Vector2d parked = w.bot.s.odometry_pose.position();
+  // Far from it: it stays.
+  other.send(radio::kBroadcast, way_over({{parked.x() + 3.0, parked.y() + 3.0}, {parked.x() + 6.0, parked.y() + 3.0}}));
+  w.run(5.0);
+  EXPECT_LT((w.bot.s.odometry_pose.position() - parked).norm(), 0.05);
+  // Right through where it stands: it parks off the way, near its post, and guards on.
+  const std::vector<Eigen::Vector2d> way{{parked.x() - 1.0, parked.y()}, {parked.x() + 1.0, parked.y()}};
+  other.send(radio::kBroadcast, way_over({{way[0].x(), way[0].y()}, {way[1].x(), way[1].y()}}));
+  w.run(15.0);
+  const Eigen::Vector2d now = w.bot.s.odometry_pose.position();
   EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
-  EXPECT_LT((w.bot.s.odometry_pose.position() - post).norm(), 0.05);
+  EXPECT_GE(distance_to_way(now, way), MakeWayParams{}.clearance_m - ActParams{}.goal_tolerance_m);
+  EXPECT_LE((now - post).norm(), ActParams{}.near_enough_m + ActParams{}.guard_park_shift_m);
+  ASSERT_TRUE(w.brain->job().has_value());
+  EXPECT_EQ(w.brain->job()->id, 7U) << "it still holds its post";
 }
 
 // ---- replace(agent1, agent2) beyond the base's radio reach (ours): the relief on the spot.

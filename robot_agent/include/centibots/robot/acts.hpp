@@ -81,6 +81,9 @@ class Act {
   /// Failed by stopping short of a search node without its camera view (a crowd round the
   /// node): the brain counts these per job, and each new try asks for less of the view.
   [[nodiscard]] virtual bool refused_view() const { return false; }
+  /// An act that holds a place (a guard on its post) asked to clear another robot's way
+  /// (make_way.hpp): it drives to `spot` and holds there. False: the act holds no place.
+  virtual bool hold_at(const Eigen::Vector2d& /*spot*/) { return false; }
   /// The cells of the path the act drives along now, when it drives (make_way.hpp).
   [[nodiscard]] virtual const std::vector<Eigen::Vector2d>* planned_path() const { return nullptr; }
 };
@@ -207,6 +210,8 @@ class GuardAct final : public Act {
   [[nodiscard]] Phase state() const { return phase_; }
   [[nodiscard]] bool reached() const { return phase_ == Phase::kParking || phase_ == Phase::kOnPost; }
   [[nodiscard]] std::optional<std::uint32_t> relieves() const { return relieves_; }
+  /// On the post (parked or parking): park at `spot` instead. Travelling: false.
+  bool hold_at(const Eigen::Vector2d& spot) override;
   [[nodiscard]] std::string_view failure() const override { return go_.failure(); }
   [[nodiscard]] const std::vector<Eigen::Vector2d>* planned_path() const override {
     return phase_ == Phase::kTravelling ? go_.planned_path() : nullptr;

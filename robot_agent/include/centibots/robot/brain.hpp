@@ -104,6 +104,8 @@ class RobotBrain {
   void step_aside(const ActInput& in);
   /// Another robot asked us to clear its way (make_way.hpp).
   void make_way(const MakeWay& m);
+  /// The same for a guard: it parks off the way, within reach of its post.
+  void guard_make_way(const Eigen::Vector2d& here, const std::vector<Eigen::Vector2d>& way, std::uint32_t asker);
   /// Guarding: tell the robots next to us that we hold our post now (PostRelief).
   void announce_post();
   /// Another robot has reached a post: if it is ours and we got there first, we are relieved,
