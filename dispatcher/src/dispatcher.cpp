@@ -295,7 +295,7 @@ void Dispatcher::on_status(const RobotStatus& m, double now_s, Out& out) {
                             book_.holder(*m.current_job) != m.robot;
   if (someone_else && config_.protect.enabled) {
     const Job* job = book_.find(*m.current_job);
-    const bool post = job != nullptr && (job->kind == JobKind::guard || job->kind == JobKind::replace);
+    const bool post = job != nullptr && is_post_job(job->kind);
     // A guard on its post (working) whose job went to another robot while it was out of
     // reach: it got there, the other is still on its way. Its status beat its JobDone here;
     // it completes the job (the other is told), rather than leave a post it holds.
@@ -382,9 +382,8 @@ void Dispatcher::on_done(const JobDone& m, double now_s, Out& out) {
     ++stats_.unknown_completions;
     return;
   }
-  const auto holder = book_.holder(m.job);
-  if (!book_.complete(m.job, m.robot, now_s)) {
-    if (holder == m.robot) {
+  if (!record_completion(m.job, m.robot, now_s, out)) {
+    if (book_.holder(m.job) == m.robot) {
       // Our earlier answer did not reach it, or it has had none since (a guard never asks
       // again): acknowledge, or it keeps re-sending the report forever.
       ++stats_.repeated_reports;
@@ -394,8 +393,6 @@ void Dispatcher::on_done(const JobDone& m, double now_s, Out& out) {
     }
     return;
   }
-  if (RobotRecord* r = robots_.find(m.robot)) ++r->jobs_done;
-  if (holder && *holder != m.robot) out.emplace_back(JobRevoked{*holder, m.job, RevokeReason::done_by_other});
   if (config_.protect.enabled) {
     if (job->kind == JobKind::guard) roster_.post_taken(*job, m.robot, now_s);
     if (job->kind == JobKind::replace) {
@@ -404,22 +401,25 @@ void Dispatcher::on_done(const JobDone& m, double now_s, Out& out) {
   }
 }
 
+bool Dispatcher::record_completion(JobId job, RobotId doer, double now_s, Out& out) {
+  const auto holder = book_.holder(job);
+  if (!book_.complete(job, doer, now_s)) return false;
+  if (RobotRecord* r = robots_.find(doer)) ++r->jobs_done;
+  if (holder && *holder != doer) out.emplace_back(JobRevoked{*holder, job, RevokeReason::done_by_other});
+  return true;
+}
+
 void Dispatcher::on_handover(const PostHandover& m, double now_s, Out& out) {
   robots_.heard(m.robot, now_s);
   const Job* job = book_.find(m.job);
-  if (!config_.protect.enabled || job == nullptr ||
-      (job->kind != JobKind::guard && job->kind != JobKind::replace)) {
+  if (!config_.protect.enabled || job == nullptr || !is_post_job(job->kind)) {
     ++stats_.unknown_completions;
     return;
   }
   ++stats_.handovers_heard;
   // The holder did the job (got to the post): recorded as its completion, the first report
   // winning as for JobDone, but the holder itself is not heard now (only seen at seen_at_s).
-  const auto holder = book_.holder(m.job);
-  if (book_.complete(m.job, m.holder, now_s)) {
-    if (RobotRecord* r = robots_.find(m.holder)) ++r->jobs_done;
-    if (holder && *holder != m.holder) out.emplace_back(JobRevoked{*holder, m.job, RevokeReason::done_by_other});
-  }
+  record_completion(m.job, m.holder, now_s, out);
   roster_.handed_over(*job, m.robot, m.holder, m.seen_at_s);
 }
 

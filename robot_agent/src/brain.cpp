@@ -263,7 +263,7 @@ void RobotBrain::finish_job(bool succeeded) {
   unconfirmed_done_.push_back({job, -1.0e9});
   send_done(unconfirmed_done_.back());
   ++jobs_done_;
-  if (job.kind == JobKind::guard || job.kind == JobKind::replace) {
+  if (dispatch::is_post_job(job.kind)) {
     mode_ = Mode::kGuarding;  // the act keeps holding the post
     on_post_since_s_ = now_s_;
     announce_until_s_ = now_s_ + config_.relieve_announce_s;

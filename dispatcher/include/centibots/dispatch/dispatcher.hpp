@@ -89,6 +89,9 @@ class Dispatcher {
   void on_claim(const JobClaim& m, double now_s, Out& out);
   void on_abandoned(const JobAbandoned& m, double now_s, Out& out);
   void on_handover(const PostHandover& m, double now_s, Out& out);
+  /// `doer` did `job`: the book records it (the first report wins), the doer's count goes up
+  /// and a robot that held the job is told someone else did it. False when it was done already.
+  bool record_completion(JobId job, RobotId doer, double now_s, Out& out);
 
   /// Partition, managed modes: held jobs whose holder is still far away (stuck in a crowd)
   /// and that `robot` at `from_m` could reach in under half the holder's travel.

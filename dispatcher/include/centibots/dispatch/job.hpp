@@ -28,6 +28,8 @@ double euclidean_m(const Point2& a, const Point2& b);
 enum class JobKind : std::uint8_t { search_for, guard, replace, video, track, search_room };
 
 std::string_view to_string(JobKind kind);
+/// A guard job or a replace job: doing it means holding a guard post (protect stage).
+constexpr bool is_post_job(JobKind kind) { return kind == JobKind::guard || kind == JobKind::replace; }
 std::optional<JobKind> job_kind_from_string(std::string_view text);
 
 struct Job {
