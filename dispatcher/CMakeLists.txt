@@ -13,6 +13,7 @@ centibots_add_library(dispatch
     src/hierarchy.cpp
     src/job.cpp
     src/job_book.cpp
+    src/link_posts.cpp
     src/lower_bound.cpp
     src/messages.cpp
     src/partition.cpp

@@ -17,11 +17,16 @@ mission:
   connectivity_wait_s: 120.0   # paper 4.2: an idle robot that hears nothing waits 2 min, then heads back
   report_carry_after_s: 15.0   # ours: with completions nobody confirmed, head back after 15 s (0: off)
   link_regain_after_s: 13.0    # ours: idle and unheard 13 s, drive back into reach and stay there as a link (0: off)
+  link_post_hold_s: 40.0       # ours: tour done, wait this long on the link post the dispatcher planned before heading back
   make_way_clearance_m: 0.9    # ours: idle robots this close to a jammed robot's way move off it (0: off)
 dispatcher:
   mode: managed              # managed | auction | auction_as_managed
   strategy: partition        # closest | farthest | clustering | partition (ours)
   requeue_after_s: 30.0
+  partition:
+    # ours: relay chains toward the tours that end farthest out, a post every 10 m of travel;
+    # the robot whose tour ends nearest (within 25 m) stands there once done (0: off)
+    links: {spacing_m: 10.0, max_walk_m: 25.0}
   protect:
     replace_below_battery: 0.25
     guard_silent_after_s: 60.0

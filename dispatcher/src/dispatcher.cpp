@@ -112,6 +112,7 @@ void Dispatcher::ensure_partition(double now_s) {
   PartitionParams pp;
   pp.max_iterations = static_cast<std::size_t>(config_.partition.max_iterations);
   pp.job_cost_m = config_.partition.job_cost_m;
+  pp.links = config_.partition.links;
   plan_.build(open, k, config_.start_m, *cost_, pp,
               [this](RobotId robot) { return whereabouts(robot); });
   plan_built_at_s_ = now_s;
@@ -219,15 +220,23 @@ void Dispatcher::assign(RobotId robot, JobId job, Out& out) {
   if (!book_.assign(job, robot)) return;
   ++stats_.assignments;
   const Job& j = *book_.find(job);
-  out.emplace_back(JobAssignment{robot, j, nearby_of(j), ahead_of(robot, j)});
+  out.emplace_back(JobAssignment{robot, j, nearby_of(j), ahead_of(robot, j), link_post_of(robot, j)});
 }
 
 bool Dispatcher::resend_held(RobotId robot, Out& out) {
   const auto held = book_.held_by(robot);
   if (held.empty()) return false;
   const Job& j = *book_.find(held.front());
-  out.emplace_back(JobAssignment{robot, j, nearby_of(j), ahead_of(robot, j)});
+  out.emplace_back(JobAssignment{robot, j, nearby_of(j), ahead_of(robot, j), link_post_of(robot, j)});
   return true;
+}
+
+std::optional<Point2> Dispatcher::link_post_of(RobotId robot, const Job& job) const {
+  if (config_.strategy != StrategyKind::partition || job.kind != JobKind::search_for || !plan_.built())
+    return std::nullopt;
+  const auto post = plan_.link_post(robot);
+  if (!post) return std::nullopt;
+  return post->position_m;
 }
 
 void Dispatcher::refresh_region(const RobotStatus& m, Out& out) {

@@ -70,6 +70,12 @@ DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::strin
       p.get("ahead_jobs", c.partition.ahead_jobs);
       p.get("speed_mps", c.partition.speed_mps);
       p.get("job_cost_m", c.partition.job_cost_m);
+      {
+        auto l = p.child("links");
+        l.get("spacing_m", c.partition.links.spacing_m);
+        l.get("detour_m", c.partition.links.detour_m);
+        l.get("max_walk_m", c.partition.links.max_walk_m);
+      }
     }
     {
       auto p = r.child("protect");
@@ -123,6 +129,14 @@ void validate(const DispatcherConfig& c, const std::string& path, ConfigErrors& 
   positive(c.partition.speed_mps, "partition.speed_mps");
   if (!(c.partition.job_cost_m >= 0.0)) {
     errors.add(join(path, "partition.job_cost_m"), "must be >= 0, got " + num(c.partition.job_cost_m));
+  }
+  const LinkConfig& l = c.partition.links;
+  if (!(l.spacing_m >= 0.0)) {
+    errors.add(join(path, "partition.links.spacing_m"), "must be >= 0 (0: off), got " + num(l.spacing_m));
+  }
+  if (!(l.detour_m >= 0.0)) errors.add(join(path, "partition.links.detour_m"), "must be >= 0, got " + num(l.detour_m));
+  if (!(l.max_walk_m >= 0.0)) {
+    errors.add(join(path, "partition.links.max_walk_m"), "must be >= 0, got " + num(l.max_walk_m));
   }
   const double b = c.protect.replace_below_battery;
   if (!(b >= 0.0 && b <= 1.0)) {

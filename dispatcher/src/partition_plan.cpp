@@ -35,6 +35,22 @@ void PartitionPlan::build(const std::vector<Job>& jobs, std::size_t k, const Poi
   start_m_ = start_m;
   requested_ = k;
   job_cost_m_ = params.job_cost_m;
+  if (params.links.spacing_m > 0.0) {
+    std::vector<TourEnd> tours(clusters_.size());
+    for (std::size_t c = 0; c < clusters_.size(); ++c) {
+      const Job* prev = nullptr;
+      for (const JobId id : clusters_[c].jobs) {
+        const Job& j = jobs_.at(id);
+        tours[c].length_m += finite(prev ? cost.between_jobs_m(*prev, j) : cost.to_job_m(start_m, j)) +
+                             params.job_cost_m;
+        prev = &j;
+      }
+      if (prev != nullptr) tours[c].last = *prev;
+    }
+    posts_ = tour_link_posts(start_m, tours, jobs, cost, params.links);
+  } else {
+    posts_.assign(clusters_.size(), std::nullopt);
+  }
   std::vector<std::tuple<double, RobotId, std::size_t>> pairs;
   for (const auto& [robot, at] : previous) {
     for (std::size_t c = 0; c < clusters_.size(); ++c) {
@@ -47,6 +63,12 @@ void PartitionPlan::build(const std::vector<Job>& jobs, std::size_t k, const Poi
     home_[robot] = c;
     ++owners_[c];
   }
+}
+
+std::optional<Job> PartitionPlan::link_post(RobotId robot) const {
+  const auto it = home_.find(robot);
+  if (it == home_.end() || it->second >= posts_.size()) return std::nullopt;
+  return posts_[it->second];
 }
 
 void PartitionPlan::add_job(const Job& job, const TravelCost& cost) {

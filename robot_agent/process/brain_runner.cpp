@@ -111,6 +111,7 @@ int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, con
   bc.connectivity_wait_s = setup->mission.connectivity_wait_s;
   bc.report_carry_after_s = setup->mission.report_carry_after_s;
   bc.link_regain_after_s = setup->mission.link_regain_after_s;
+  bc.link_post_hold_s = setup->mission.link_post_hold_s;
   bc.make_way.clearance_m = setup->mission.make_way_clearance_m;
   robot::RobotBrain brain(bc, planner, cost, body, body, radio);
   brain.set_event_log([&ctx](const std::string& what) { ctx.log().info("{}", what); });

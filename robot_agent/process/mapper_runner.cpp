@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "centibots/common/map_io.hpp"
@@ -355,7 +356,11 @@ class MapperRunner {
       return false;
     }
     follow(mapping::thin_path(plan.path_m, config_.behaviour.waypoint_stride_m));
-    if (plan.route != last_home_route_ || !on_trail) {
+    // Logged when the way home changes (its kind, or its goal by half a metre), not on every
+    // re-plan: a mapper waiting near a blocked home re-plans every few seconds (the 100-robot
+    // run of 2026-12-21 logged "home is not free" every ~8.5 s for minutes).
+    const bool new_goal = !last_home_goal_ || (plan.goal_m - *last_home_goal_).norm() > 0.5;
+    if (plan.route != last_home_route_ || (!on_trail && new_goal)) {
       const double off_m = (plan.goal_m - *home_).norm();
       if (plan.route == mapping::HomeRoute::kTrailJoined) {
         ctx_.log().info("no path home on the own map: driving back along the own trail ({} poses), joining it at "
@@ -372,6 +377,7 @@ class MapperRunner {
       }
     }
     last_home_route_ = plan.route;
+    last_home_goal_ = plan.goal_m;
     on_trail_ = on_trail;
     return true;
   }
@@ -429,6 +435,7 @@ class MapperRunner {
   /// the robot's own poses from home on: a way home it has driven (mapping::HomeTrail)
   mapping::HomeTrail trail_;
   mapping::HomeRoute last_home_route_ = mapping::HomeRoute::kNone;
+  std::optional<Eigen::Vector2d> last_home_goal_;  ///< the goal of the way home last logged
   /// the way home being followed is (part of) the trail
   bool on_trail_ = false;
   mapping::WedgeWatch wedge_;

@@ -44,6 +44,8 @@ bool RobotBrain::heard_recently() const {
 }
 bool RobotBrain::should_head_back() const {
   if (!heard_recently()) return true;  // paper 4.2: the 2-minute wait is over
+  // On a link post: out of reach for now, the chain toward the base is still forming.
+  if (link_post_ && now_s_ < link_post_until_s_) return false;
   // Finished work nobody has heard of is worth nothing until it is reported.
   if (config_.report_carry_after_s > 0.0 && !unconfirmed_done_.empty() &&
       now_s_ - last_heard_s_ >= config_.report_carry_after_s)
@@ -92,10 +94,14 @@ void RobotBrain::register_handlers() {
       send_request(team_of(e));
       return;
     }
+    const auto post = m.link_post_m;
+    const bool post_ok = post && std::isfinite(post->x_m) && std::isfinite(post->y_m);
     if (job_ && job_->id == m.job.id && mode_ == Mode::kWorking) {
       // The job we are on, again: the dispatcher's plan changed, take its next jobs.
       nearby_known_ = m.nearby_open;
       ahead_ = m.ahead;
+      tour_post_.reset();
+      if (post_ok) tour_post_ = Eigen::Vector2d(post->x_m, post->y_m);
       return;
     }
     const bool can_work = state_.battery_level >= config_.battery_home_below &&
@@ -105,6 +111,8 @@ void RobotBrain::register_handlers() {
     chooser_.on_job(team_of(e), now_s_);
     nearby_known_ = m.nearby_open;
     ahead_ = m.ahead;
+    tour_post_.reset();
+    if (post_ok) tour_post_ = Eigen::Vector2d(post->x_m, post->y_m);
     start_job(m.job);
   });
   radio_.on<NoJobMsg>([this](const radio::Envelope& e, const NoJobMsg& m) {
@@ -195,9 +203,21 @@ void RobotBrain::ask_for_work() {
   if (const auto team = chooser_.begin_request(now_s_)) send_request(*team);
 }
 
+void RobotBrain::take_tour_post() {
+  link_post_ = *tour_post_;
+  tour_post_.reset();
+  link_post_until_s_ = now_s_ + config_.link_post_hold_s;
+  keep_still_ = true;  // no parking away from it
+  act_ = std::make_unique<GoTo>(planner_, *link_post_, config_.acts);
+  if (event_log_)
+    event_log_("tour done: to the link post at (" + std::to_string(std::lround(link_post_->x())) + ", " +
+               std::to_string(std::lround(link_post_->y())) + ")");
+}
+
 void RobotBrain::start_job(const Job& job) {
   job_ = job;
   keep_still_ = false;
+  link_post_.reset();
   const Eigen::Vector2d p(job.position_m.x_m, job.position_m.y_m);
   switch (job.kind) {
     case JobKind::search_for: {
@@ -308,6 +328,8 @@ bool RobotBrain::try_nearby() {
 
 void RobotBrain::go(Mode mode, const Eigen::Vector2d& goal_m) {
   act_ = std::make_unique<GoTo>(planner_, goal_m, config_.acts);
+  link_post_.reset();
+  tour_post_.reset();
   job_.reset();
   mode_ = mode;
   if (mode == Mode::kReturning) returning_since_s_ = now_s_;
@@ -383,6 +405,7 @@ void RobotBrain::step(double now_s) {
   const ActInput in{now_s, state_, sightings_};
   switch (mode_) {
     case Mode::kIdle:
+      if (tour_post_) take_tour_post();
       step_aside(in);
       ask_for_work();
       if (should_head_back()) go(Mode::kReturning, config_.start_m);

@@ -97,12 +97,15 @@ CENTIBOTS_ROBOT_JOB_PAIR(JobRevokedMsg)
 void to_json(json& j, const JobAssignmentMsg& m) {
   j = json{{"r", m.robot}, {"job", job_json(m.job)}, {"nearby", jobs_json(m.nearby_open)}};
   if (!m.ahead.empty()) j["ahead"] = jobs_json(m.ahead);
+  if (m.link_post_m) j["link"] = pt(*m.link_post_m);
 }
 void from_json(const json& j, JobAssignmentMsg& m) {
   m.robot = j.at("r").get<dispatch::RobotId>();
   m.job = job_of(j.at("job"));
   m.nearby_open = jobs_of(j.at("nearby"));
   if (j.contains("ahead")) m.ahead = jobs_of(j.at("ahead"));
+  if (const auto it = j.find("link"); it != j.end()) m.link_post_m = pt(*it);
+  else m.link_post_m.reset();
 }
 void to_json(json& j, const NoJobMsg& m) { j = json{{"r", m.robot}, {"why", static_cast<int>(m.reason)}}; }
 void from_json(const json& j, NoJobMsg& m) {

@@ -15,3 +15,5 @@ centibots_add_test(test_dispatch_config SOURCES test_config.cpp DEPS centibots::
                    LABELS dispatch)
 centibots_add_test(test_dispatch_mission SOURCES test_mission.cpp DEPS centibots::dispatch
                    LABELS dispatch)
+centibots_add_test(test_dispatch_link_posts SOURCES test_link_posts.cpp DEPS centibots::dispatch
+                   LABELS dispatch)

@@ -236,6 +236,51 @@ TEST(RobotBrain, AnIdleRobotOutOfReachDrivesBackAsALinkAndStaysThere) {
   }
 }
 
+TEST(RobotBrain, ItsToursDoneItStandsOnItsLinkPostUnheardThenCarriesItsReportsBack) {
+  // Partition with link posts (dispatch/link_posts.hpp): the assignment names where to stand
+  // once the region's tour is done. Out of reach, it goes there and stays although nothing is
+  // heard for longer than report_carry_after_s and link_regain_after_s (the chain toward the
+  // base is still forming), for link_post_hold_s; then it carries its reports back.
+  BrainConfig c;
+  c.connectivity_wait_s = 120.0;
+  c.report_carry_after_s = 5.0;
+  c.link_regain_after_s = 15.0;
+  c.link_post_hold_s = 40.0;
+  dispatch::DispatcherConfig dc;
+  dc.mode = dispatch::DispatchMode::managed;
+  dc.strategy = dispatch::StrategyKind::partition;
+  dc.start_m = {1.0, 1.0};
+  dc.partition.regions = 1;
+  dc.partition.links.max_walk_m = 10.0;
+  for (const bool links : {false, true}) {
+    SCOPED_TRACE(links);
+    World w(c);
+    dc.partition.links.spacing_m = links ? 3.5 : 0.0;
+    w.dispatcher = dispatch::Dispatcher(dc, w.cost);
+    // The tour from the start (1, 1): (3.5, 1.5), (6.5, 3), (8.5, 4.5). The chain toward its
+    // end: (3.5, 1.5), (6.5, 3); the one tour gets the innermost post.
+    w.dispatcher.add_jobs({job(1, 3.5, 1.5), job(2, 6.5, 3.0), job(3, 8.5, 4.5)});
+    w.run(0.5);
+    ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kWorking);
+    w.bus.connected = false;
+    for (int i = 0; i < 1200 && w.brain->jobs_done() < 3; ++i) w.run(0.1);
+    ASSERT_EQ(w.brain->jobs_done(), 3U) << "it works its region's tour out of reach";
+    w.run(25.0);
+    const Eigen::Vector2d post(3.5, 1.5);
+    if (!links) {
+      EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kReturning) << w.brain->mode_name();
+      continue;
+    }
+    EXPECT_NE(w.brain->mode(), RobotBrain::Mode::kReturning) << w.brain->mode_name();
+    EXPECT_LT((w.bot.s.odometry_pose.position() - post).norm(), 0.5) << "not on its post";
+    w.run(20.0);  // the hold is over: back with the reports
+    EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kReturning) << w.brain->mode_name();
+    w.bus.connected = true;
+    w.run(10.0);
+    EXPECT_EQ(w.dispatcher.jobs().count(dispatch::JobState::done), 3U);
+  }
+}
+
 TEST(RobotBrain, LowBatteryGivesJobBackAndHeadsHome) {
   World w;
   w.dispatcher.add_jobs({job(1, 8.0, 4.0)});

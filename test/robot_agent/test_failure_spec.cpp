@@ -76,6 +76,17 @@ TEST(MissionConfig, LinkRegainIsReadAndValidated) {
         << bad;
 }
 
+TEST(MissionConfig, LinkPostHoldIsReadAndValidated) {
+  ConfigErrors ok;
+  EXPECT_DOUBLE_EQ(read_mission_config(YAML::Load("mission: {}"), ok).link_post_hold_s, 40.0);
+  EXPECT_DOUBLE_EQ(read_mission_config(YAML::Load("mission: {link_post_hold_s: 0}"), ok).link_post_hold_s, 0.0);
+  EXPECT_TRUE(ok.empty()) << ok.to_string();
+  for (const char* bad : {"-1", "long"})
+    EXPECT_TRUE(has_error(errors_of(std::string("mission: {link_post_hold_s: ") + bad + "}"),
+                          "mission.link_post_hold_s"))
+        << bad;
+}
+
 struct BadCase {
   std::string item;   ///< one list entry
   std::string path;   ///< the key path the error must name

@@ -75,6 +75,8 @@ bool apply_config_file(const std::string& path, const CLI::App& app, twin::TwinC
     c.report_carry_after_s = mission.report_carry_after_s;
   if ((*root)["mission"] && (*root)["mission"]["link_regain_after_s"])
     c.link_regain_after_s = mission.link_regain_after_s;
+  if ((*root)["mission"] && (*root)["mission"]["link_post_hold_s"])
+    c.link_post_hold_s = mission.link_post_hold_s;
   if ((*root)["mission"] && (*root)["mission"]["make_way_clearance_m"])
     c.make_way_clearance_m = mission.make_way_clearance_m;
   if (dc && d.IsMap() && d["mode"] && !given("--mode")) c.mode = dc->mode;

@@ -37,6 +37,8 @@ MissionConfig read_mission_config(const YAML::Node& root, ConfigErrors& errors) 
   r.require(c.report_carry_after_s >= 0, "report_carry_after_s", "must be >= 0 (0: off)");
   r.get("link_regain_after_s", c.link_regain_after_s);
   r.require(c.link_regain_after_s >= 0, "link_regain_after_s", "must be >= 0 (0: off)");
+  r.get("link_post_hold_s", c.link_post_hold_s);
+  r.require(c.link_post_hold_s >= 0, "link_post_hold_s", "must be >= 0");
   r.get("make_way_clearance_m", c.make_way_clearance_m);
   r.require(c.make_way_clearance_m >= 0 && c.make_way_clearance_m <= 5, "make_way_clearance_m",
             "must be in [0, 5] m (0: off)");

@@ -327,6 +327,7 @@ Expected<bool, std::string> Mission::setup() {
     bc.connectivity_wait_s = c_.connectivity_wait_s;
     bc.report_carry_after_s = c_.report_carry_after_s;
     bc.link_regain_after_s = c_.link_regain_after_s;
+    bc.link_post_hold_s = c_.link_post_hold_s;
     bc.make_way.clearance_m = c_.make_way_clearance_m;
     r.brain = std::make_unique<robot::RobotBrain>(bc, path_planner_, cost_, *r.body, *r.body, *r.radio);
     if (c_.brain_events) {

@@ -109,6 +109,8 @@ class Dispatcher {
   [[nodiscard]] std::function<std::optional<PartitionPlan::OwnerState>(RobotId)> owners(double now_s) const;
   /// Partition: the next open jobs of the robot's region after `job` (JobAssignment::ahead).
   [[nodiscard]] std::vector<Job> ahead_of(RobotId robot, const Job& job);
+  /// Partition with link posts: where the robot stands once its region's tour is done.
+  [[nodiscard]] std::optional<Point2> link_post_of(RobotId robot, const Job& job) const;
   [[nodiscard]] PreferenceParams params() const;
   void ensure_partition(double now_s);
   void refresh_region(const RobotStatus& m, Out& out);
@@ -128,11 +130,11 @@ class Dispatcher {
   /// Robots whose region's next jobs (JobAssignment::ahead) predate the last rebuild of the
   /// plan: their next status gets their held job again with the new ones.
   std::set<RobotId> stale_ahead_;
+  /// More robots than regions: rebuild when the interval ends.
   bool rebuild_pending_ = false;
   /// Partition: job -> (robot, when) it was given back by; not offered to it again for
   /// requeue_after_s.
   std::map<JobId, std::pair<RobotId, double>> gave_up_;
-  double now_s_ = 0.0;  ///< the time of the message or tick being handled  ///< more robots than regions: rebuild when the interval ends
   std::optional<AuctionRound> round_;
   RoundId last_round_ = 0;  ///< ids start at 1
   DispatchStats stats_;

@@ -10,6 +10,7 @@
 #include "centibots/common/config.hpp"
 #include "centibots/common/expected.hpp"
 #include "centibots/dispatch/job.hpp"
+#include "centibots/dispatch/link_posts.hpp"
 #include "centibots/dispatch/strategy.hpp"
 
 namespace centibots::dispatch {
@@ -53,6 +54,8 @@ struct PartitionConfig {
   /// The time model of the regions' tours: one job (stop, 360-degree sweep at the camera's
   /// rate, start again) as an equivalent travel distance at speed_mps.
   double job_cost_m = 5.0;
+  /// Link posts at the ends of the regions' tours (link_posts.hpp); spacing_m 0: none.
+  LinkConfig links;
 };
 
 struct ProtectConfig {

@@ -97,6 +97,9 @@ struct JobAssignment {
   /// so a robot that finishes a job out of radio range keeps working its region instead of
   /// idling until it finds the network again (the paper's 2-minute wait, 4.2).
   std::vector<Job> ahead;
+  /// Partition strategy with link posts (ours, link_posts.hpp): once its region's tour is done,
+  /// the robot stands here as a radio link for the robots still working farther out.
+  std::optional<Point2> link_post_m;
 };
 
 enum class NoJobReason : std::uint8_t {

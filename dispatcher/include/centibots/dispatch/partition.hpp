@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "centibots/dispatch/job.hpp"
+#include "centibots/dispatch/link_posts.hpp"
 #include "centibots/dispatch/travel_cost.hpp"
 
 namespace centibots::dispatch {
@@ -49,6 +50,8 @@ struct PartitionParams {
   /// With balance_by_time: then even out the regions' tour times by moving jobs between
   /// them (balance_routes, partition_routes.hpp), so the longest tour is as short as it gets.
   bool balance_routes = true;
+  /// Link posts at the tours' ends (link_posts.hpp; PartitionPlan::link_post); off at 0 spacing.
+  LinkConfig links;
   /// Checked once per iteration; when it returns true the current partition is returned.
   std::function<bool()> cancel;
 };

@@ -47,6 +47,10 @@ struct BrainConfig {
   /// still out (the paper's blended link role, 4.2; ours, issue 5). 0: off, the paper's wait of
   /// connectivity_wait_s where the robot stands.
   double link_regain_after_s = 0.0;
+  /// Its region's tour done, a robot given a link post (dispatch::JobAssignment::link_post_m)
+  /// drives there and waits this long for the network before report_carry_after_s and
+  /// link_regain_after_s send it back (ours; dispatch/link_posts.hpp). Heard, it stays.
+  double link_post_hold_s = 40.0;
   double request_retry_s = 2.0;        ///< nobody had jobs: ask again after this long
   double battery_home_below = 0.15;    ///< charge in [0, 1]
   double ooi_retry_s = 2.0;
@@ -163,6 +167,13 @@ class RobotBrain {
   /// Back in reach after driving back: stay put (no parking), it may be the link for robots
   /// farther out; cleared by the next job.
   bool keep_still_ = false;
+  /// The link post of our last assignment, taken once the tour is done (idle).
+  std::optional<Eigen::Vector2d> tour_post_;
+  /// The link post we stand on (or drive to), and until when we wait there unheard.
+  std::optional<Eigen::Vector2d> link_post_;
+  double link_post_until_s_ = 0.0;
+  /// Idle with a tour post: drive there and stand as a link.
+  void take_tour_post();
   double next_status_s_ = 0.0;
   double next_request_s_ = 0.0;
   double next_done_resend_s_ = 0.0;

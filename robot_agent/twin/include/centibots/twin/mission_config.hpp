@@ -47,6 +47,10 @@ struct MissionConfig {
   /// longer than the chooser's retry_empty_after_s, or idle robots in reach, which hear a
   /// dispatcher only that often, would leave their posts; 0: the paper's connectivity_wait_s).
   double link_regain_after_s = 0.0;
+  /// Robots: their region's tour done, on the link post the dispatcher planned for them
+  /// (dispatcher.partition.links), wait this long for the network before heading back with
+  /// unreported completions (robot::BrainConfig::link_post_hold_s; ours, issue 5).
+  double link_post_hold_s = 40.0;
   /// Robots: an idle robot this close to the way of a robot jammed against it moves off it
   /// (robot/make_way.hpp; ours, 0: off, as in the paper).
   double make_way_clearance_m = 0.9;

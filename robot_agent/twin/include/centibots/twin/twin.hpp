@@ -54,6 +54,7 @@ struct TwinConfig {
   double connectivity_wait_s = 30.0;
   double report_carry_after_s = 15.0;  ///< MissionConfig::report_carry_after_s
   double link_regain_after_s = 0.0;    ///< MissionConfig::link_regain_after_s
+  double link_post_hold_s = 40.0;      ///< MissionConfig::link_post_hold_s
   double make_way_clearance_m = 0.9;   ///< MissionConfig::make_way_clearance_m
   /// Print what the brains tell (why a job was given back, where) to stderr, with sim time.
   bool brain_events = false;

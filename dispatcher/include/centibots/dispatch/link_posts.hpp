@@ -1,0 +1,59 @@
+#pragma once
+// Link posts at the ends of the partition tours (ours; the paper's "link" role and its
+// blended behaviour, a robot that searches and then serves as a radio link).
+//
+// Why: robots work their regions out of the base's radio reach (JobAssignment::ahead), and a
+// completion counts only once the dispatcher hears of it. In the 20-robot twin (issue 5's
+// bench) the farthest robots' last reports waited 15-33 s, while they drove back into a reach
+// of 15-25 m from the start: that lag ended the search. Sending idle robots to relay posts
+// when they ask for work (tried, 2026-12-25) came too late: balanced tours end together, so
+// no robot is idle before the far ones are done. The posts must be planned with the tours.
+//
+// How: relay chains run from the start toward the ends of the tours that end farthest out,
+// along their shortest paths, each post within `spacing_m` of travel of the one before (so
+// neighbouring posts hear each other: the radio reaches farther than that through a wall or
+// two). Posts are job positions (TG vertices: free, reachable places spread over the
+// building), so a chain needs no geometry beyond the travel metric. Each post goes to the
+// region whose tour ends nearest to it (within max_walk_m); that region's robot, its tour
+// done, drives there and stands as a link.
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "centibots/dispatch/job.hpp"
+#include "centibots/dispatch/travel_cost.hpp"
+
+namespace centibots::dispatch {
+
+struct LinkConfig {
+  /// Travel between neighbouring posts of a chain; 0 turns link posts off.
+  double spacing_m = 0.0;
+  /// How far a post may lie off the shortest path to its chain's end (travel detour).
+  double detour_m = 3.0;
+  /// A robot drives at most this far from its tour's last job to its post.
+  double max_walk_m = 15.0;
+};
+
+/// The chain of posts (indices into `sites`) from `start_m` toward `target`: each the site on
+/// the way (detour at most detour_m) farthest from the start within spacing_m of the last
+/// post, until the target is within spacing_m. Stops early where no site is on the way.
+std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
+                                    const std::vector<Job>& sites, const TravelCost& cost,
+                                    const LinkConfig& config);
+
+/// A tour as link_posts sees it: its last job (none: an empty tour) and its planned length
+/// (travel-equivalent metres, partition_routes.hpp), when its robot is done.
+struct TourEnd {
+  std::optional<Job> last;
+  double length_m = 0.0;
+};
+
+/// One post or none per tour. The chains toward the farthest tour ends are laid first,
+/// innermost post first; each post goes to the tour without a post whose robot gets there
+/// first (its length plus the walk from its end, the walk within max_walk_m): a chain is of
+/// use only once all its posts are held.
+std::vector<std::optional<Job>> tour_link_posts(const Point2& start_m, const std::vector<TourEnd>& tours,
+                                                const std::vector<Job>& sites, const TravelCost& cost,
+                                                const LinkConfig& config);
+
+}  // namespace centibots::dispatch

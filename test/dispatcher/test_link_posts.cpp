@@ -1,0 +1,147 @@
+// Link posts at the ends of the partition tours (link_posts.hpp): the relay chains, which
+// tour stands on which post, and the post riding along with a partition assignment.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "centibots/dispatch/dispatcher.hpp"
+#include "centibots/dispatch/link_posts.hpp"
+#include "fixtures.hpp"
+
+namespace centibots::dispatch {
+namespace {
+using testing::job_at;
+using testing::of_type;
+using testing::request;
+const EuclideanTravelCost kEuclid;
+
+/// Sites every metre along the x axis from x = 1 to x = n.
+std::vector<Job> corridor(int n) {
+  std::vector<Job> sites;
+  for (int i = 1; i <= n; ++i) sites.push_back(job_at(static_cast<JobId>(i), i, 0.0));
+  return sites;
+}
+
+LinkConfig spaced(double spacing_m) {
+  LinkConfig c;
+  c.spacing_m = spacing_m;
+  return c;
+}
+
+TEST(LinkChain, PostsAlongTheWayEachWithinSpacingOfTheLastUpToTheTarget) {
+  const auto sites = corridor(40);
+  const Job target = sites.back();
+  const auto chain = link_chain({0, 0}, target, sites, kEuclid, spaced(7.5));
+  ASSERT_FALSE(chain.empty());
+  Point2 last{0, 0};
+  double last_from = 0.0;
+  for (const std::size_t i : chain) {
+    const Job& post = sites[i];
+    EXPECT_NE(post.id, target.id);
+    EXPECT_LE(kEuclid.between_m(last, post.position_m), 7.5 + 1e-9);
+    EXPECT_GT(post.position_m.x_m, last_from) << "every post gets farther from the start";
+    last = post.position_m;
+    last_from = post.position_m.x_m;
+  }
+  EXPECT_LE(kEuclid.between_m(last, target.position_m), 7.5 + 1e-9) << "the target is in reach of the last";
+  // Farthest progress per hop: no more posts than the distance needs.
+  EXPECT_EQ(chain.size(), 5U);  // 7, 14, 21, 28, 35 then 40 is within 7.5
+}
+
+TEST(LinkChain, SitesOffTheWayAreNeverPostsAndAGapEndsTheChain) {
+  auto sites = corridor(12);
+  for (int i = 1; i <= 12; ++i) sites.push_back(job_at(static_cast<JobId>(100 + i), i, 8.0));  // a parallel row
+  const Job target = job_at(50, 40.0, 0.0);  // beyond a gap: no site from 12 to 40
+  const auto chain = link_chain({0, 0}, target, sites, kEuclid, spaced(6.0));
+  ASSERT_FALSE(chain.empty());
+  for (const std::size_t i : chain) {
+    EXPECT_DOUBLE_EQ(sites[i].position_m.y_m, 0.0) << "a post off the way (detour " << 3.0 << " m)";
+    EXPECT_LE(sites[i].position_m.x_m, 12.0);
+  }
+  EXPECT_TRUE(link_chain({0, 0}, target, sites, kEuclid, spaced(0.0)).empty()) << "0 spacing: off";
+}
+
+TEST(TourLinkPosts, EachPostToOneTourTheOneThereFirstWithinItsWalk) {
+  const auto sites = corridor(40);
+  std::vector<TourEnd> tours(4);
+  tours[0] = {sites[39], 60.0};  // the far tour, ends at x = 40
+  tours[1] = {sites[9], 50.0};   // ends at x = 10
+  tours[2] = {sites[10], 20.0};  // ends at x = 11: the shortest, done first
+  tours[3] = {sites[29], 45.0};  // ends at x = 30
+  LinkConfig c = spaced(10.0);
+  c.max_walk_m = 6.0;
+  const auto posts = tour_link_posts({0, 0}, tours, sites, kEuclid, c);
+  ASSERT_EQ(posts.size(), tours.size());
+  std::set<JobId> held;
+  for (std::size_t r = 0; r < posts.size(); ++r) {
+    if (!posts[r]) continue;
+    EXPECT_TRUE(held.insert(posts[r]->id).second) << "two tours on one post";
+    EXPECT_LE(kEuclid.between_jobs_m(*tours[r].last, *posts[r]), c.max_walk_m + 1e-9);
+  }
+  // The chain toward x = 40: posts at 10, 20, 30. The post at 10 is 0 m from tour 1's end and
+  // 1 m from tour 2's, which is done 30 m sooner: tour 2 takes it; tour 1 ends too far from 20.
+  ASSERT_TRUE(posts[2]);
+  EXPECT_DOUBLE_EQ(posts[2]->position_m.x_m, 10.0);
+  EXPECT_FALSE(posts[1]);
+  c.spacing_m = 0.0;
+  for (const auto& p : tour_link_posts({0, 0}, tours, sites, kEuclid, c)) EXPECT_FALSE(p);
+}
+
+TEST(PartitionLinks, AnAssignmentCarriesItsRegionsLinkPostAndOnlyWithLinksOn) {
+  DispatcherConfig c;
+  c.mode = DispatchMode::managed;
+  c.strategy = StrategyKind::partition;
+  c.partition.regions = 2;
+  std::vector<Job> jobs;
+  for (JobId i = 1; i <= 30; ++i) jobs.push_back(job_at(i, static_cast<double>(i), 0.0));
+  {
+    Dispatcher off(c, testing::euclid());
+    off.add_jobs(jobs);
+    for (RobotId r = 1; r <= 2; ++r) {
+      const auto a = of_type<JobAssignment>(off.handle(request(r, 0, 0), 0.0));
+      ASSERT_EQ(a.size(), 1U);
+      EXPECT_FALSE(a[0].link_post_m);
+    }
+  }
+  c.partition.links.spacing_m = 8.0;
+  c.partition.links.max_walk_m = 20.0;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs(jobs);
+  std::set<double> posts_x;
+  for (RobotId r = 1; r <= 2; ++r) {
+    const auto a = of_type<JobAssignment>(d.handle(request(r, 0, 0), 0.0));
+    ASSERT_EQ(a.size(), 1U);
+    if (!a[0].link_post_m) continue;
+    EXPECT_TRUE(posts_x.insert(a[0].link_post_m->x_m).second) << "two robots on one post";
+    // A post is a job's place, on the way from the start toward the far end.
+    EXPECT_DOUBLE_EQ(a[0].link_post_m->y_m, 0.0);
+    EXPECT_GT(a[0].link_post_m->x_m, 0.0);
+    EXPECT_LT(a[0].link_post_m->x_m, 30.0);
+    // Asking again (the answer was lost) re-sends the same post.
+    const auto again = of_type<JobAssignment>(d.handle(request(r, 0, 0), 1.0));
+    ASSERT_EQ(again.size(), 1U);
+    EXPECT_EQ(again[0].link_post_m, a[0].link_post_m);
+  }
+  EXPECT_FALSE(posts_x.empty()) << "no link toward the far region";
+}
+
+TEST(PartitionLinks, ConfigIsReadAndBadValuesAreNamed) {
+  ConfigErrors errors;
+  const auto c = read_dispatcher_config(
+      YAML::Load("{strategy: partition, partition: {links: {spacing_m: 10, detour_m: 2, max_walk_m: 20}}}"),
+      "dispatcher", errors);
+  EXPECT_TRUE(errors.empty());
+  EXPECT_DOUBLE_EQ(c.partition.links.spacing_m, 10.0);
+  EXPECT_DOUBLE_EQ(c.partition.links.detour_m, 2.0);
+  EXPECT_DOUBLE_EQ(c.partition.links.max_walk_m, 20.0);
+  for (const char* key : {"spacing_m", "detour_m", "max_walk_m"}) {
+    ConfigErrors bad;
+    read_dispatcher_config(YAML::Load(std::string("{partition: {links: {") + key + ": -1}}}"), "dispatcher", bad);
+    ASSERT_FALSE(bad.empty()) << key;
+    EXPECT_NE(bad.to_string().find(std::string("dispatcher.partition.links.") + key), std::string::npos)
+        << bad.to_string();
+  }
+}
+
+}  // namespace
+}  // namespace centibots::dispatch
