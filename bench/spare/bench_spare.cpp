@@ -194,11 +194,15 @@ int main(int argc, char** argv) {
       extra[mission + "_greedy_cost"] = greedy_baseline(**model).cost;
       if (mission == "search") {
         // The reference: 20x the levels, each with the paper's n picks (at least), so a lighter
-        // annealing schedule in the config does not weaken the yardstick it is measured by.
+        // annealing schedule in the config does not weaken the yardstick it is measured by; for
+        // the same reason at least the local search of the shipped config (3 kicks per robot,
+        // 20,000 toggles) after it.
         AnnealOptions longer = cfg.annealing;
         longer.cooling_steps *= 20;
         longer.picks_per_vertex = std::max(longer.picks_per_vertex, 1.0);
         longer.min_moves = std::max(longer.min_moves, 20000);
+        longer.kicks_per_robot = std::max(longer.kicks_per_robot, 3.0);
+        longer.min_kick_moves = std::max(longer.min_kick_moves, 20000L);
         double best = first.cost;
         for (int s = 101; s <= (quick ? 100 : 120); ++s) best = std::min(best, anneal(**model, longer, static_cast<std::uint64_t>(s))->cost);
         row["best_of_20_search_cost"] = best;

@@ -76,12 +76,12 @@ struct Mover {
       const bool local = !near.empty() && f.unit() < o.relocate_local_fraction;
       const int v = local ? near[static_cast<std::size_t>(f.below(static_cast<int>(near.size())))].v : f.below(m.size());
       if (t.a.allocated(v)) return false;
-      const double d = t.toggle(u) + t.a.delta_toggle(v);
+      const double d = t.toggle(u) + t.delta_toggle(v);
       t.toggle(d < 0 || f.unit() < std::exp(-d * inv_t) ? v : u);
       return true;
     }
     const int v = f.below(m.size());
-    const double d = t.a.delta_toggle(v);
+    const double d = t.delta_toggle(v);
     if (d < 0 || f.unit() < std::exp(-d * inv_t)) t.toggle(v);
     return true;
   }
@@ -108,7 +108,7 @@ double initial_temperature(const Tracked& t, Fast& f, int n, double p0) {
   double sum = 0.0;
   int ups = 0;
   for (int i = 0; i < 200; ++i) {
-    const double d = t.a.delta_toggle(f.below(n));
+    const double d = t.delta_toggle(f.below(n));
     if (d > 1e-9) {
       sum += d;
       ++ups;

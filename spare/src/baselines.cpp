@@ -44,7 +44,7 @@ long greedy_fill(const CostModel& m, Tracked& t) {
   long moves = 0;
   const auto refresh = [&](int v) {
     if (t.a.allocated(v)) return;
-    delta[static_cast<std::size_t>(v)] = t.a.delta_toggle(v);
+    delta[static_cast<std::size_t>(v)] = t.delta_toggle(v);
     ++moves;
   };
   // Only additions: the c10 term of an addition changes when the count reaches N_R*.
@@ -108,7 +108,7 @@ long polish(const CostModel& m, Tracked& t, int max_passes) {
       if (toggle_seen[sv] >= std::max(changed[sv], regime_at)) continue;
       toggle_seen[sv] = clock;
       ++moves;
-      if (t.a.delta_toggle(v) < -1e-9) {
+      if (t.delta_toggle(v) < -1e-9) {
         apply(v);
         improved = true;
       }
@@ -127,17 +127,17 @@ long polish(const CostModel& m, Tracked& t, int max_passes) {
       // Allocation's own toggle, not Tracked's, so the robot list keeps its order.
       int best = -1;
       double best_d = -1e-9;
-      const double out = t.a.toggle(u);
+      const double out = t.toggle_unlisted(u);
       for (const CostModel::Near& nb : m.near(u)) {
         if (nb.v == u || t.a.allocated(nb.v)) continue;
         ++moves;
-        const double d = out + t.a.delta_toggle(nb.v);
+        const double d = out + t.delta_toggle(nb.v);
         if (d < best_d) {
           best_d = d;
           best = nb.v;
         }
       }
-      t.a.toggle(u);
+      t.toggle_unlisted(u);
       if (best >= 0) {
         apply(u);
         apply(best);
@@ -174,29 +174,54 @@ struct Journal {
 
 // The vertices w set to their cheapest subset by a Gray-code walk (one toggle per subset).
 // Returns true when it changed; `journal` (when given) gets every vertex toggled, so the
-// caller can undo.
+// caller can undo. `moves` counts a move per subset visited.
+//
+// The walk visits the subsets in the order of the Gray code over all of w, but w[0], the bit
+// that code flips on every other step, is never toggled: each state of the others is paired
+// with its w[0]-flipped twin, read as a delta (Allocation::delta_toggle, no writes). About
+// half the toggles (7 toggles and 8 deltas instead of 15 toggles for a window of 4), the
+// same subsets compared in the same order, the same choice (the costs are exact sums). The
+// robot list is kept as the toggles of w[0] would have left it (Tracked::relist), so the
+// random picks after it, and every placement, are those of the plain walk.
 bool cheapest_subset(Tracked& t, const std::vector<int>& w, long& moves, Journal* journal) {
   const auto k = static_cast<unsigned>(w.size());
-  const unsigned full = 1U << k;
+  if (k == 0) return false;
+  const unsigned half = 1U << (k - 1);  // states of w[1..k-1]
   const double start = t.a.cost();
   double best = start;
-  unsigned best_code = 0;  // Gray code of the best subset, relative to the start
-  for (unsigned i = 1; i < full; ++i) {
-    t.toggle(w[static_cast<std::size_t>(std::countr_zero(i))]);
-    ++moves;
-    if (t.a.cost() < best - 1e-6) {
-      best = t.a.cost();
-      best_code = i ^ (i >> 1);
+  unsigned best_code = 0;  // Gray code of the best subset over all of w, relative to the start
+  const int first = w[0];
+  for (unsigned j = 0; j < half; ++j) {
+    if (j > 0) t.toggle(w[static_cast<std::size_t>(std::countr_zero(j) + 1)]);  // code step 2j
+    const unsigned high = (j ^ (j >> 1)) << 1;  // the others' state, as bits 1..k-1
+    const double here = t.a.cost();
+    const double flipped = here + t.delta_toggle(first);
+    // Code step 2j has w[0] flipped when j is odd, step 2j + 1 the other way round.
+    const bool odd = (j & 1U) != 0;
+    const double a = odd ? flipped : here;
+    const double b = odd ? here : flipped;
+    if (j > 0 && a < best - 1e-6) {
+      best = a;
+      best_code = high | (odd ? 1U : 0U);
     }
+    if (b < best - 1e-6) {
+      best = b;
+      best_code = high | (odd ? 0U : 1U);
+    }
+    t.relist(first);  // code step 2j + 1 toggled w[0]
   }
-  // Now at Gray code (full - 1) ^ ((full - 1) >> 1); toggle back to the best subset.
-  const unsigned diff = ((full - 1) ^ ((full - 1) >> 1)) ^ best_code;
-  for (unsigned b = 0; b < k; ++b) {
-    if ((diff >> b) & 1U) t.toggle(w[b]);
+  moves += static_cast<long>(2 * half - 1);
+  // Now at the others' last Gray state, w[0] as at the start (listed as the walk left it);
+  // toggle to the best subset, w[0] first, as the plain walk does.
+  const unsigned walked = ((2 * half - 1) ^ ((2 * half - 1) >> 1)) ^ best_code;
+  if ((walked & 1U) != 0) t.relist(first);
+  if ((best_code & 1U) != 0) t.toggle_unlisted(first);
+  for (unsigned bit = 1; bit < k; ++bit) {
+    if ((walked >> bit) & 1U) t.toggle(w[bit]);
   }
   if (journal != nullptr) {
-    for (unsigned b = 0; b < k; ++b) {
-      if ((best_code >> b) & 1U) journal->push(w[b]);
+    for (unsigned bit = 0; bit < k; ++bit) {
+      if ((best_code >> bit) & 1U) journal->push(w[bit]);
     }
   }
   return best_code != 0;

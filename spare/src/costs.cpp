@@ -1,8 +1,12 @@
 #include "centibots/spare/costs.hpp"
 
+#include "allocation_ops.hpp"
+
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace centibots::spare {
 
@@ -38,12 +42,15 @@ void validate(const CostParams& p, const std::string& path, ConfigErrors& e) {
       e.add(key("c5_intervals[" + std::to_string(i) + "].max_ratio"), "bounds must increase");
     }
   }
-  // Finite costs: Allocation's inner loops multiply them by 0 or 1 (costs.cpp), and inf x 0 is NaN.
+  // Finite costs: Allocation's inner loops subtract them from each other, and inf - inf is NaN.
   for (std::size_t i = 0; i < p.c5_intervals.size(); ++i) {
     if (!std::isfinite(p.c5_intervals[i].cost)) e.add(key("c5_intervals[" + std::to_string(i) + "].cost"), "must be finite");
   }
   if (!std::isfinite(p.c5_far_cost)) e.add(key("c5_far_cost"), "must be finite");
   if (!std::isfinite(p.c5_uncovered_cost)) e.add(key("c5_uncovered_cost"), "must be finite");
+  if (p.c5_intervals.size() > static_cast<std::size_t>(kMaxC5Levels)) {
+    e.add(key("c5_intervals"), "at most " + std::to_string(kMaxC5Levels) + " intervals, got " + std::to_string(p.c5_intervals.size()));
+  }
   if (!p.c5_intervals.empty() && p.c5_intervals.front().max_ratio < -1.0) {
     e.add(key("c5_intervals[0].max_ratio"), "must be >= -1 (d >= 0)");
   }
@@ -53,6 +60,17 @@ CostModel::CostModel(const TopoGraph& g, const GraphFacts& facts, const CostWeig
                      const CostParams& params, const MissionFacts& mission)
     : n_(g.vertex_count()), w_(weights), params_(params) {
   const double R = params.sensor_range_m;
+  if (params.c5_intervals.size() > static_cast<std::size_t>(kMaxC5Levels)) {
+    throw std::invalid_argument("CostModel: more than " + std::to_string(kMaxC5Levels) + " c5 intervals (see validate)");
+  }
+  levels_ = static_cast<int>(params.c5_intervals.size());
+  for (int j = 0; j < levels_; ++j) level_c5_[static_cast<std::size_t>(j)] = static_cast<float>(params.c5_intervals[static_cast<std::size_t>(j)].cost);
+  level_c5_[static_cast<std::size_t>(levels_)] = static_cast<float>(params.c5_far_cost);
+  level_shift_ = std::max(kFixedLevelShift, static_cast<int>(std::bit_width(static_cast<unsigned>(std::max(levels_, 1) - 1))));
+  for (int j = 0; j < 31; ++j) {
+    level_bit_[static_cast<std::size_t>(j)] = 1U << j;
+    level_below_[static_cast<std::size_t>(j)] = detail::kOnBit | ((2U << j) - 1);
+  }
   // c5's horizon: past the last interval whose cost differs from the far cost, the nearest
   // robot's distance no longer matters, so only vertices within it need tracking.
   horizon_m_ = 0.0;
@@ -110,6 +128,35 @@ CostModel::CostModel(const TopoGraph& g, const GraphFacts& facts, const CostWeig
     for (const Near& nb : near_[static_cast<std::size_t>(v)]) near_rev_[static_cast<std::size_t>(nb.v)].push_back(v);
     for (const int u : sees_[static_cast<std::size_t>(v)]) seen_from_[static_cast<std::size_t>(u)].push_back(v);
   }
+  // Allocation's flat lists. A toggle of v updates the counts of each u with v in near(u), at
+  // the level of u's own entry for v (so the counts are those total() reads, even where the
+  // two directions of a path distance differ in their last bit). An entry at the far level
+  // would add nothing.
+  std::vector<std::vector<std::uint32_t>> rev(n);
+  for (int u = 0; u < n_; ++u) {
+    for (const Near& nb : near_[static_cast<std::size_t>(u)]) {
+      const int level = c5_level(nb.d);
+      if (level < levels_) rev[static_cast<std::size_t>(nb.v)].push_back(static_cast<std::uint32_t>(u) << level_shift_ | static_cast<std::uint32_t>(level));
+    }
+  }
+  near_begin_.assign(n + 1, 0);
+  sees_begin_.assign(n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    near_packed_.insert(near_packed_.end(), rev[v].begin(), rev[v].end());
+    near_begin_[v + 1] = static_cast<std::uint32_t>(near_packed_.size());
+    sees_flat_.insert(sees_flat_.end(), sees_[v].begin(), sees_[v].end());
+    sees_begin_[v + 1] = static_cast<std::uint32_t>(sees_flat_.size());
+  }
+}
+
+int CostModel::c5_level(double d) const {
+  if (!std::isfinite(d)) return levels_;
+  const double R = params_.sensor_range_m;
+  const double x = (d - R) / R;
+  for (int j = 0; j < levels_; ++j) {
+    if (x <= params_.c5_intervals[static_cast<std::size_t>(j)].max_ratio) return j;
+  }
+  return levels_;
 }
 
 double CostModel::static_cost(int i, int v) const {
@@ -161,142 +208,35 @@ double CostModel::total(const std::vector<std::uint8_t>& alloc) const {
   return t;
 }
 
-// Bookkeeping invariant (what makes the inner loops branch-light): an unallocated vertex has
-// nn_ = -1, nn_d_ = -infinity and nn_c5_ = 0, so "v is nearer to u than u's nearest robot"
-// (nb.d < nn_d_[u]) is false for it without looking at on_, and nn_[u] == v only for
-// allocated u.
-namespace {
-constexpr float kNoRobot = -std::numeric_limits<float>::infinity();
-}
 
-Allocation::Allocation(const CostModel& model, std::vector<std::uint8_t> alloc)
-    : m_(&model), on_(std::move(alloc)) {
+Allocation::Allocation(const CostModel& model, std::vector<std::uint8_t> alloc) : m_(&model), on_(std::move(alloc)) {
   const auto n = static_cast<std::size_t>(model.size());
+  const int shift = model.level_shift_;
   on_.resize(n, 0);
-  nn_.assign(n, -1);
-  nn_d_.assign(n, kNoRobot);
-  nn_c5_.assign(n, 0.0F);
+  level_count_.assign(n << shift, 0);
+  level_mask_.assign(n, 0);
   cover_.assign(n, 0);
   for (int v = 0; v < model.size(); ++v) {
     if (!allocated(v)) continue;
-    ++count_;
-    cover_[static_cast<std::size_t>(v)] += 1;
-    for (const int u : model.sees(v)) cover_[static_cast<std::size_t>(u)] += 2;
     const auto sv = static_cast<std::size_t>(v);
-    const CostModel::Near* nb = nearest(v);
-    nn_[sv] = nb != nullptr ? nb->v : -1;
-    nn_d_[sv] = nb != nullptr ? nb->d : std::numeric_limits<float>::infinity();
-    nn_c5_[sv] = nb != nullptr ? nb->c5 : model.far_c5();
+    ++count_;
+    level_mask_[sv] |= detail::kOnBit;
+    cover_[sv] += 1;
+    for (const int u : model.sees(v)) cover_[static_cast<std::size_t>(u)] += 2;
+    // v is within the horizon of u exactly when u is within v's (path distances are symmetric).
+    for (std::uint32_t i = model.near_begin_[sv]; i < model.near_begin_[sv + 1]; ++i) {
+      const std::uint32_t e = model.near_packed_[i];
+      const std::size_t u = e >> shift;
+      const std::uint32_t level = e & ((1U << shift) - 1);
+      ++level_count_[e];
+      level_mask_[u] |= 1U << level;
+    }
   }
   cost_ = model.total(on_);
 }
 
-double Allocation::delta_toggle(int v) const {
-  const auto& w = m_->weights();
-  const auto sv = static_cast<std::size_t>(v);
-  const auto& near = m_->near(v);
-  const auto& sees = m_->sees(v);
-  const std::uint8_t* on = on_.data();
-  const std::int32_t* cover = cover_.data();
-  double c5 = 0.0;
-  int charged = 0;  // vertices whose uncovered charge appears (+) or goes (-)
-  double d = 0.0;
-  if (on[sv] == 0) {
-    // v's own nearest robot: the first allocated vertex of near(v) (sorted by distance).
-    const CostModel::Near* own = nearest(v);
-    c5 += own != nullptr ? own->c5 : m_->far_c5();
-    // Robots for which v becomes the nearest (false for unallocated ones, see above).
-    for (const CostModel::Near& nb : near) {
-      const auto su = static_cast<std::size_t>(nb.v);
-      if (nb.d < nn_d_[su]) c5 += nb.c5 - nn_c5_[su];  // seldom (see toggle)
-    }
-    // Coverage: v and the vertices only v will see stop being charged.
-    charged -= static_cast<int>(cover[sv] == 0);
-    for (const int u : sees) charged -= static_cast<int>(cover[static_cast<std::size_t>(u)] == 0);
-    d = m_->static_weighted(v) + w[9] * c10_delta(+1);
-  } else {
-    c5 -= nn_c5_[sv];
-    for (const CostModel::Near& nb : near) {
-      if (nn_[static_cast<std::size_t>(nb.v)] != v) continue;
-      const auto su = static_cast<std::size_t>(nb.v);
-      const CostModel::Near* next = nearest(nb.v, v);
-      c5 += (next != nullptr ? next->c5 : m_->far_c5()) - nn_c5_[su];
-    }
-    charged += static_cast<int>(cover[sv] == 1);  // allocated, seen by no other
-    for (const int u : sees) charged += static_cast<int>(cover[static_cast<std::size_t>(u)] == 2);
-    d = -m_->static_weighted(v) + w[9] * c10_delta(-1);
-  }
-  return d + w[4] * (c5 + charged * m_->uncovered_cost());
-}
+double Allocation::delta_toggle(int v) const { return detail::AllocationOps::delta_toggle(*this, v); }
 
-double Allocation::toggle(int v) {
-  // One pass that applies the change and accumulates its delta (the same terms as
-  // delta_toggle), so an accepted move costs a single walk over v's neighbourhood.
-  const auto& w = m_->weights();
-  const auto sv = static_cast<std::size_t>(v);
-  const auto& near = m_->near(v);
-  const auto& sees = m_->sees(v);
-  double c5 = 0.0;
-  int charged = 0;
-  double d = 0.0;
-  if (on_[sv] == 0) {
-    const CostModel::Near* own = nearest(v);
-    on_[sv] = 1;
-    nn_[sv] = own != nullptr ? own->v : -1;
-    nn_d_[sv] = own != nullptr ? own->d : std::numeric_limits<float>::infinity();
-    nn_c5_[sv] = own != nullptr ? own->c5 : m_->far_c5();
-    c5 += nn_c5_[sv];
-    for (const CostModel::Near& nb : near) {
-      const auto su = static_cast<std::size_t>(nb.v);
-      // An allocated vertex that v is now nearest to. A branch: the compiler made the
-      // selects this was written with one anyway (conditional stores), and it is seldom
-      // taken (never for the unallocated majority), so the float product that added 0 for
-      // every other vertex is gone (the same sum: adding 0 changes nothing).
-      if (nb.d < nn_d_[su]) {
-        c5 += nb.c5 - nn_c5_[su];
-        nn_[su] = v;
-        nn_d_[su] = nb.d;
-        nn_c5_[su] = nb.c5;
-      }
-    }
-    charged -= static_cast<int>(cover_[sv] == 0);
-    cover_[sv] += 1;
-    for (const int u : sees) {
-      auto& c = cover_[static_cast<std::size_t>(u)];
-      charged -= static_cast<int>(c == 0);
-      c += 2;
-    }
-    d = m_->static_weighted(v) + w[9] * c10_delta(+1);
-    ++count_;
-  } else {
-    on_[sv] = 0;
-    c5 -= nn_c5_[sv];
-    nn_[sv] = -1;
-    nn_d_[sv] = kNoRobot;
-    nn_c5_[sv] = 0.0F;
-    for (const CostModel::Near& nb : near) {
-      const auto su = static_cast<std::size_t>(nb.v);
-      if (nn_[su] != v) continue;
-      const CostModel::Near* best = nearest(nb.v);  // v is off already
-      const float nc5 = best != nullptr ? best->c5 : m_->far_c5();
-      c5 += nc5 - nn_c5_[su];
-      nn_[su] = best != nullptr ? best->v : -1;
-      nn_d_[su] = best != nullptr ? best->d : std::numeric_limits<float>::infinity();
-      nn_c5_[su] = nc5;
-    }
-    cover_[sv] -= 1;
-    charged += static_cast<int>(cover_[sv] == 0);
-    for (const int u : sees) {
-      auto& c = cover_[static_cast<std::size_t>(u)];
-      c -= 2;
-      charged += static_cast<int>(c == 0);
-    }
-    d = -m_->static_weighted(v) + w[9] * c10_delta(-1);
-    --count_;
-  }
-  const double delta = d + w[4] * (c5 + charged * m_->uncovered_cost());
-  cost_ += delta;
-  return delta;
-}
+double Allocation::toggle(int v) { return detail::AllocationOps::toggle(*this, v); }
 
 }  // namespace centibots::spare

@@ -1,102 +1,79 @@
-// Allocation::delta_relocate: the local delta of a robot moving u -> v (the annealer's
-// relocation move), evaluated without applying it. The same terms as toggle(u) followed by
-// toggle(v) (costs.cpp), over near(u), near(v), sees(u) and sees(v) only.
+// Allocation::delta_relocate: the local delta of a robot moving u -> v, evaluated without
+// applying it: the same terms as toggle(u) followed by toggle(v) (costs.cpp), over the
+// vertices whose c5 counts or coverage either toggle touches. The annealer and the descents
+// toggle u out and evaluate v instead (cheaper there); this is the reference for tests and
+// callers that must not change the allocation.
 #include <algorithm>
-#include <limits>
+#include <bit>
 
 #include "centibots/spare/costs.hpp"
 
 namespace centibots::spare {
 
 double Allocation::delta_relocate(int u, int v) const {
-  const auto n = on_.size();
-  if (mark_.size() != n) {
-    mark_.assign(n, 0);
-    seen_mark_.assign(n, 0);
-    via_v_d_.assign(n, 0.0F);
-    via_v_c5_.assign(n, 0.0F);
-    seen_change_.assign(n, 0);
-  }
-  if (++stamp_ == 0) {  // wrapped: reset the marks once
-    std::fill(mark_.begin(), mark_.end(), 0);
-    std::fill(seen_mark_.begin(), seen_mark_.end(), 0);
-    stamp_ = 1;
-  }
+  const CostModel& m = *m_;
   const auto su = static_cast<std::size_t>(u);
   const auto sv = static_cast<std::size_t>(v);
-  const float far = m_->far_c5();
-  double c5 = -nn_c5_[su];  // u's own term goes
-  // v's own nearest robot (u excluded), and robots for which v becomes the nearest.
-  bool own = false;
-  for (const CostModel::Near& nb : m_->near(v)) {
-    const auto sw = static_cast<std::size_t>(nb.v);
-    if (on_[sw] == 0 || nb.v == u) continue;
-    if (!own) {
-      c5 += nb.c5;
-      own = true;
+  const int shift = m.level_shift_;
+  const std::uint32_t level_of = (1U << shift) - 1;
+  const std::uint32_t far_bit = 1U << m.levels_;
+  const auto c5_of_mask = [&](std::uint32_t mask) {
+    return static_cast<double>(m.level_c5_[static_cast<std::size_t>(std::countr_zero(mask | far_bit))]);
+  };
+  const std::uint32_t* packed = m.near_packed_.data();
+  const std::uint32_t* u_begin = packed + m.near_begin_[su];
+  const std::uint32_t* u_end = packed + m.near_begin_[su + 1];
+  const std::uint32_t* v_begin = packed + m.near_begin_[sv];
+  const std::uint32_t* v_end = packed + m.near_begin_[sv + 1];
+  // x's mask with u's robot gone and v's added.
+  const auto mask_after = [&](std::size_t x) {
+    std::uint32_t mask = level_mask_[x];
+    for (const std::uint32_t* e = u_begin; e != u_end; ++e) {
+      if ((*e >> shift) != x) continue;
+      const std::uint32_t level = *e & level_of;
+      if (level_count_[*e] == 1) mask &= ~(1U << level);
     }
-    mark_[sw] = stamp_;
-    via_v_d_[sw] = nb.d;
-    via_v_c5_[sw] = nb.c5;
-    if (nn_[sw] != u && nb.d < nn_d_[sw]) c5 += nb.c5 - nn_c5_[sw];
-  }
-  if (!own) c5 += far;
-  // Robots whose nearest was u: their next nearest, or v when that is nearer.
-  for (const CostModel::Near& nb : m_->near(u)) {
-    const auto sw = static_cast<std::size_t>(nb.v);
-    if (on_[sw] == 0 || nn_[sw] != u) continue;
-    float d2 = std::numeric_limits<float>::infinity();
-    float c2 = far;
-    for (const CostModel::Near& nb2 : m_->near(nb.v)) {
-      if (nb2.v != u && on_[static_cast<std::size_t>(nb2.v)] != 0) {
-        d2 = nb2.d;
-        c2 = nb2.c5;
-        break;
-      }
+    for (const std::uint32_t* e = v_begin; e != v_end; ++e) {
+      if ((*e >> shift) == x) mask |= 1U << (*e & level_of);
     }
-    if (mark_[sw] == stamp_ && via_v_d_[sw] < d2) c2 = via_v_c5_[sw];
-    c5 += c2 - nn_c5_[sw];
+    return mask;
+  };
+  double c5 = -c5_of_mask(level_mask_[su]) + c5_of_mask(mask_after(sv));
+  // Every other robot whose counts change (once each: one in both lists is skipped in v's).
+  for (const std::uint32_t* e = u_begin; e != u_end; ++e) {
+    const std::size_t x = *e >> shift;
+    if (x == su || x == sv || on_[x] == 0) continue;
+    c5 += c5_of_mask(mask_after(x)) - c5_of_mask(level_mask_[x]);
   }
-  // Coverage: a vertex is charged when unallocated and seen by no robot.
-  const double unc = m_->uncovered_cost();
+  for (const std::uint32_t* e = v_begin; e != v_end; ++e) {
+    const std::size_t x = *e >> shift;
+    if (x == su || x == sv || on_[x] == 0) continue;
+    if (std::any_of(u_begin, u_end, [&](std::uint32_t f) { return (f >> shift) == x; })) continue;
+    c5 += c5_of_mask(mask_after(x)) - c5_of_mask(level_mask_[x]);
+  }
+  // Coverage: a vertex is charged when unallocated and seen by no robot; only u, v and what
+  // either sees can change.
+  const double unc = m.uncovered_cost();
   if (unc != 0.0) {
-    for (const int x : m_->sees(u)) {
+    const auto& su_sees = m.sees(u);
+    const auto& sv_sees = m.sees(v);
+    const auto in = [](const std::vector<int>& list, int x) { return std::find(list.begin(), list.end(), x) != list.end(); };
+    const auto charged_change = [&](int x) {
       const auto sx = static_cast<std::size_t>(x);
-      if (seen_mark_[sx] != stamp_) {
-        seen_mark_[sx] = stamp_;
-        seen_change_[sx] = 0;
-      }
-      --seen_change_[sx];
-    }
-    for (const int x : m_->sees(v)) {
-      const auto sx = static_cast<std::size_t>(x);
-      if (seen_mark_[sx] != stamp_) {
-        seen_mark_[sx] = stamp_;
-        seen_change_[sx] = 0;
-      }
-      ++seen_change_[sx];
-    }
-    const auto charged_change = [&](std::size_t x) {
-      const int change = seen_mark_[x] == stamp_ ? seen_change_[x] : 0;
-      const int seen_by = cover_[x] >> 1;
-      const bool was = cover_[x] == 0;
-      const bool on_after = x == sv ? true : (x == su ? false : on_[x] != 0);
-      const bool now = seen_by + change == 0 && !on_after;
-      return static_cast<double>(now) - static_cast<double>(was);
+      const int seen_by = (cover_[sx] >> 1) - static_cast<int>(in(su_sees, x)) + static_cast<int>(in(sv_sees, x));
+      const bool on_after = x == v || (x != u && on_[sx] != 0);
+      return static_cast<double>(seen_by == 0 && !on_after) - static_cast<double>(cover_[sx] == 0);
     };
-    // Every vertex whose charge can change: u, v and what either sees (once each).
-    double charged = charged_change(su) + charged_change(sv);
-    for (const auto* list : {&m_->sees(u), &m_->sees(v)}) {
-      for (const int x : *list) {
-        const auto sx = static_cast<std::size_t>(x);
-        if (sx == su || sx == sv || seen_change_[sx] == std::numeric_limits<std::int32_t>::min()) continue;
-        charged += charged_change(sx);
-        seen_change_[sx] = std::numeric_limits<std::int32_t>::min();  // counted
-      }
+    double charged = charged_change(u) + charged_change(v);
+    for (const int x : su_sees) {
+      if (x != u && x != v) charged += charged_change(x);
+    }
+    for (const int x : sv_sees) {
+      if (x != u && x != v && !in(su_sees, x)) charged += charged_change(x);
     }
     c5 += unc * charged;
   }
-  return m_->static_weighted(v) - m_->static_weighted(u) + m_->weights()[4] * c5;
+  return m.static_weighted(v) - m.static_weighted(u) + m.weights()[4] * c5;
 }
 
 }  // namespace centibots::spare

@@ -8,6 +8,7 @@
 #include "centibots/common/rng.hpp"
 #include "centibots/spare/annealer.hpp"
 #include "centibots/spare/costs.hpp"
+#include "allocation_ops.hpp"
 
 namespace centibots::spare::detail {
 
@@ -27,13 +28,28 @@ class Tracked {
     }
   }
   double toggle(int v) {
-    const double d = a.toggle(v);
+    const double d = AllocationOps::toggle(a, v);
     if (a.allocated(v)) {
       add(v);
     } else {
       remove(v);
     }
     return d;
+  }
+  /// Adds v to the robot list when it is not there, else removes it, leaving the allocation
+  /// as it is: detail::cheapest_subset reads a vertex's toggles as deltas but keeps the list
+  /// in the order the toggles would have left it (the random picks read it), so a seed gives
+  /// the placement it gave when they were toggles. Between calls the list and the allocation
+  /// may disagree; the caller makes them agree again.
+  /// a.delta_toggle(v) and a.toggle(v) (the list left as it is), inline
+  [[nodiscard]] double delta_toggle(int v) const { return AllocationOps::delta_toggle(a, v); }
+  double toggle_unlisted(int v) { return AllocationOps::toggle(a, v); }
+  void relist(int v) {
+    if (pos_[static_cast<std::size_t>(v)] < 0) {
+      add(v);
+    } else {
+      remove(v);
+    }
   }
   int random_allocated(Fast& f) const { return list_[static_cast<std::size_t>(f.below(static_cast<int>(list_.size())))]; }
   [[nodiscard]] bool any() const { return !list_.empty(); }

@@ -401,9 +401,9 @@ TEST_F(Annealer, PolishLeavesNoImprovingToggleOrRelocation) {
   }
 }
 
-// Allocation keeps each robot's nearest robot and each vertex's seen count (packed with its
-// own flag) incrementally, and leaves unallocated vertices with a sentinel nearest distance
-// the inner loops rely on (no test of on_ there). Through a long random walk of toggles on the office's TG, in both
+// Allocation keeps, for every vertex, its robots within c5's horizon counted per c5 level
+// with a bit per non-empty level and one for its own flag, and each vertex's seen count
+// (packed with its own flag), incrementally. Through a long random walk of toggles on the office's TG, in both
 // missions, every toggle delta must equal that of an allocation rebuilt from the same flags
 // and the full recomputation (and so must a relocation's, delta_relocate, onto each free
 // vertex next to a robot), and the tracked cost must stay exact.

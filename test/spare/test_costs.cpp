@@ -143,8 +143,8 @@ TEST(CostsDefaults, SearchSendsARobotToAnUnseenDeadEndRoomBeyondTheCount) {
   EXPECT_EQ(anneal(m, AnnealOptions{}, 1)->alloc[3], 1);
 }
 
-// The incremental deltas multiply c5's costs by 0 or 1 (costs.cpp); an infinite cost would
-// make that NaN, so validation names it instead.
+// The incremental deltas subtract c5's costs from each other (costs.cpp); an infinite cost
+// would make that NaN, so validation names it instead.
 TEST(CostsConfig, NonFiniteC5CostsAreRejected) {
   CostParams p;
   ConfigErrors ok;
@@ -158,6 +158,73 @@ TEST(CostsConfig, NonFiniteC5CostsAreRejected) {
   for (const char* k : {"costs.c5_intervals[1].cost", "costs.c5_far_cost", "costs.c5_uncovered_cost"}) {
     EXPECT_NE(e.to_string().find(k), std::string::npos) << k << " in " << e.to_string();
   }
+}
+
+// Allocation tracks c5 by level (costs.hpp): the level of a distance must be the interval
+// c5_of picks, and the far level past the last bound.
+TEST_F(Costs, C5LevelsAreTheIntervalsC5Picks) {
+  const CostModel m(g, f, only(5), p, {});
+  ASSERT_EQ(m.c5_levels(), static_cast<int>(p.c5_intervals.size()));
+  for (int i = 0; i <= 500; ++i) {
+    const double d = 0.01 * i;
+    const int level = m.c5_level(d);
+    ASSERT_GE(level, 0);
+    ASSERT_LE(level, m.c5_levels());
+    const double expected = level < m.c5_levels() ? p.c5_intervals[static_cast<std::size_t>(level)].cost : p.c5_far_cost;
+    EXPECT_EQ(m.c5_of(d), expected) << "d = " << d;
+  }
+  EXPECT_EQ(m.c5_level(std::numeric_limits<double>::infinity()), m.c5_levels());
+}
+
+// A level per interval, a bit per level: the most intervals validation allows and a single
+// one must give exact deltas (toggle, delta_toggle, delta_relocate) through a random walk.
+TEST_F(Costs, IncrementalDeltasAreExactForAnyNumberOfIntervals) {
+  for (const int intervals : {1, 2, kMaxC5Levels}) {
+    p.c5_intervals.clear();
+    for (int j = 0; j < intervals; ++j) {
+      // bounds from -0.95 up to 1.0 ((d - R) / R for d up to 4 m with R = 2 m), costs all different
+      const double bound = intervals == 1 ? 0.0 : -0.95 + 1.95 * j / (intervals - 1);
+      p.c5_intervals.push_back({bound, static_cast<double>((j * 7) % 11) - 5.0});
+    }
+    p.c5_far_cost = 3.0;
+    p.c5_uncovered_cost = 2.0;
+    ConfigErrors errors;
+    validate(p, "costs", errors);
+    ASSERT_TRUE(errors.empty()) << errors.to_string();
+    std::vector<std::vector<int>> sees = {{1}, {0, 2}, {1, 3, 5}, {2, 4}, {3}, {2}};
+    MissionFacts mf;
+    mf.sees = &sees;
+    const CostModel m(g, f, {0, 0, 0, 0, 3, 0, 0, 1, 0, 2}, p, mf);
+    Allocation a(m, alloc_of({0, 2}));
+    Rng rng = make_rng(static_cast<std::uint64_t>(intervals), "levels");
+    for (int i = 0; i < 400; ++i) {
+      const int v = static_cast<int>(rng() % 6);
+      std::vector<std::uint8_t> alt = a.flags();
+      alt[static_cast<std::size_t>(v)] ^= 1;
+      const double full = m.total(alt) - m.total(a.flags());
+      EXPECT_NEAR(a.delta_toggle(v), full, 1e-9) << intervals << " intervals, vertex " << v;
+      const int u = static_cast<int>(rng() % 6);
+      if (a.allocated(u) && !a.allocated(v)) {
+        std::vector<std::uint8_t> moved = a.flags();
+        moved[static_cast<std::size_t>(u)] = 0;
+        moved[static_cast<std::size_t>(v)] = 1;
+        EXPECT_NEAR(a.delta_relocate(u, v), m.total(moved) - m.total(a.flags()), 1e-9) << intervals << ": " << u << " -> " << v;
+      }
+      EXPECT_NEAR(a.toggle(v), full, 1e-9);
+      EXPECT_NEAR(a.cost(), m.total(a.flags()), 1e-9);
+    }
+  }
+}
+
+// A bit per level and one for "allocated" in a 32-bit word: more intervals are a
+// configuration error naming the key.
+TEST(CostsConfig, TooManyC5IntervalsAreRejected) {
+  CostParams p;
+  p.c5_intervals.clear();
+  for (int j = 0; j <= kMaxC5Levels; ++j) p.c5_intervals.push_back({-0.9 + 0.01 * j, 1.0});
+  ConfigErrors e;
+  validate(p, "costs", e);
+  EXPECT_NE(e.to_string().find("costs.c5_intervals"), std::string::npos) << e.to_string();
 }
 
 TEST_F(Costs, IncrementalDeltasMatchFullRecomputation) {

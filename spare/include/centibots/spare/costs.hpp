@@ -32,7 +32,15 @@
 
 namespace centibots::spare {
 
+namespace detail {
+struct AllocationOps;  // Allocation's inner loops, inline for the annealer (src/allocation_ops.hpp)
+}
+
 constexpr int kCostCount = 10;
+/// c5 intervals an allocation can track (a bit each, see Allocation)
+constexpr int kMaxC5Levels = 30;
+/// Allocation's count stride (as a shift) whenever c5 has at most 4 intervals
+constexpr int kFixedLevelShift = 2;
 /// w[0] is w1 ... w[9] is w10.
 using CostWeights = std::array<double, kCostCount>;
 
@@ -93,6 +101,11 @@ class CostModel {
   /// the reverse lists: vertices u with v in near(u), and vertices u with v in sees(u)
   [[nodiscard]] const std::vector<int>& near_rev(int v) const { return near_rev_[static_cast<std::size_t>(v)]; }
   [[nodiscard]] const std::vector<int>& seen_from(int v) const { return seen_from_[static_cast<std::size_t>(v)]; }
+  /// c5's intervals as levels: 0 .. c5_levels() - 1 the intervals in order, c5_levels() the
+  /// far cost (beyond the last bound); at most kMaxC5Levels intervals
+  [[nodiscard]] int c5_levels() const { return levels_; }
+  /// the level of a distance (what c5_of(d) picks)
+  [[nodiscard]] int c5_level(double d) const;
   [[nodiscard]] double uncovered_cost() const { return params_.c5_uncovered_cost; }
   [[nodiscard]] const CostWeights& weights() const { return w_; }
   [[nodiscard]] int desired_robots() const { return params_.desired_robots; }
@@ -114,10 +127,36 @@ class CostModel {
   std::vector<std::vector<int>> sees_;
   std::vector<std::vector<int>> near_rev_;
   std::vector<std::vector<int>> seen_from_;
+  // Allocation's inner loops read these flat copies: per v, the u with v in near(u), as
+  // (u << level_shift_ | the level of u's distance to v) where that level is not the far one,
+  // which is also the index of u's count at that level; sees(v)
+  friend class Allocation;
+  friend struct detail::AllocationOps;
+  int levels_ = 0;
+  int level_shift_ = 0;  // bits for a level below the far one, at least kFixedLevelShift
+  std::array<std::uint32_t, 32> level_bit_{};    // 1 << level
+  std::array<std::uint32_t, 32> level_below_{};  // the bits of levels 0..level and bit 31 ("allocated")
+  std::array<float, 32> level_c5_{};  // c5 per level, index levels_ = far
+  std::vector<std::uint32_t> near_begin_;  // n + 1 offsets
+  std::vector<std::uint32_t> near_packed_;
+  std::vector<std::uint32_t> sees_begin_;
+  std::vector<std::int32_t> sees_flat_;
 };
 
 /// An allocation with the bookkeeping for local deltas: toggling v touches only v and the
 /// vertices within c5's horizon (never a full recomputation).
+///
+/// c5 of an allocated vertex depends only on the interval of its nearest robot, so instead
+/// of each robot's nearest robot (which a removal must search for again, robot by robot) it
+/// keeps, for every vertex u, how many robots of near(u) lie in each interval and a bit per
+/// non-empty interval: c5(u) is the cost of the lowest set bit. A toggle of v then adds or
+/// subtracts one in each neighbour's count at the level precomputed for the pair, with no
+/// search and one branch, seldom taken (a robot whose c5 changes): more instructions than
+/// the nearest-robot bookkeeping (+20 % over an annealing of willow_garage, callgrind) but a
+/// fifth fewer mispredicted branches; the annealing took 5-20 % less thread CPU time
+/// (interleaved runs on the shared 2-core machine, the spread is its load), with the same
+/// placement for every seed, bit for bit. The deltas are those of a full recomputation,
+/// exactly (allocation_ops.hpp).
 class Allocation {
  public:
   Allocation(const CostModel& model, std::vector<std::uint8_t> alloc);
@@ -130,49 +169,28 @@ class Allocation {
   /// toggles v; returns the delta
   double toggle(int v);
   /// C' - C for moving the robot on u (allocated) to v (not allocated), without changing
-  /// anything: one walk over both neighbourhoods instead of toggling u out and back
+  /// anything
   [[nodiscard]] double delta_relocate(int u, int v) const;
 
  private:
-  // Inline: the annealer's inner loop calls it on every pick.
+  friend struct detail::AllocationOps;
   [[nodiscard]] double c10_delta(int change) const {
     const int want = m_->desired_robots();
     return std::abs(want - (count_ + change)) - std::abs(want - count_);
   }
-  // nearest allocated vertex other than v and `except` (null: none), from near(v). Inline:
-  // every toggle of a robot calls it for each robot whose nearest that was.
-  [[nodiscard]] const CostModel::Near* nearest(int v, int except) const {
-    for (const CostModel::Near& nb : m_->near(v)) {
-      if (nb.v != except && on_[static_cast<std::size_t>(nb.v)] != 0) return &nb;
-    }
-    return nullptr;
-  }
-  // nearest(v, -1) without the compare per vertex (most callers have no exception)
-  [[nodiscard]] const CostModel::Near* nearest(int v) const {
-    const std::uint8_t* on = on_.data();
-    for (const CostModel::Near& nb : m_->near(v)) {
-      if (on[static_cast<std::size_t>(nb.v)] != 0) return &nb;
-    }
-    return nullptr;
-  }
 
   const CostModel* m_;
   std::vector<std::uint8_t> on_;
-  std::vector<std::int32_t> nn_;  // nearest allocated neighbour of allocated vertices
-  std::vector<float> nn_d_;
-  std::vector<float> nn_c5_;  // c5 of allocated vertices (cached)
+  // per vertex u and c5 interval j (index u << CostModel::level_shift_ | j): allocated
+  // vertices of near(u) whose distance to u falls in interval j
+  std::vector<std::int32_t> level_count_;
+  // per vertex, bit j set when level_count_ of interval j is not 0, and bit 31 when allocated
+  std::vector<std::uint32_t> level_mask_;
   // per vertex, 2 x (how many allocated vertices see it) + (1 when allocated): 0 exactly when
   // the vertex is charged c5's deallocate value, so the coverage loops read one array
   std::vector<std::int32_t> cover_;
   int count_ = 0;
   double cost_ = 0.0;
-  // delta_relocate's scratch, stamped per call (no clearing)
-  mutable std::vector<std::uint32_t> mark_;
-  mutable std::vector<std::uint32_t> seen_mark_;
-  mutable std::vector<float> via_v_d_;
-  mutable std::vector<float> via_v_c5_;
-  mutable std::vector<std::int32_t> seen_change_;
-  mutable std::uint32_t stamp_ = 0;
 };
 
 }  // namespace centibots::spare

@@ -1,0 +1,170 @@
+#pragma once
+// Allocation's toggle and toggle delta, inline: the annealer's picks and the descents' Gray
+// walks (tracked.hpp) call them millions of times per second, and each is a short walk over
+// one vertex's c5 neighbours and what it sees (costs.hpp explains the bookkeeping).
+// Allocation::toggle and delta_toggle are these, out of line, for everyone else.
+#include <array>
+#include <bit>
+#include <cstdint>
+
+#include "centibots/spare/costs.hpp"
+
+namespace centibots::spare::detail {
+
+// In Allocation::level_mask_, above every level bit and the far bit: the vertex is allocated
+// (so "a robot whose c5 changes" is one compare on one word).
+constexpr std::uint32_t kOnBit = 1U << 31;
+static_assert(kMaxC5Levels < 31, "the far bit must stay below kOnBit");
+
+// c5 of a vertex whose non-empty levels are `mask`: the lowest one, or the far level.
+inline float c5_of_mask(const std::array<float, 32>& level_c5, std::uint32_t mask, std::uint32_t far_bit) {
+  return level_c5[static_cast<std::size_t>(std::countr_zero(mask | far_bit))];
+}
+
+// With a fixed level shift (c5 with up to 4 intervals, the shipped ones have 3), the entry
+// decoding is constant shifts and masks (a shift by a variable count is 2 or 3 uops on x86).
+struct AllocationOps {
+  static double delta_toggle(const Allocation& a, int v) {
+    return a.m_->level_shift_ == kFixedLevelShift ? delta_toggle_with<true>(a, v) : delta_toggle_with<false>(a, v);
+  }
+  static double toggle(Allocation& a, int v) {
+    return a.m_->level_shift_ == kFixedLevelShift ? toggle_with<true>(a, v) : toggle_with<false>(a, v);
+  }
+  template <bool kFixed>
+  static double delta_toggle_with(const Allocation& a, int v);
+  template <bool kFixed>
+  static double toggle_with(Allocation& a, int v);
+};
+
+// The deltas below add the same terms as a full recomputation (costs.cpp, breakdown); with
+// the costs we ship (small integers and halves) they are exact in any order, so the
+// decisions are those a full recomputation would take.
+template <bool kFixed>
+inline double AllocationOps::delta_toggle_with(const Allocation& a, int v) {
+  const CostModel& m = *a.m_;
+  const auto& w = m.weights();
+  const auto sv = static_cast<std::size_t>(v);
+  const std::uint8_t* on = a.on_.data();
+  const std::int32_t* cover = a.cover_.data();
+  const std::uint32_t* mask = a.level_mask_.data();
+  const std::int32_t* count = a.level_count_.data();
+  const int shift = kFixed ? kFixedLevelShift : m.level_shift_;
+  const auto& level_bit = m.level_bit_;
+  const auto& level_below = m.level_below_;
+  const std::uint32_t level_of = (1U << shift) - 1;
+  const std::uint32_t far_bit = 1U << m.levels_;
+  const auto& table = m.level_c5_;
+  const std::uint32_t* e = m.near_packed_.data() + m.near_begin_[sv];
+  const std::uint32_t* e_end = m.near_packed_.data() + m.near_begin_[sv + 1];
+  const std::int32_t* x = m.sees_flat_.data() + m.sees_begin_[sv];
+  const std::int32_t* x_end = m.sees_flat_.data() + m.sees_begin_[sv + 1];
+  double c5 = c5_of_mask(table, mask[sv], far_bit);  // v's own term, + when added, - when removed
+  int charged = 0;  // vertices whose uncovered charge appears (+) or goes (-)
+  double d = 0.0;
+  if (on[sv] == 0) {
+    // Each robot u near v: its c5 with v's level set.
+    for (; e != e_end; ++e) {
+      const std::size_t u = *e >> shift;
+      const std::uint32_t level = *e & level_of;
+      const std::uint32_t before = mask[u];
+      if ((before & level_below[level]) == kOnBit) c5 += table[level] - c5_of_mask(table, before, far_bit);
+    }
+    // Coverage: v and the vertices only v will see stop being charged.
+    charged -= static_cast<int>(cover[sv] == 0);
+    for (; x != x_end; ++x) charged -= static_cast<int>(cover[*x] == 0);
+    d = m.static_weighted(v) + w[9] * a.c10_delta(+1);
+  } else {
+    c5 = -c5;
+    // Each robot u near v: its c5 with v's level cleared when v was its only robot there.
+    for (; e != e_end; ++e) {
+      const std::size_t u = *e >> shift;
+      const std::uint32_t level = *e & level_of;
+      const std::uint32_t cleared = (0U - static_cast<std::uint32_t>(count[*e] == 1)) & level_bit[level];
+      const std::uint32_t before = mask[u];
+      if ((before & level_below[level]) == (kOnBit | cleared)) c5 += c5_of_mask(table, before & ~cleared, far_bit) - table[level];
+    }
+    charged += static_cast<int>(cover[sv] == 1);  // allocated, seen by no other
+    for (; x != x_end; ++x) charged += static_cast<int>(cover[*x] == 2);
+    d = -m.static_weighted(v) + w[9] * a.c10_delta(-1);
+  }
+  return d + w[4] * (c5 + charged * m.uncovered_cost());
+}
+
+template <bool kFixed>
+inline double AllocationOps::toggle_with(Allocation& a, int v) {
+  // One pass that applies the change and accumulates its delta (the same terms as
+  // delta_toggle), so an accepted move costs a single walk over v's neighbourhood.
+  const CostModel& m = *a.m_;
+  const auto& w = m.weights();
+  const auto sv = static_cast<std::size_t>(v);
+  const std::uint8_t* on = a.on_.data();
+  std::int32_t* cover = a.cover_.data();
+  std::uint32_t* mask = a.level_mask_.data();
+  std::int32_t* count = a.level_count_.data();
+  const int shift = kFixed ? kFixedLevelShift : m.level_shift_;
+  const auto& level_bit = m.level_bit_;
+  const auto& level_below = m.level_below_;
+  const std::uint32_t level_of = (1U << shift) - 1;
+  const std::uint32_t far_bit = 1U << m.levels_;
+  const auto& table = m.level_c5_;
+  const std::uint32_t* e = m.near_packed_.data() + m.near_begin_[sv];
+  const std::uint32_t* e_end = m.near_packed_.data() + m.near_begin_[sv + 1];
+  const std::int32_t* x = m.sees_flat_.data() + m.sees_begin_[sv];
+  const std::int32_t* x_end = m.sees_flat_.data() + m.sees_begin_[sv + 1];
+  double c5 = c5_of_mask(table, mask[sv], far_bit);
+  int charged = 0;
+  double d = 0.0;
+  if (on[sv] == 0) {
+    for (; e != e_end; ++e) {
+      const std::size_t u = *e >> shift;
+      const std::uint32_t level = *e & level_of;
+      const std::uint32_t before = mask[u];
+      mask[u] = before | level_bit[level];
+      ++count[*e];
+      // A robot's c5 changes only when v is nearer than its nearest (no level at or below
+      // v's set): seldom, so one branch on one compare.
+      if ((before & level_below[level]) == kOnBit) c5 += table[level] - c5_of_mask(table, before, far_bit);
+    }
+    charged -= static_cast<int>(cover[sv] == 0);
+    cover[sv] += 1;
+    for (; x != x_end; ++x) {
+      std::int32_t& c = cover[*x];
+      charged -= static_cast<int>(c == 0);
+      c += 2;
+    }
+    d = m.static_weighted(v) + w[9] * a.c10_delta(+1);
+    a.on_[sv] = 1;
+    mask[sv] |= kOnBit;
+    ++a.count_;
+  } else {
+    c5 = -c5;
+    for (; e != e_end; ++e) {
+      const std::size_t u = *e >> shift;
+      const std::uint32_t level = *e & level_of;
+      const std::uint32_t before = mask[u];
+      const std::int32_t left = --count[*e];
+      const std::uint32_t cleared = (0U - static_cast<std::uint32_t>(left == 0)) & level_bit[level];  // bit or 0
+      const std::uint32_t after = before & ~cleared;
+      mask[u] = after;
+      // Changes only when v was alone at the robot's lowest level (bit set, as v is counted:
+      // equality needs cleared == bit).
+      if ((before & level_below[level]) == (kOnBit | cleared)) c5 += c5_of_mask(table, after, far_bit) - table[level];
+    }
+    cover[sv] -= 1;
+    charged += static_cast<int>(cover[sv] == 0);
+    for (; x != x_end; ++x) {
+      std::int32_t& c = cover[*x];
+      c -= 2;
+      charged += static_cast<int>(c == 0);
+    }
+    d = -m.static_weighted(v) + w[9] * a.c10_delta(-1);
+    a.on_[sv] = 0;
+    mask[sv] &= ~kOnBit;
+    --a.count_;
+  }
+  const double delta = d + w[4] * (c5 + charged * m.uncovered_cost());
+  a.cost_ += delta;
+  return delta;
+}
+
+}  // namespace centibots::spare::detail
