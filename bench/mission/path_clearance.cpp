@@ -5,7 +5,10 @@
 // A leg closer than the body radius makes the robot bump (and stall) on a wall corner.
 // With --drive it also drives one AmigoBot body along each planned path in sim_world (its
 // waypoint follower, its collision checks) from goal to goal, and counts the wall bumps, the
-// closest the body's centre came to a wall and the mean speed (issue 5: corner speed).
+// closest the body's centre came to a wall and the mean speed (issue 5: corner speed);
+// path_speed_mps is the planned polylines' length over the time of the legs that ended on
+// their goal (a stuck body's rocking and restart count in neither). The body's battery is
+// made to outlast the run (400 legs drained a charge: the body stopped for good).
 // Prints one JSON line.
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -78,6 +81,12 @@ struct DriveStats {
   double drive_s = 0.0;
   double drove_m = 0.0;
   double min_clearance_m = 1e9;  ///< of the body's centre from the nearest wall square
+  /// Legs that ended on their goal (not stuck): their planned polylines' length and time.
+  /// path_m / path_s is the speed along the path, which counts neither a stuck body's
+  /// rocking nor its restart.
+  int done_legs = 0;
+  double path_m = 0.0;
+  double path_s = 0.0;
 };
 
 /// Drives one body of `type` through `goals` in sim_world (no other robots): plans each leg
@@ -102,6 +111,10 @@ DriveStats drive(const OccupancyGrid& raw, const centibots::robot::PathPlanner& 
     const bool clips = polyline_clearance(raw, here, path->waypoints_m, window) < type.radius_m;
     out.clipped_legs += clips ? 1 : 0;
     w.set_waypoints(id, path->waypoints_m);
+    double poly_m = 0.0;
+    Eigen::Vector2d a = here;
+    for (const auto& b : path->waypoints_m) poly_m += (b - a).norm(), a = b;
+    bool stuck = false;
     bool bumped = false;
     const double t0 = w.time_s();
     Eigen::Vector2d prev = here;
@@ -127,12 +140,24 @@ DriveStats drive(const OccupancyGrid& raw, const centibots::robot::PathPlanner& 
       still_ticks = moved < 1e-3 && s.bumped_wall ? still_ticks + 1 : 0;
       if (still_ticks >= 50 || k + 1 == 20000) {
         ++out.stuck_legs;
+        stuck = true;
+        if (verbose) {
+          std::cerr << "stuck leg " << i << " at " << prev.transpose() << " yaw " << w.robot(id)->pose.yaw_rad
+                    << " from " << here.transpose() << " wps:";
+          for (auto& q : path->waypoints_m) std::cerr << " (" << q.x() << "," << q.y() << ")";
+          std::cerr << "\n";
+        }
         w.kill(id);
         if (!w.add_robot(++id, type, {goals[i].x(), goals[i].y(), 0.0})) return out;
         break;
       }
     }
     out.drive_s += w.time_s() - t0;
+    if (!stuck) {
+      ++out.done_legs;
+      out.path_m += poly_m;
+      out.path_s += w.time_s() - t0;
+    }
     if (bumped) ++out.legs_with_bump;
     if (bumped && clips) ++out.clipped_legs_with_bump;
   }
@@ -202,6 +227,7 @@ int main(int argc, char** argv) {
   if (drive_paths) {
     auto type = centibots::world::amigobot();
     type.radius_m = radius_m;
+    type.battery.capacity_j *= 1000.0;  // 400 legs outlast a charge: the body would stop
     if (tolerance_m > 0.0) type.waypoint_tolerance_m = tolerance_m;
     const DriveStats d = drive(*raw, planner, type, goals, window, verbose);
     std::cout << ", \"drive\": {\"legs\": " << d.legs << ", \"legs_with_wall_bump\": " << d.legs_with_bump
@@ -210,7 +236,8 @@ int main(int argc, char** argv) {
               << ", \"wall_bump_ticks\": " << d.bump_ticks << ", \"stuck_legs\": " << d.stuck_legs
               << ", \"drive_s\": " << d.drive_s << ", \"drove_m\": " << d.drove_m
               << ", \"mean_speed_mps\": " << d.drove_m / std::max(d.drive_s, 1e-9)
-              << ", \"min_centre_clearance_m\": " << d.min_clearance_m << "}";
+              << ", \"min_centre_clearance_m\": " << d.min_clearance_m << ", \"done_legs\": " << d.done_legs
+              << ", \"path_speed_mps\": " << d.path_m / std::max(d.path_s, 1e-9) << "}";
   }
   std::cout << "}\n";
   return 0;

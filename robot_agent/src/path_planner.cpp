@@ -1,8 +1,11 @@
 #include "centibots/robot/path_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <algorithm>
+#include <utility>
+
+#include "centibots/common/inflation.hpp"
 
 namespace centibots::robot {
 
@@ -16,6 +19,141 @@ PathPlanner::PathPlanner(OccupancyGrid inflated, double snap_radius_m)
   // of its time here, issue 5's >= 50x real time).
   for (int y = 0; y < grid_.height(); ++y)
     for (int x = 0; x < grid_.width(); ++x) free_[padded({x, y})] = grid_.is_free({x, y}) ? 1 : 0;
+  // square_free_[padded(x, y)]: the four cells (x, y) .. (x + 1, y + 1) all free.
+  square_free_.assign(free_.size(), 0);
+  for (int y = -1; y < grid_.height(); ++y)
+    for (int x = -1; x < grid_.width(); ++x) {
+      const std::size_t k = padded({x, y});
+      square_free_[k] = free_[k] & free_[k + 1] & free_[k + static_cast<std::size_t>(stride_)] &
+                        free_[k + static_cast<std::size_t>(stride_) + 1];
+    }
+  // Room: the exact distance transform of the inflated walls (unknown counts as wall), in
+  // cells; a map without walls leaves it unbounded.
+  room_.assign(free_.size(), 0.0F);
+  const std::vector<float> room = obstacle_distance_m(grid_);
+  const auto res = static_cast<float>(grid_.resolution_m());
+  for (int y = 0; y < grid_.height(); ++y)
+    for (int x = 0; x < grid_.width(); ++x)
+      if (free_[padded({x, y})] != 0) room_[padded({x, y})] = std::min(room[grid_.index({x, y})] / res, 1e6F);
+}
+
+double PathPlanner::point_room_m(const Eigen::Vector2d& p_m) const {
+  const Eigen::Vector2d u = (p_m - grid_.origin_m()) / grid_.resolution_m() - Eigen::Vector2d(0.5, 0.5);
+  // On a grid line (a cell centre's row or column, to rounding) only the centres on it.
+  const auto first = [](double v) {
+    const double r = std::round(v);
+    return std::abs(v - r) < 1e-9 ? std::pair<int, int>{static_cast<int>(r), 0}
+                                  : std::pair<int, int>{static_cast<int>(std::floor(v)), 1};
+  };
+  const auto [x0, nx] = first(u.x());
+  const auto [y0, ny] = first(u.y());
+  float least = std::numeric_limits<float>::infinity();
+  for (int dy = 0; dy <= ny; ++dy)
+    for (int dx = 0; dx <= nx; ++dx) {
+      const CellIndex c{x0 + dx, y0 + dy};
+      least = std::min(least, grid_.in_bounds(c) ? room_[padded(c)] : 0.0F);
+    }
+  return least * grid_.resolution_m();
+}
+
+bool PathPlanner::segment_has_room(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double room_cells,
+                                   bool with_obstacles) const {
+  const double need_m = room_cells * grid_.resolution_m() - 1e-9;
+  // Quarter-cell steps, as body_clear's.
+  const int steps = std::max(1, static_cast<int>(std::ceil(4.0 * (b - a).norm() / grid_.resolution_m())));
+  for (int i = 0; i <= steps; ++i) {
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
+    if (point_room_m(p) < need_m) return false;
+    if (with_obstacles) {
+      const CellIndex c = grid_.cell_at(p);
+      if (!grid_.in_bounds(c) || blocked_[padded(c)] == generation_) return false;
+    }
+  }
+  return true;
+}
+
+std::vector<Eigen::Vector2d> PathPlanner::round_corners(const Eigen::Vector2d& start_m,
+                                                        const std::vector<Eigen::Vector2d>& wps,
+                                                        bool with_obstacles) const {
+  // A corner of turn theta becomes an arc of radius R tangent to both legs, starting
+  // R tan(theta / 2) before the corner, drawn as chords of about kArcStepRad: the follower
+  // takes those at the speed the turn-rate limit allows on R, where a sharp corner made it
+  // brake to ~0.1 m/s (issue 5). The arc cuts inward by R (1 / cos(theta / 2) - 1), toward
+  // the inner wall the string-pulled corner hugs, so the corner may first be moved outward
+  // (where the legs to it stay safe) to make room for it.
+  if (wps.size() < 2) return wps;
+  std::vector<Eigen::Vector2d> pts;
+  pts.reserve(wps.size() + 1);
+  pts.push_back(start_m);
+  pts.insert(pts.end(), wps.begin(), wps.end());
+  std::vector<Eigen::Vector2d> out;
+  Eigen::Vector2d from = start_m;  // where the path drawn so far ends
+  std::vector<Eigen::Vector2d> arc, best;
+  for (std::size_t j = 1; j + 1 < pts.size(); ++j) {
+    const Eigen::Vector2d next = pts[j + 1];
+    const bool last = j + 2 == pts.size();
+    best.clear();
+    double best_radius = 0.0;
+    for (double push = 0.0; push <= kMaxCornerPushM + 1e-9 && best_radius < kEnoughArcRadiusM;
+         push += grid_.resolution_m()) {
+      Eigen::Vector2d corner = pts[j];
+      if (push > 0.0) {
+        const Eigen::Vector2d u_in = (pts[j] - from).normalized(), u_out = (next - pts[j]).normalized();
+        const Eigen::Vector2d outward = u_in - u_out;  // away from the inner side
+        if (outward.norm() < 1e-6) break;
+        corner = pts[j] + push * outward.normalized();
+        // The legs to a moved corner must be safe; unmoved, they are parts of legs string
+        // pulling checked, as are the parts an arc leaves of either.
+        if (!segment_has_room(from, corner, 1.0, with_obstacles) || !segment_has_room(corner, next, 1.0, with_obstacles))
+          continue;
+      }
+      const Eigen::Vector2d in = corner - from, leave = next - corner;
+      const double l_in = in.norm(), l_out = leave.norm();
+      if (l_in < 1e-6 || l_out < 1e-6) continue;
+      const double cross = in.x() * leave.y() - in.y() * leave.x();
+      const double theta = std::abs(std::atan2(cross, in.dot(leave)));
+      if (theta <= 0.5 * kArcStepRad || theta > 0.8 * M_PI) break;
+      const Eigen::Vector2d u_in = in / l_in;
+      // All of the incoming leg not yet drawn (the previous arc took its share), half of the
+      // outgoing one (the next corner may take the other half), most of the last.
+      const double room_out = last ? 0.8 * l_out : 0.5 * l_out;
+      const double tan_half = std::tan(0.5 * theta);
+      const double side = cross > 0.0 ? 1.0 : -1.0;  // a left turn's centre lies to the left
+      for (double radius = kMaxArcRadiusM; radius >= kMinArcRadiusM && radius > best_radius + 1e-9; radius *= 0.8) {
+        const double t = radius * tan_half;
+        if (t > l_in || t > room_out) continue;
+        const Eigen::Vector2d a = corner - t * u_in;
+        const Eigen::Vector2d centre = a + radius * Eigen::Vector2d(-u_in.y() * side, u_in.x() * side);
+        // Chords at least 0.15 m long: more than the follower's tolerance apart.
+        double step = kArcStepRad;
+        if (2.0 * radius * std::sin(0.5 * step) < 0.15) step = 2.0 * std::asin(std::min(1.0, 0.075 / radius));
+        const int n = std::max(1, static_cast<int>(std::ceil(theta / step)));
+        arc.clear();
+        const Eigen::Vector2d r0 = a - centre;
+        for (int k = 0; k <= n; ++k) {
+          const double phi = side * theta * k / n;
+          const double c = std::cos(phi), s = std::sin(phi);
+          arc.emplace_back(centre + Eigen::Vector2d(c * r0.x() - s * r0.y(), s * r0.x() + c * r0.y()));
+        }
+        bool ok = true;
+        for (std::size_t k = 0; ok && k + 1 < arc.size(); ++k)
+          ok = segment_has_room(arc[k], arc[k + 1], kArcRoomCells, with_obstacles);
+        if (!ok) continue;
+        best = arc;
+        best_radius = radius;
+        break;
+      }
+    }
+    if (best.empty()) {
+      out.push_back(pts[j]);
+      from = pts[j];
+    } else {
+      out.insert(out.end(), best.begin(), best.end());
+      from = best.back();
+    }
+  }
+  out.push_back(pts.back());
+  return out;
 }
 
 std::optional<CellIndex> PathPlanner::snap(CellIndex c) const {
@@ -70,6 +208,35 @@ bool PathPlanner::sight(CellIndex a, CellIndex b, bool with_obstacles) const {
     if (!grid_.in_bounds(c)) return false;
     const auto k = padded(c);
     if (free_[k] == 0 || (with_obstacles && blocked_[k] == generation_)) return false;
+  }
+  return true;
+}
+
+bool PathPlanner::body_clear(CellIndex a, CellIndex b, bool with_obstacles) const {
+  // Sampled at a quarter of a cell, in cell coordinates (cell centres on the integers). At a
+  // sample on a grid line (integer division keeps one exactly there) the two centres of that
+  // edge, elsewhere the four corners of the grid square the sample lies in. A square the
+  // segment only clips near one corner goes unsampled, but the samples either side of that
+  // corner lie in squares that share it.
+  const int dx = b.x - a.x;
+  const int dy = b.y - a.y;
+  const int steps = std::max(1, 4 * std::max(std::abs(dx), std::abs(dy)));
+  for (int i = 0; i <= steps; ++i) {
+    const double ux = a.x + static_cast<double>(i * dx) / steps;
+    const double uy = a.y + static_cast<double>(i * dy) / steps;
+    const int x0 = static_cast<int>(std::floor(ux));
+    const int y0 = static_cast<int>(std::floor(uy));
+    const int x1 = ux == x0 ? x0 : x0 + 1;
+    const int y1 = uy == y0 ? y0 : y0 + 1;
+    if (x0 < -1 || y0 < -1 || x1 > grid_.width() || y1 > grid_.height()) return false;
+    if (!with_obstacles && x1 != x0 && y1 != y0) {  // the common case: one look-up
+      if (square_free_[padded({x0, y0})] == 0) return false;
+      continue;
+    }
+    for (const CellIndex c : {CellIndex{x0, y0}, CellIndex{x1, y0}, CellIndex{x0, y1}, CellIndex{x1, y1}}) {
+      const auto k = padded(c);  // the padded border is blocked
+      if (free_[k] == 0 || (with_obstacles && blocked_[k] == generation_)) return false;
+    }
   }
   return true;
 }
@@ -214,16 +381,18 @@ Expected<PlannedPath, PlanError> PathPlanner::search(const Eigen::Vector2d& star
   PlannedPath out;
   out.length_m = cost[static_cast<std::size_t>(gi)] / static_cast<double>(kStraight) * grid_.resolution_m();
   for (const auto& c : cells) out.cells_m.push_back(grid_.cell_center(c));
-  // String pulling: from each anchor, jump to the farthest cell still in line of sight.
+  // String pulling: from each anchor, jump to the farthest cell the segment to which keeps the
+  // body clear (the cell path's own steps always do: no corner cutting).
   std::size_t anchor = 0;
   while (anchor + 1 < cells.size()) {
-    // Forward greedy: extend while the anchor still sees the next cell.
+    // Forward greedy: extend while the segment from the anchor to the next cell is clear.
     std::size_t next = anchor + 1;
-    while (next + 1 < cells.size() && sight(cells[anchor], cells[next + 1], any_blocked)) ++next;
+    while (next + 1 < cells.size() && body_clear(cells[anchor], cells[next + 1], any_blocked)) ++next;
     out.waypoints_m.push_back(grid_.cell_center(cells[next]));
     anchor = next;
   }
   if (out.waypoints_m.empty()) out.waypoints_m.push_back(grid_.cell_center(cells.back()));
+  out.waypoints_m = round_corners(out.cells_m.front(), out.waypoints_m, any_blocked);
   return out;
 }
 

@@ -134,8 +134,15 @@ void WaypointFollower::cache_corner_speeds(const DriveLimits& l) {
       l.max_turn_rate_radps <= std::sqrt(2.0 * kAccelMargin * l.max_angular_accel_radps2 * e) &&
       l.max_turn_rate_radps <= kTurnGain * e;
   corner_speed_.assign(waypoints_.size(), 0.0);
-  for (std::size_t j = 0; j + 1 < waypoints_.size(); ++j)
+  for (std::size_t j = 0; j + 1 < waypoints_.size(); ++j) {
     corner_speed_[j] = turning_speed(turn_rad_[j], std::sin(turn_rad_[j]), l);
+    if (turn_rad_[j] > 0.0 && turn_rad_[j] <= kSmoothTurnRad) {
+      // A point of a curve: its radius is about the chord length over the turn.
+      const double in_m = j == 0 ? start_leg_m_ : leg_m_[j - 1];
+      const double radius_m = 0.5 * (in_m + leg_m_[j]) / turn_rad_[j];
+      corner_speed_[j] = std::min(corner_speed_[j], kCurveTurnShare * l.max_turn_rate_radps * radius_m);
+    }
+  }
 }
 
 Twist WaypointFollower::command(const Pose2d& pose, const DriveLimits& l) {
@@ -147,7 +154,20 @@ Twist WaypointFollower::command(const Pose2d& pose, const Eigen::Vector2d& headi
   const Eigen::Vector2d at = pose.position();
   if (!started_) start(at);
   const double tolerance2 = tolerance_m_ * tolerance_m_;
-  while (next_ < waypoints_.size() && (waypoints_[next_] - at).squaredNorm() <= tolerance2) {
+  // A point of a curve also counts as passed once the robot is past it along its leg: on a
+  // curve the robot may run a little inside or outside the chords.
+  const auto passed = [&] {
+    if (next_ + 1 >= waypoints_.size() || turn_rad_[next_] > kSmoothTurnRad) return false;
+    // Past the line through it that halves its turn.
+    const Eigen::Vector2d from = next_ == 0 ? start_ : waypoints_[next_ - 1];
+    const Eigen::Vector2d w = waypoints_[next_];
+    const double in_m = next_ == 0 ? start_leg_m_ : leg_m_[next_ - 1];
+    if (in_m <= 0.0 || leg_m_[next_] <= 0.0) return false;
+    const Eigen::Vector2d across = (w - from) / in_m + (waypoints_[next_ + 1] - w) / leg_m_[next_];
+    return (at - w).dot(across) >= 0.0;
+  };
+  while (next_ < waypoints_.size() &&
+         ((waypoints_[next_] - at).squaredNorm() <= tolerance2 || passed())) {
     ++next_;
   }
   if (done()) return {};
@@ -160,10 +180,28 @@ Twist WaypointFollower::command(const Pose2d& pose, const Eigen::Vector2d& headi
   const Eigen::Vector2d from = next_ == 0 ? start_ : waypoints_[next_ - 1];
   const double leg_m = next_ == 0 ? start_leg_m_ : leg_m_[next_ - 1];
   Eigen::Vector2d aim = target;
+  // The bend of the path itself between the robot's foot on its leg and the aim point: on a
+  // curve that much heading error is steady, not to be turned away.
+  double path_bend = 0.0;
   if (leg_m > 0.0) {
     const Eigen::Vector2d u = (target - from) / leg_m;
-    const double s = (at - from).dot(u) + kLookaheadM;
-    if (s < leg_m) aim = from + std::max(s, 0.0) * u;
+    const double foot = std::max((at - from).dot(u), 0.0);
+    const double s = foot + kLookaheadM;
+    if (s < leg_m) {
+      aim = from + s * u;
+    } else {
+      double rest = s - leg_m;  // carried on across points of a curve
+      for (std::size_t j = next_; j + 1 < waypoints_.size() && turn_rad_[j] <= kSmoothTurnRad; ++j) {
+        if (rest < leg_m_[j]) {
+          aim = waypoints_[j] + rest * (waypoints_[j + 1] - waypoints_[j]) / leg_m_[j];
+          break;
+        }
+        rest -= leg_m_[j];
+        aim = waypoints_[j + 1];
+      }
+      const Eigen::Vector2d along = aim - (from + std::min(foot, leg_m) * u);
+      path_bend = small_atan2(u.x() * along.y() - u.y() * along.x(), u.dot(along));
+    }
   }
   const Eigen::Vector2d to = aim - at;
   // The aim point in the robot's frame: how far ahead and to the left it lies.
@@ -186,6 +224,13 @@ Twist WaypointFollower::command(const Pose2d& pose, const Eigen::Vector2d& headi
   // sideways drift, and slow enough to brake for every corner ahead down to the speed at
   // which that corner's turn drifts as little, reaching it within tolerance.
   double v = turning_speed(heading_error, aim_m > 0.0 ? left / aim_m : 0.0, l);
+  if (path_bend != 0.0 && std::signbit(path_bend) == std::signbit(heading_error) &&
+      std::abs(heading_error) < kTurnInPlaceRad) {
+    // Only the error beyond the bend: never more than the whole error, and a robot facing
+    // away from the aim still turns in place first.
+    const double beyond = std::abs(heading_error) > std::abs(path_bend) ? heading_error - path_bend : 0.0;
+    v = turning_speed(beyond, std::sin(beyond), l);
+  }
   const double two_decel = 2.0 * kAccelMargin * l.max_accel_mps2;
   // Corners farther than a full stop from top speed cannot bind.
   const double horizon_m = l.max_speed_mps * l.max_speed_mps / two_decel;

@@ -214,7 +214,9 @@ TEST(TwinFailures, RadioBlackoutOverTheStartSilencesTheRadioForItsDuration) {
   c.protect = false;
   c.max_sim_s = 60.0;
   FailureSpec b;
-  b.at_s = 20.0;
+  // Early, while the robots are still near the start: some hear the base when it ends (at
+  // 20-30 s, robots that drive at speed have all left the base's reach by its end).
+  b.at_s = 5.0;
   b.radio_blackout = RadioBlackoutSpec{0.0, 0.0, 1000.0, 10.0};  // the whole building
   c.failures = {b};
   const auto r = run_twin(c);
@@ -222,12 +224,12 @@ TEST(TwinFailures, RadioBlackoutOverTheStartSilencesTheRadioForItsDuration) {
   // Robots' radios are dead: nothing is sent or relayed by a robot during the blackout, so
   // the medium delivers nothing to anyone but what the base station sends into the void.
   for (const auto& e : r->record.events()) {
-    if (e.kind != EventKind::kRadioLoad || e.time_s < 21.5 || e.time_s > 29.5) continue;
+    if (e.kind != EventKind::kRadioLoad || e.time_s < 6.5 || e.time_s > 14.5) continue;
     EXPECT_NE(e.detail.find(" delivered=0 "), std::string::npos) << e.time_s << " " << e.detail;
   }
   bool after = false;
   for (const auto& e : r->record.events())
-    after = after || (e.kind == EventKind::kRadioLoad && e.time_s > 32.0 && e.detail.find(" delivered=0 ") == std::string::npos);
+    after = after || (e.kind == EventKind::kRadioLoad && e.time_s > 17.0 && e.detail.find(" delivered=0 ") == std::string::npos);
   EXPECT_TRUE(after) << "the radio came back";
 }
 

@@ -228,6 +228,88 @@ TEST(WorldFollower, ComesBackOntoTheLegInsteadOfCuttingToTheWaypoint) {
   }
 }
 
+/// A 90-degree left turn at (10, 0) toward (10, 10), its corner rounded into an arc of
+/// `radius_m` drawn as chords of about 15 degrees (as the robot's planner draws them).
+std::vector<Vec> rounded_l(double radius_m) {
+  std::vector<Vec> path;
+  const int n = 6;
+  for (int k = 0; k <= n; ++k) {
+    const double phi = 0.5 * M_PI * k / n;
+    path.emplace_back(10.0 - radius_m + radius_m * std::sin(phi), radius_m - radius_m * std::cos(phi));
+  }
+  path.emplace_back(10.0, 10.0);
+  return path;
+}
+
+/// Distance from p to the polyline start -> path.
+double polyline_distance(const Vec& p, const Vec& start, const std::vector<Vec>& path) {
+  double best = segment_distance(p, start, path.front());
+  for (std::size_t j = 0; j + 1 < path.size(); ++j) best = std::min(best, segment_distance(p, path[j], path[j + 1]));
+  return best;
+}
+
+TEST(WorldFollower, ARoundedCornerIsTakenFasterThanTheSharpOneAndWithinTheTolerance) {
+  // The chords of an arc are points of a curve, not corners: the robot does not brake to a
+  // corner's speed for each, so the rounded L takes less (simulated) time than the sharp
+  // one, and it stays within its tolerance of the chords -- the room the planner kept for
+  // it beyond the body -- within the limits, and without stopping.
+  const DriveLimits l = amigobot_limits();
+  const Drive sharp = drive({{10.0, 0.0}, {10.0, 10.0}}, {0.0, 0.0, 0.0}, l);
+  ASSERT_TRUE(sharp.done);
+  const std::vector<Vec> path = rounded_l(0.6);
+  const Drive d = drive(path, {0.0, 0.0, 0.0}, l);
+  ASSERT_TRUE(d.done);
+  EXPECT_LT(d.poses.size(), sharp.poses.size());
+  Twist prev{};
+  bool underway = false;
+  double slowest_on_arc = l.max_speed_mps;
+  for (std::size_t k = 0; k < d.poses.size(); ++k) {
+    const Twist& v = d.velocities[k];
+    EXPECT_LE(std::abs(v.v_mps), l.max_speed_mps + 1e-12);
+    EXPECT_LE(std::abs(v.w_radps), l.max_turn_rate_radps + 1e-12);
+    EXPECT_LE(std::abs(v.v_mps - prev.v_mps), l.max_accel_mps2 * kDt + 1e-12);
+    EXPECT_LE(std::abs(v.w_radps - prev.w_radps), l.max_angular_accel_radps2 * kDt + 1e-12);
+    prev = v;
+    const Vec p = d.poses[k].position();
+    EXPECT_LE(polyline_distance(p, {0.0, 0.0}, path), kTolerance) << k;
+    underway = underway || v.v_mps > 0.3;
+    if (underway && (p - path.back()).norm() > 0.5) {
+      EXPECT_GT(v.v_mps, 0.05) << "stopped at tick " << k;
+    }
+    if (p.x() > path.front().x() && p.y() < path[path.size() - 2].y()) slowest_on_arc = std::min(slowest_on_arc, v.v_mps);
+  }
+  // The sharp corner's speed is ~0.1 m/s; on the arc the turn-rate limit on its radius binds.
+  EXPECT_GT(slowest_on_arc, 0.5 * WaypointFollower::kCurveTurnShare * l.max_turn_rate_radps * 0.6);
+}
+
+TEST(WorldFollower, APointOfACurvePassedWideIsNotTurnedBackFor) {
+  // Pushed off a curve (as a bump might), the robot may pass a chord point farther than its
+  // tolerance: it counts it as passed instead of turning back for it, and drives on to the
+  // end without stopping.
+  const DriveLimits l = amigobot_limits();
+  const std::vector<Vec> path = rounded_l(0.9);
+  bool kicked = false;
+  const Drive d = drive(path, {0.0, 0.0, 0.0}, l, [&](Pose2d& p, int) {
+    if (!kicked && p.x_m > path[2].x()) {
+      const Vec centre(10.0 - 0.9, 0.9);  // 0.25 m inward, toward the curve's centre
+      const Vec inward = (centre - p.position()).normalized();
+      p.x_m += 0.25 * inward.x();
+      p.y_m += 0.25 * inward.y();
+      kicked = true;
+    }
+  });
+  ASSERT_TRUE(kicked);
+  ASSERT_TRUE(d.done);
+  EXPECT_GT(*std::max_element(d.closest_m.begin(), d.closest_m.end()), kTolerance);  // one was passed wide
+  bool underway = false;
+  for (std::size_t k = 0; k < d.poses.size(); ++k) {
+    underway = underway || d.velocities[k].v_mps > 0.3;
+    if (underway && (d.poses[k].position() - path.back()).norm() > 0.5) {
+      EXPECT_GT(d.velocities[k].v_mps, 0.05) << "stopped at tick " << k;
+    }
+  }
+}
+
 TEST(WorldFollower, InTheWorldAnLPathIsDrivenWithoutStopping) {
   // The same through World::set_waypoints: the body's limits hold every tick, it does not
   // stop at the corner, and it ends on the last waypoint.

@@ -1,8 +1,8 @@
 #pragma once
 // The robot's own path planner: A* on the inflated occupancy grid (8-connected, octile
-// heuristic, no corner cutting), then string pulling into a few waypoints with line-of-sight
-// checks on the same grid. The paper's robots planned on the map they had built (section 3);
-// the twin gives them the true map, inflated by the body radius.
+// heuristic, no corner cutting), then string pulling into a few waypoints whose segments keep
+// the body as clear of the walls as the cell path does. The paper's robots planned on the map
+// they had built (section 3); the twin gives them the true map, inflated by the body radius.
 #include <Eigen/Core>
 #include <chrono>
 #include <functional>
@@ -81,6 +81,24 @@ class PathPlanner {
   /// True when the straight segment crosses only free cells.
   [[nodiscard]] bool line_of_sight(CellIndex a, CellIndex b) const;
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
+  /// The room at a point, m: the least distance from any of the four cell centres around it
+  /// to the nearest inflated wall cell's centre (0 when one of them is a wall cell: then the
+  /// point is not safe for the body; a resolution or more: safe).
+  [[nodiscard]] double point_room_m(const Eigen::Vector2d& p_m) const;
+  /// Corners are rounded into arcs where there is room for them: the arc's chords keep at
+  /// least this much room, m (one cell safe for the body, one more for the follower's
+  /// waypoint tolerance).
+  static constexpr double kArcRoomCells = 2.0;
+  /// Turn per arc chord, rad: the follower takes a point of a curve at full speed below 20 deg.
+  static constexpr double kArcStepRad = 15.0 * M_PI / 180.0;
+  /// Arc radii tried, m: from the largest down by a fifth each time. At 0.75 m/s and 70 % of
+  /// 1.75 rad/s a curve of 0.6 m is taken at full speed; larger ones only lengthen the path.
+  static constexpr double kMaxArcRadiusM = 0.9;
+  static constexpr double kMinArcRadiusM = 0.45;
+  static constexpr double kEnoughArcRadiusM = 0.6;
+  /// A corner whose inner side has no room for an arc may be moved this far outward, m, in
+  /// steps of a cell (the string-pulled path hugs the inner corner).
+  static constexpr double kMaxCornerPushM = 0.8;
   /// Plans asked for and plans that failed (diagnostics; not thread-safe).
   [[nodiscard]] std::size_t plans() const { return plans_; }
   [[nodiscard]] std::size_t failures() const { return failures_; }
@@ -101,10 +119,28 @@ class PathPlanner {
                                                         const PlanStop& stop) const;
   /// line_of_sight, also refusing cells under this plan's obstacles when asked.
   [[nodiscard]] bool sight(CellIndex a, CellIndex b, bool with_obstacles) const;
+  /// String pulling's test: every point of the segment a-b has the four cell centres around
+  /// it free (and off this plan's obstacles when asked). On a grid inflated by the body
+  /// radius plus a margin, a point between four free cell centres keeps at least the
+  /// clearance a free cell centre keeps; a point merely inside a free cell does not: the
+  /// cell-by-cell check let shortcuts graze wall corners (issue 5: 5.5 % of the planned paths
+  /// passed closer to a wall than the body radius; 16 of 27 legs that bumped a wall in
+  /// path_clearance --drive, and most of the 25 stalls).
+  [[nodiscard]] bool body_clear(CellIndex a, CellIndex b, bool with_obstacles) const;
+  /// Rounds the corners of start -> waypoints into arcs of chords where there is room.
+  [[nodiscard]] std::vector<Eigen::Vector2d> round_corners(const Eigen::Vector2d& start_m,
+                                                           const std::vector<Eigen::Vector2d>& wps,
+                                                           bool with_obstacles) const;
+  /// True when every point of the segment (quarter-cell steps) has at least `room_cells` of room
+  /// and lies off this plan's obstacles when asked.
+  [[nodiscard]] bool segment_has_room(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double room_cells,
+                                      bool with_obstacles) const;
   OccupancyGrid grid_;
   int snap_cells_;
   int stride_;                  ///< padded row length: width + 2
   std::vector<std::uint8_t> free_;  ///< 1 where free, padded by a blocked border
+  std::vector<std::uint8_t> square_free_;  ///< [padded(x, y)]: cells (x..x+1, y..y+1) all free
+  std::vector<float> room_;         ///< room in cells, padded like free_ (0 on the border)
   mutable std::size_t plans_ = 0;
   mutable std::vector<std::int32_t> cost_;  ///< g in tenths of a cell
   mutable std::vector<std::vector<std::int32_t>> buckets_;  ///< the open list's ring

@@ -45,6 +45,13 @@ Pose2d integrate_pose(const Pose2d& pose, const Twist& twist, double dt_s,
 /// leaves it without swinging wide (waypoints come from a planner on an inflated grid: a
 /// wide swing is what takes a body into a door jamb). It turns in place only when the
 /// waypoint lies more than 90 degrees off its heading, and stops on the last waypoint.
+///
+/// Waypoints that turn the path by at most kSmoothTurnRad are points of a curve (a planner's
+/// rounded corner, drawn as short chords), not corners: the robot aims across them along the
+/// path (pure pursuit tracks a circle exactly), and takes them no faster than the turn-rate
+/// limit allows on the curve's radius; only heading error beyond the path's own bend slows it.
+/// A point of a curve counts as reached once the robot is past the line halving its turn,
+/// within tolerance or not: pushed off a curve, the robot drives on instead of turning back.
 class WaypointFollower {
  public:
   WaypointFollower() = default;
@@ -68,6 +75,11 @@ class WaypointFollower {
   /// How far ahead along its leg the robot aims (pure pursuit). Shorter cuts corners less
   /// but weaves more; 0.5 m, a few body lengths, did best on the office's doors.
   static constexpr double kLookaheadM = 0.5;
+  /// A waypoint turning the path by at most this much is a point of a curve, rad.
+  static constexpr double kSmoothTurnRad = 20.0 * M_PI / 180.0;
+  /// On a curve, the share of the turn-rate limit the speed may ask for (the rest is left for
+  /// steering back onto it).
+  static constexpr double kCurveTurnShare = 0.7;
 
  private:
   /// The turn, in [0, pi], at waypoint j (which has a successor) when coming in along `in`.
