@@ -232,11 +232,9 @@ bool Dispatcher::resend_held(RobotId robot, Out& out) {
 }
 
 std::optional<Point2> Dispatcher::link_post_of(RobotId robot, const Job& job) const {
-  if (config_.strategy != StrategyKind::partition || job.kind != JobKind::search_for || !plan_.built())
-    return std::nullopt;
-  const auto post = plan_.link_post(robot);
-  if (!post) return std::nullopt;
-  return post->position_m;
+  // The plan is built and binds robots in the partition strategy only.
+  if (job.kind != JobKind::search_for) return std::nullopt;
+  return plan_.link_post(robot);
 }
 
 void Dispatcher::refresh_region(const RobotStatus& m, Out& out) {

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <tuple>
+
+#include "centibots/dispatch/partition_routes.hpp"
 
 namespace centibots::dispatch {
 namespace {
@@ -35,21 +38,19 @@ void PartitionPlan::build(const std::vector<Job>& jobs, std::size_t k, const Poi
   start_m_ = start_m;
   requested_ = k;
   job_cost_m_ = params.job_cost_m;
+  posts_.clear();
   if (params.links.spacing_m > 0.0) {
+    std::map<JobId, std::size_t> index_of;
+    for (std::size_t i = 0; i < jobs.size(); ++i) index_of.emplace(jobs[i].id, i);
     std::vector<TourEnd> tours(clusters_.size());
     for (std::size_t c = 0; c < clusters_.size(); ++c) {
-      const Job* prev = nullptr;
-      for (const JobId id : clusters_[c].jobs) {
-        const Job& j = jobs_.at(id);
-        tours[c].length_m += finite(prev ? cost.between_jobs_m(*prev, j) : cost.to_job_m(start_m, j)) +
-                             params.job_cost_m;
-        prev = &j;
-      }
-      if (prev != nullptr) tours[c].last = *prev;
+      if (clusters_[c].jobs.empty()) continue;
+      std::vector<std::size_t> route;
+      for (const JobId id : clusters_[c].jobs) route.push_back(index_of.at(id));
+      tours[c] = {jobs[route.back()], route_cost_m(jobs, route, start_m, cost, params.job_cost_m)};
     }
-    posts_ = tour_link_posts(start_m, tours, jobs, cost, params.links);
-  } else {
-    posts_.assign(clusters_.size(), std::nullopt);
+    for (const auto& post : tour_link_posts(start_m, tours, jobs, cost, params.links))
+      posts_.push_back(post ? std::optional<Point2>(post->position_m) : std::nullopt);
   }
   std::vector<std::tuple<double, RobotId, std::size_t>> pairs;
   for (const auto& [robot, at] : previous) {
@@ -65,7 +66,7 @@ void PartitionPlan::build(const std::vector<Job>& jobs, std::size_t k, const Poi
   }
 }
 
-std::optional<Job> PartitionPlan::link_post(RobotId robot) const {
+std::optional<Point2> PartitionPlan::link_post(RobotId robot) const {
   const auto it = home_.find(robot);
   if (it == home_.end() || it->second >= posts_.size()) return std::nullopt;
   return posts_[it->second];

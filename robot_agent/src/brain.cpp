@@ -94,14 +94,15 @@ void RobotBrain::register_handlers() {
       send_request(team_of(e));
       return;
     }
-    const auto post = m.link_post_m;
-    const bool post_ok = post && std::isfinite(post->x_m) && std::isfinite(post->y_m);
+    // The post to stand on after the tour (garbage: none).
+    std::optional<Eigen::Vector2d> post;
+    if (m.link_post_m && std::isfinite(m.link_post_m->x_m) && std::isfinite(m.link_post_m->y_m))
+      post = Eigen::Vector2d(m.link_post_m->x_m, m.link_post_m->y_m);
     if (job_ && job_->id == m.job.id && mode_ == Mode::kWorking) {
       // The job we are on, again: the dispatcher's plan changed, take its next jobs.
       nearby_known_ = m.nearby_open;
       ahead_ = m.ahead;
-      tour_post_.reset();
-      if (post_ok) tour_post_ = Eigen::Vector2d(post->x_m, post->y_m);
+      tour_post_ = post;
       return;
     }
     const bool can_work = state_.battery_level >= config_.battery_home_below &&
@@ -111,8 +112,7 @@ void RobotBrain::register_handlers() {
     chooser_.on_job(team_of(e), now_s_);
     nearby_known_ = m.nearby_open;
     ahead_ = m.ahead;
-    tour_post_.reset();
-    if (post_ok) tour_post_ = Eigen::Vector2d(post->x_m, post->y_m);
+    tour_post_ = post;
     start_job(m.job);
   });
   radio_.on<NoJobMsg>([this](const radio::Envelope& e, const NoJobMsg& m) {

@@ -72,6 +72,49 @@ bool PathPlanner::segment_has_room(const Eigen::Vector2d& a, const Eigen::Vector
   return true;
 }
 
+std::optional<PathPlanner::Arc> PathPlanner::corner_arc(const Eigen::Vector2d& from, const Eigen::Vector2d& corner,
+                                                       const Eigen::Vector2d& next, bool last, double above_m,
+                                                       bool with_obstacles) const {
+  const Eigen::Vector2d in = corner - from, leave = next - corner;
+  const double l_in = in.norm(), l_out = leave.norm();
+  if (l_in < 1e-6 || l_out < 1e-6) return Arc{};
+  const double cross = in.x() * leave.y() - in.y() * leave.x();
+  const double theta = std::abs(std::atan2(cross, in.dot(leave)));
+  if (theta <= 0.5 * kArcStepRad || theta > 0.8 * M_PI) return std::nullopt;
+  const Eigen::Vector2d u_in = in / l_in;
+  // All of the incoming leg not yet drawn (the previous arc took its share), half of the
+  // outgoing one (the next corner may take the other half), most of the last.
+  const double room_out = last ? 0.8 * l_out : 0.5 * l_out;
+  const double tan_half = std::tan(0.5 * theta);
+  const double side = cross > 0.0 ? 1.0 : -1.0;  // a left turn's centre lies to the left
+  Arc arc;
+  for (double radius = kMaxArcRadiusM; radius >= kMinArcRadiusM && radius > above_m + 1e-9; radius *= 0.8) {
+    const double t = radius * tan_half;
+    if (t > l_in || t > room_out) continue;
+    const Eigen::Vector2d a = corner - t * u_in;
+    const Eigen::Vector2d centre = a + radius * Eigen::Vector2d(-u_in.y() * side, u_in.x() * side);
+    // Chords at least 0.15 m long: more than the follower's tolerance apart.
+    double step = kArcStepRad;
+    if (2.0 * radius * std::sin(0.5 * step) < 0.15) step = 2.0 * std::asin(std::min(1.0, 0.075 / radius));
+    const int n = std::max(1, static_cast<int>(std::ceil(theta / step)));
+    arc.points.clear();
+    const Eigen::Vector2d r0 = a - centre;
+    for (int k = 0; k <= n; ++k) {
+      const double phi = side * theta * k / n;
+      const double c = std::cos(phi), s = std::sin(phi);
+      arc.points.emplace_back(centre + Eigen::Vector2d(c * r0.x() - s * r0.y(), s * r0.x() + c * r0.y()));
+    }
+    bool ok = true;
+    for (std::size_t k = 0; ok && k + 1 < arc.points.size(); ++k)
+      ok = segment_has_room(arc.points[k], arc.points[k + 1], kArcRoomCells, with_obstacles);
+    if (!ok) continue;
+    arc.radius_m = radius;
+    return arc;
+  }
+  arc.points.clear();
+  return arc;
+}
+
 std::vector<Eigen::Vector2d> PathPlanner::round_corners(const Eigen::Vector2d& start_m,
                                                         const std::vector<Eigen::Vector2d>& wps,
                                                         bool with_obstacles) const {
@@ -88,7 +131,7 @@ std::vector<Eigen::Vector2d> PathPlanner::round_corners(const Eigen::Vector2d& s
   pts.insert(pts.end(), wps.begin(), wps.end());
   std::vector<Eigen::Vector2d> out;
   Eigen::Vector2d from = start_m;  // where the path drawn so far ends
-  std::vector<Eigen::Vector2d> arc, best;
+  std::vector<Eigen::Vector2d> best;
   for (std::size_t j = 1; j + 1 < pts.size(); ++j) {
     const Eigen::Vector2d next = pts[j + 1];
     const bool last = j + 2 == pts.size();
@@ -107,41 +150,11 @@ std::vector<Eigen::Vector2d> PathPlanner::round_corners(const Eigen::Vector2d& s
         if (!segment_has_room(from, corner, 1.0, with_obstacles) || !segment_has_room(corner, next, 1.0, with_obstacles))
           continue;
       }
-      const Eigen::Vector2d in = corner - from, leave = next - corner;
-      const double l_in = in.norm(), l_out = leave.norm();
-      if (l_in < 1e-6 || l_out < 1e-6) continue;
-      const double cross = in.x() * leave.y() - in.y() * leave.x();
-      const double theta = std::abs(std::atan2(cross, in.dot(leave)));
-      if (theta <= 0.5 * kArcStepRad || theta > 0.8 * M_PI) break;
-      const Eigen::Vector2d u_in = in / l_in;
-      // All of the incoming leg not yet drawn (the previous arc took its share), half of the
-      // outgoing one (the next corner may take the other half), most of the last.
-      const double room_out = last ? 0.8 * l_out : 0.5 * l_out;
-      const double tan_half = std::tan(0.5 * theta);
-      const double side = cross > 0.0 ? 1.0 : -1.0;  // a left turn's centre lies to the left
-      for (double radius = kMaxArcRadiusM; radius >= kMinArcRadiusM && radius > best_radius + 1e-9; radius *= 0.8) {
-        const double t = radius * tan_half;
-        if (t > l_in || t > room_out) continue;
-        const Eigen::Vector2d a = corner - t * u_in;
-        const Eigen::Vector2d centre = a + radius * Eigen::Vector2d(-u_in.y() * side, u_in.x() * side);
-        // Chords at least 0.15 m long: more than the follower's tolerance apart.
-        double step = kArcStepRad;
-        if (2.0 * radius * std::sin(0.5 * step) < 0.15) step = 2.0 * std::asin(std::min(1.0, 0.075 / radius));
-        const int n = std::max(1, static_cast<int>(std::ceil(theta / step)));
-        arc.clear();
-        const Eigen::Vector2d r0 = a - centre;
-        for (int k = 0; k <= n; ++k) {
-          const double phi = side * theta * k / n;
-          const double c = std::cos(phi), s = std::sin(phi);
-          arc.emplace_back(centre + Eigen::Vector2d(c * r0.x() - s * r0.y(), s * r0.x() + c * r0.y()));
-        }
-        bool ok = true;
-        for (std::size_t k = 0; ok && k + 1 < arc.size(); ++k)
-          ok = segment_has_room(arc[k], arc[k + 1], kArcRoomCells, with_obstacles);
-        if (!ok) continue;
-        best = arc;
-        best_radius = radius;
-        break;
+      const auto arc = corner_arc(from, corner, next, last, best_radius, with_obstacles);
+      if (!arc) break;  // no corner to round here
+      if (!arc->points.empty()) {
+        best = arc->points;
+        best_radius = arc->radius_m;
       }
     }
     if (best.empty()) {

@@ -138,7 +138,7 @@ void WaypointFollower::cache_corner_speeds(const DriveLimits& l) {
     corner_speed_[j] = turning_speed(turn_rad_[j], std::sin(turn_rad_[j]), l);
     if (turn_rad_[j] > 0.0 && turn_rad_[j] <= kSmoothTurnRad) {
       // A point of a curve: its radius is about the chord length over the turn.
-      const double in_m = j == 0 ? start_leg_m_ : leg_m_[j - 1];
+      const double in_m = leg_in_m(j);
       const double radius_m = 0.5 * (in_m + leg_m_[j]) / turn_rad_[j];
       corner_speed_[j] = std::min(corner_speed_[j], kCurveTurnShare * l.max_turn_rate_radps * radius_m);
     }
@@ -159,9 +159,9 @@ Twist WaypointFollower::command(const Pose2d& pose, const Eigen::Vector2d& headi
   const auto passed = [&] {
     if (next_ + 1 >= waypoints_.size() || turn_rad_[next_] > kSmoothTurnRad) return false;
     // Past the line through it that halves its turn.
-    const Eigen::Vector2d from = next_ == 0 ? start_ : waypoints_[next_ - 1];
+    const Eigen::Vector2d& from = leg_start(next_);
     const Eigen::Vector2d w = waypoints_[next_];
-    const double in_m = next_ == 0 ? start_leg_m_ : leg_m_[next_ - 1];
+    const double in_m = leg_in_m(next_);
     if (in_m <= 0.0 || leg_m_[next_] <= 0.0) return false;
     const Eigen::Vector2d across = (w - from) / in_m + (waypoints_[next_ + 1] - w) / leg_m_[next_];
     return (at - w).dot(across) >= 0.0;
@@ -177,8 +177,8 @@ Twist WaypointFollower::command(const Pose2d& pose, const Eigen::Vector2d& headi
   // back onto it, and the leg is what the planner checked for clearance; a straight line
   // from off the leg to the waypoint may clip the wall corner the leg grazes.
   const Eigen::Vector2d target = waypoints_[next_];
-  const Eigen::Vector2d from = next_ == 0 ? start_ : waypoints_[next_ - 1];
-  const double leg_m = next_ == 0 ? start_leg_m_ : leg_m_[next_ - 1];
+  const Eigen::Vector2d from = leg_start(next_);
+  const double leg_m = leg_in_m(next_);
   Eigen::Vector2d aim = target;
   // The bend of the path itself between the robot's foot on its leg and the aim point: on a
   // curve that much heading error is steady, not to be turned away.

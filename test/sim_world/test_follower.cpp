@@ -68,6 +68,19 @@ Drive drive(const std::vector<Vec>& path, Pose2d pose, const DriveLimits& l,
   return out;
 }
 
+/// Every step of a drive keeps the limits: speed, turn rate and both accelerations.
+void expect_within_limits(const Drive& d, const DriveLimits& l) {
+  Twist prev{};
+  for (std::size_t k = 0; k < d.velocities.size(); ++k) {
+    const Twist& v = d.velocities[k];
+    EXPECT_LE(std::abs(v.v_mps), l.max_speed_mps + 1e-12) << k;
+    EXPECT_LE(std::abs(v.w_radps), l.max_turn_rate_radps + 1e-12) << k;
+    EXPECT_LE(std::abs(v.v_mps - prev.v_mps), l.max_accel_mps2 * kDt + 1e-12) << k;
+    EXPECT_LE(std::abs(v.w_radps - prev.w_radps), l.max_angular_accel_radps2 * kDt + 1e-12) << k;
+    prev = v;
+  }
+}
+
 Vec turned(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
 
 TEST(WorldFollower, TurnsTowardTheWaypointAndSlowsWithTheBearing) {
@@ -115,16 +128,11 @@ TEST(WorldFollower, DrivesThroughCornersWithoutStoppingAndWithinTheLimits) {
     for (const double m : d.closest_m) {
       EXPECT_LE(m, kTolerance);
     }
-    Twist prev{};
+    expect_within_limits(d, l);
     double corner_speed = l.max_speed_mps;
     bool underway = false;
     for (std::size_t k = 0; k < d.poses.size(); ++k) {
       const Twist& v = d.velocities[k];
-      EXPECT_LE(std::abs(v.v_mps), l.max_speed_mps + 1e-12);
-      EXPECT_LE(std::abs(v.w_radps), l.max_turn_rate_radps + 1e-12);
-      EXPECT_LE(std::abs(v.v_mps - prev.v_mps), l.max_accel_mps2 * kDt + 1e-12);
-      EXPECT_LE(std::abs(v.w_radps - prev.w_radps), l.max_angular_accel_radps2 * kDt + 1e-12);
-      prev = v;
       const Vec p = d.poses[k].position();
       // Near its legs all the way: no wide swing past the corner, no cut across it.
       EXPECT_LE(std::min(segment_distance(p, {0.0, 0.0}, path[0]),
@@ -260,16 +268,11 @@ TEST(WorldFollower, ARoundedCornerIsTakenFasterThanTheSharpOneAndWithinTheTolera
   const Drive d = drive(path, {0.0, 0.0, 0.0}, l);
   ASSERT_TRUE(d.done);
   EXPECT_LT(d.poses.size(), sharp.poses.size());
-  Twist prev{};
+  expect_within_limits(d, l);
   bool underway = false;
   double slowest_on_arc = l.max_speed_mps;
   for (std::size_t k = 0; k < d.poses.size(); ++k) {
     const Twist& v = d.velocities[k];
-    EXPECT_LE(std::abs(v.v_mps), l.max_speed_mps + 1e-12);
-    EXPECT_LE(std::abs(v.w_radps), l.max_turn_rate_radps + 1e-12);
-    EXPECT_LE(std::abs(v.v_mps - prev.v_mps), l.max_accel_mps2 * kDt + 1e-12);
-    EXPECT_LE(std::abs(v.w_radps - prev.w_radps), l.max_angular_accel_radps2 * kDt + 1e-12);
-    prev = v;
     const Vec p = d.poses[k].position();
     EXPECT_LE(polyline_distance(p, {0.0, 0.0}, path), kTolerance) << k;
     underway = underway || v.v_mps > 0.3;

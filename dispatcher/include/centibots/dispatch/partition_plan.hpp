@@ -64,11 +64,11 @@ class PartitionPlan {
   [[nodiscard]] const std::vector<JobCluster>& clusters() const { return clusters_; }
   /// Where the robot's region's owner stands as a link once its tour is done (link_posts.hpp);
   /// none when its region has no post, or the robot no region.
-  [[nodiscard]] std::optional<Job> link_post(RobotId robot) const;
+  [[nodiscard]] std::optional<Point2> link_post(RobotId robot) const;
 
  private:
   std::vector<JobCluster> clusters_;
-  std::vector<std::optional<Job>> posts_;  ///< per cluster: its link post, if any
+  std::vector<std::optional<Point2>> posts_;  ///< per cluster: its link post, if any (empty: none)
   std::vector<std::size_t> owners_;      ///< owner count per cluster
   std::map<RobotId, std::size_t> home_;  ///< robot -> cluster
   std::map<RobotId, std::size_t> away_;  ///< released robot -> the cluster it had

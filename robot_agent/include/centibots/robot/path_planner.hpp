@@ -127,6 +127,18 @@ class PathPlanner {
   /// passed closer to a wall than the body radius; 16 of 27 legs that bumped a wall in
   /// path_clearance --drive, and most of the 25 stalls).
   [[nodiscard]] bool body_clear(CellIndex a, CellIndex b, bool with_obstacles) const;
+  /// An arc of chords rounding one corner, and its radius (no points: none fits).
+  struct Arc {
+    std::vector<Eigen::Vector2d> points;
+    double radius_m = 0.0;
+  };
+  /// The largest arc (of kMaxArcRadiusM down to kMinArcRadiusM, above above_m) rounding
+  /// from -> corner -> next whose chords keep kArcRoomCells of room; `last`: next is the
+  /// path's end (the arc may take most of that leg). Nullopt when the turn is no corner to
+  /// round (too slight, or too sharp for an arc).
+  [[nodiscard]] std::optional<Arc> corner_arc(const Eigen::Vector2d& from, const Eigen::Vector2d& corner,
+                                              const Eigen::Vector2d& next, bool last, double above_m,
+                                              bool with_obstacles) const;
   /// Rounds the corners of start -> waypoints into arcs of chords where there is room.
   [[nodiscard]] std::vector<Eigen::Vector2d> round_corners(const Eigen::Vector2d& start_m,
                                                            const std::vector<Eigen::Vector2d>& wps,

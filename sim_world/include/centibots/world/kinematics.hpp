@@ -89,6 +89,10 @@ class WaypointFollower {
   [[nodiscard]] double turning_speed(double heading_error_rad, double sin_error,
                                      const DriveLimits& limits) const;
   void cache_corner_speeds(const DriveLimits& limits);
+  /// Where the leg into waypoint j begins (the first leg begins where the robot started),
+  /// and that leg's length.
+  [[nodiscard]] const Eigen::Vector2d& leg_start(std::size_t j) const { return j == 0 ? start_ : waypoints_[j - 1]; }
+  [[nodiscard]] double leg_in_m(std::size_t j) const { return j == 0 ? start_leg_m_ : leg_m_[j - 1]; }
   /// The first command: the robot's position there is where the first leg begins.
   void start(const Eigen::Vector2d& at);
   [[nodiscard]] bool same_limits(const DriveLimits& l) const {
