@@ -112,6 +112,7 @@ void Dispatcher::ensure_partition(double now_s) {
   PartitionParams pp;
   pp.max_iterations = static_cast<std::size_t>(config_.partition.max_iterations);
   pp.job_cost_m = config_.partition.job_cost_m;
+  pp.kicks = static_cast<std::size_t>(config_.partition.kicks);
   pp.links = config_.partition.links;
   plan_.build(open, k, config_.start_m, *cost_, pp,
               [this](RobotId robot) { return whereabouts(robot); });

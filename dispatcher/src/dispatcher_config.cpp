@@ -70,6 +70,7 @@ DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::strin
       p.get("ahead_jobs", c.partition.ahead_jobs);
       p.get("speed_mps", c.partition.speed_mps);
       p.get("job_cost_m", c.partition.job_cost_m);
+      p.get("kicks", c.partition.kicks);
       {
         auto l = p.child("links");
         l.get("spacing_m", c.partition.links.spacing_m);
@@ -127,6 +128,9 @@ void validate(const DispatcherConfig& c, const std::string& path, ConfigErrors& 
                    std::to_string(c.partition.ahead_jobs));
   }
   positive(c.partition.speed_mps, "partition.speed_mps");
+  if (c.partition.kicks < 0) {
+    errors.add(join(path, "partition.kicks"), "must be >= 0, got " + std::to_string(c.partition.kicks));
+  }
   if (!(c.partition.job_cost_m >= 0.0)) {
     errors.add(join(path, "partition.job_cost_m"), "must be >= 0, got " + num(c.partition.job_cost_m));
   }

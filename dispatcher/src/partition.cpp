@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <tuple>
 
 namespace centibots::dispatch {
@@ -187,6 +188,24 @@ std::vector<std::size_t> open_tour(const std::vector<Job>& jobs, std::vector<std
   return tour;
 }
 
+/// The tours' link posts (link_posts.hpp) as indices into `jobs`: posts are job places.
+RoutePosts tour_posts(const std::vector<Job>& jobs, const std::vector<std::vector<std::size_t>>& tours,
+                      const Point2& start_m, const TravelCost& cost, const PartitionParams& params) {
+  std::vector<TourEnd> ends(tours.size());
+  for (std::size_t c = 0; c < tours.size(); ++c) {
+    if (tours[c].empty()) continue;
+    ends[c] = {jobs[tours[c].back()], route_cost_m(jobs, tours[c], start_m, cost, params.job_cost_m)};
+  }
+  std::map<JobId, std::size_t> index_of;
+  for (std::size_t i = 0; i < jobs.size(); ++i) index_of.emplace(jobs[i].id, i);
+  RoutePosts posts(tours.size());
+  const auto chosen = tour_link_posts(start_m, ends, jobs, cost, params.links);
+  for (std::size_t c = 0; c < tours.size(); ++c) {
+    if (chosen[c]) posts[c] = index_of.at(chosen[c]->id);
+  }
+  return posts;
+}
+
 }  // namespace
 
 std::vector<JobCluster> partition_jobs(const std::vector<Job>& jobs, std::size_t k,
@@ -220,17 +239,30 @@ std::vector<JobCluster> partition_jobs(const std::vector<Job>& jobs, std::size_t
   for (std::size_t i = 0; i < jobs.size(); ++i) members[cluster[i]].push_back(i);
   std::vector<std::vector<std::size_t>> tours(k);
   for (std::size_t c = 0; c < k; ++c) tours[c] = open_tour(jobs, members[c], start_m, cost);
-  if (params.balance_by_time && params.balance_routes) {
-    // The regions are compact; now even out their times (partition_routes.hpp).
-    RouteBalanceParams rb;
-    rb.job_cost_m = params.job_cost_m;
-    rb.cancel = params.cancel;
-    tours = balance_routes(jobs, std::move(tours), start_m, cost, rb);
+  const bool balance = params.balance_by_time && params.balance_routes;
+  const bool links = params.links.spacing_m > 0.0;
+  RouteBalanceParams rb;
+  rb.job_cost_m = params.job_cost_m;
+  rb.kicks = params.kicks;
+  rb.cancel = params.cancel;
+  if (balance) {
+    // The regions are compact; now even out their times (partition_routes.hpp). With link
+    // posts, a descent first: the posts go toward where its tours end (tour_posts), then
+    // the search balances the tours with the walks to their posts.
+    RouteBalanceParams first = rb;
+    if (links) first.kicks = 0;
+    tours = balance_routes(jobs, std::move(tours), start_m, cost, first);
+  }
+  RoutePosts posts(k);
+  if (links) {
+    posts = tour_posts(jobs, tours, start_m, cost, params);
+    if (balance) tours = balance_routes(jobs, std::move(tours), start_m, cost, rb, &posts);
   }
   std::vector<JobCluster> out(k);
   for (std::size_t c = 0; c < k; ++c) {
     out[c].medoid = jobs[tours[c].empty() ? medoids[c] : medoid_of(jobs, tours[c], cost)];
     for (std::size_t i : tours[c]) out[c].jobs.push_back(jobs[i].id);
+    if (posts[c] && !tours[c].empty()) out[c].post = jobs[*posts[c]];
   }
   return out;
 }

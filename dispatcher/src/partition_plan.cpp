@@ -6,7 +6,6 @@
 #include <map>
 #include <tuple>
 
-#include "centibots/dispatch/partition_routes.hpp"
 
 namespace centibots::dispatch {
 namespace {
@@ -39,19 +38,8 @@ void PartitionPlan::build(const std::vector<Job>& jobs, std::size_t k, const Poi
   requested_ = k;
   job_cost_m_ = params.job_cost_m;
   posts_.clear();
-  if (params.links.spacing_m > 0.0) {
-    std::map<JobId, std::size_t> index_of;
-    for (std::size_t i = 0; i < jobs.size(); ++i) index_of.emplace(jobs[i].id, i);
-    std::vector<TourEnd> tours(clusters_.size());
-    for (std::size_t c = 0; c < clusters_.size(); ++c) {
-      if (clusters_[c].jobs.empty()) continue;
-      std::vector<std::size_t> route;
-      for (const JobId id : clusters_[c].jobs) route.push_back(index_of.at(id));
-      tours[c] = {jobs[route.back()], route_cost_m(jobs, route, start_m, cost, params.job_cost_m)};
-    }
-    for (const auto& post : tour_link_posts(start_m, tours, jobs, cost, params.links))
-      posts_.push_back(post ? std::optional<Point2>(post->position_m) : std::nullopt);
-  }
+  for (const JobCluster& c : clusters_)
+    posts_.push_back(c.post ? std::optional<Point2>(c.post->position_m) : std::nullopt);
   std::vector<std::tuple<double, RobotId, std::size_t>> pairs;
   for (const auto& [robot, at] : previous) {
     for (std::size_t c = 0; c < clusters_.size(); ++c) {
@@ -76,7 +64,7 @@ void PartitionPlan::add_job(const Job& job, const TravelCost& cost) {
   if (region_of_.contains(job.id)) return;
   jobs_[job.id] = job;
   if (clusters_.empty()) {
-    clusters_.push_back(JobCluster{job, {job.id}});
+    clusters_.push_back(JobCluster{job, {job.id}, std::nullopt});
     owners_.push_back(0);
     region_of_[job.id] = 0;
     return;

@@ -141,6 +141,13 @@ TEST(PartitionLinks, ConfigIsReadAndBadValuesAreNamed) {
     EXPECT_NE(bad.to_string().find(std::string("dispatcher.partition.links.") + key), std::string::npos)
         << bad.to_string();
   }
+  ConfigErrors kicks;
+  const auto k = read_dispatcher_config(YAML::Load("{partition: {kicks: 50}}"), "dispatcher", kicks);
+  EXPECT_TRUE(kicks.empty());
+  EXPECT_EQ(k.partition.kicks, 50);
+  ConfigErrors bad_kicks;
+  read_dispatcher_config(YAML::Load("{partition: {kicks: -1}}"), "dispatcher", bad_kicks);
+  EXPECT_NE(bad_kicks.to_string().find("dispatcher.partition.kicks"), std::string::npos) << bad_kicks.to_string();
 }
 
 }  // namespace

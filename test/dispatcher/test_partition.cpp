@@ -283,6 +283,113 @@ TEST(PartitionRoutes, BalancedRegionsAreNoLongerThanCompactOnes) {
   EXPECT_EQ(total, jobs.size());
 }
 
+/// Seeded jobs scattered over a 40 x 30 m floor (a plane: no walls), cut in k chunks by index.
+std::vector<Job> scattered_jobs(std::size_t n, unsigned seed) {
+  std::vector<Job> jobs;
+  unsigned x = seed * 2654435761U + 1U;
+  auto next = [&] { return (x = x * 1664525U + 1013904223U) >> 8; };
+  for (JobId i = 0; i < n; ++i) {
+    const double px = static_cast<double>(next() % 4000) / 100.0;
+    const double py = static_cast<double>(next() % 3000) / 100.0;
+    jobs.push_back(job_at(i, px, py));
+  }
+  return jobs;
+}
+
+void expect_every_job_once(const std::vector<std::vector<std::size_t>>& routes, std::size_t n) {
+  std::multiset<std::size_t> seen;
+  for (const auto& r : routes) {
+    EXPECT_FALSE(r.empty());
+    seen.insert(r.begin(), r.end());
+  }
+  ASSERT_EQ(seen.size(), n);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(seen.count(i), 1U);
+}
+
+TEST(PartitionRoutes, KicksNeverLoseToTheDescentAndBeatItOnSomeInstances) {
+  // The iterated local search keeps the descent's result unless it finds a lower makespan,
+  // so it is never worse; on scattered instances the descent stops in local optima that a
+  // kick gets out of (a search whose kicks did nothing would beat it on none).
+  int better = 0;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const auto jobs = scattered_jobs(40, seed);
+    const auto start = chunks(jobs.size(), 6);
+    RouteBalanceParams descent;
+    descent.kicks = 0;
+    RouteBalanceParams search;
+    search.kicks = 200;
+    const auto a = balance_routes(jobs, start, {0, 0}, kEuclid, descent);
+    const auto b = balance_routes(jobs, start, {0, 0}, kEuclid, search);
+    expect_every_job_once(b, jobs.size());
+    const double ma = longest_m(jobs, a, descent.job_cost_m);
+    const double mb = longest_m(jobs, b, search.job_cost_m);
+    EXPECT_LE(mb, ma + 1e-9) << "seed " << seed;
+    if (mb < ma - 1e-6) ++better;
+    EXPECT_EQ(balance_routes(jobs, start, {0, 0}, kEuclid, search), b) << "not deterministic";
+  }
+  EXPECT_GT(better, 0);
+}
+
+TEST(PartitionRoutes, PostsStayOnePerRouteAndTheWalksToThemCount) {
+  const auto jobs = scattered_jobs(36, 7);
+  const auto start = chunks(jobs.size(), 6);
+  // Posts on three job places (a post is a job's place; index 0 also a job of route 0).
+  RoutePosts posts(6);
+  posts[0] = 0;
+  posts[2] = 17;
+  posts[5] = 35;
+  auto makespan = [&](const std::vector<std::vector<std::size_t>>& routes, const RoutePosts& q) {
+    double m = 0.0;
+    for (std::size_t r = 0; r < routes.size(); ++r)
+      m = std::max(m, route_cost_m(jobs, routes[r], {0, 0}, kEuclid, 5.0, q[r]));
+    return m;
+  };
+  const double before = makespan(start, posts);
+  RoutePosts after_posts = posts;
+  RouteBalanceParams p;
+  const auto after = balance_routes(jobs, start, {0, 0}, kEuclid, p, &after_posts);
+  expect_every_job_once(after, jobs.size());
+  ASSERT_EQ(after_posts.size(), 6U);
+  std::multiset<std::size_t> held;
+  for (const auto& q : after_posts)
+    if (q) held.insert(*q);
+  EXPECT_EQ(held, (std::multiset<std::size_t>{0, 17, 35})) << "a post was lost or duplicated";
+  EXPECT_LE(makespan(after, after_posts), before + 1e-9);
+  // The walk counts: a route's cost with its post is its cost without plus the walk from its
+  // last job to the post.
+  for (std::size_t r = 0; r < after.size(); ++r) {
+    if (!after_posts[r]) continue;
+    const double walk = euclidean_m(jobs[after[r].back()].position_m, jobs[*after_posts[r]].position_m);
+    EXPECT_NEAR(route_cost_m(jobs, after[r], {0, 0}, kEuclid, 5.0, after_posts[r]),
+                route_cost_m(jobs, after[r], {0, 0}, kEuclid, 5.0) + walk, 1e-9);
+  }
+  // Deterministic, posts included.
+  RoutePosts again = posts;
+  EXPECT_EQ(balance_routes(jobs, start, {0, 0}, kEuclid, p, &again), after);
+  EXPECT_EQ(again, after_posts);
+}
+
+TEST(PartitionRoutes, WithLinksEveryPostEndsARegionOnAJobPlaceAndNoneTwice) {
+  // A long corridor of jobs from the start: far tours need relay chains back to it.
+  std::vector<Job> jobs;
+  for (JobId i = 0; i < 40; ++i) jobs.push_back(job_at(i, 2.0 + 2.0 * i, (i % 2) * 1.0));
+  PartitionParams p;
+  p.links.spacing_m = 12.0;
+  p.links.max_walk_m = 30.0;
+  const auto clusters = partition_jobs(jobs, 6, {0, 0}, kEuclid, p);
+  std::set<JobId> posts;
+  for (const auto& c : clusters) {
+    if (!c.post) continue;
+    EXPECT_FALSE(c.jobs.empty());
+    EXPECT_TRUE(posts.insert(c.post->id).second) << "post " << c.post->id << " twice";
+    EXPECT_TRUE(std::any_of(jobs.begin(), jobs.end(), [&](const Job& j) { return j == *c.post; }));
+  }
+  EXPECT_FALSE(posts.empty());
+  PartitionParams off = p;
+  off.links.spacing_m = 0.0;
+  for (const auto& c : partition_jobs(jobs, 6, {0, 0}, kEuclid, off)) EXPECT_FALSE(c.post);
+}
+
 // --- lower bound ---------------------------------------------------------------------------
 
 TEST(LowerBound, OneRobotOneJobIsTravelPlusRotation) {

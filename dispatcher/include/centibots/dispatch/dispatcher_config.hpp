@@ -54,6 +54,8 @@ struct PartitionConfig {
   /// The time model of the regions' tours: one job (stop, 360-degree sweep at the camera's
   /// rate, start again) as an equivalent travel distance at speed_mps.
   double job_cost_m = 5.0;
+  /// Kicks of the tours' iterated local search (partition_routes.hpp); 0: a descent only.
+  int kicks = 300;
   /// Link posts at the ends of the regions' tours (link_posts.hpp); spacing_m 0: none.
   LinkConfig links;
 };

@@ -14,8 +14,13 @@
 // neighbouring posts hear each other: the radio reaches farther than that through a wall or
 // two). Posts are job positions (TG vertices: free, reachable places spread over the
 // building), so a chain needs no geometry beyond the travel metric. Each post goes to the
-// region whose tour ends nearest to it (within max_walk_m); that region's robot, its tour
-// done, drives there and stands as a link.
+// region whose tour ends nearest to it (within max_walk_m); then partition_jobs balances the
+// tours with the walks to their posts counted (a post may pass to another tour there,
+// partition_routes.hpp). The region's robot, its tour done, drives there and stands as a link.
+// Spacing: 15 m of travel beat 10 m (20-robot twin, 14 seeds: 140.4 against 145.5 s), as
+// fewer posts cost fewer walks; radio-aware chains (hops in line of sight, or walls counted
+// on the map as the radio does) were tried and did worse (143-152 s): the simulated radio
+// counts walls between 2 m cells, which a planner on the exact places misjudges.
 #include <cstddef>
 #include <optional>
 #include <vector>

@@ -24,6 +24,7 @@
 //   far away (stuck in the crowd at the start) goes to a robot at less than half the distance.
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "centibots/dispatch/job.hpp"
@@ -37,6 +38,9 @@ struct JobCluster {
   /// Members in the order of a planned open tour from the start (nearest neighbour, then
   /// 2-opt): the order the owner works them, so it leaves no straggler behind.
   std::vector<JobId> jobs;
+  /// Where the owner stands as a radio link once its tour is done (link_posts.hpp; the walk
+  /// there is part of the balanced tour time), or none.
+  std::optional<Job> post;
 };
 
 struct PartitionParams {
@@ -52,6 +56,8 @@ struct PartitionParams {
   bool balance_routes = true;
   /// Link posts at the tours' ends (link_posts.hpp; PartitionPlan::link_post); off at 0 spacing.
   LinkConfig links;
+  /// The route balance's iterated local search (RouteBalanceParams::kicks).
+  std::size_t kicks = 300;
   /// Checked once per iteration; when it returns true the current partition is returned.
   std::function<bool()> cancel;
 };
