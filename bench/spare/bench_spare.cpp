@@ -6,6 +6,9 @@
 // hash of the placements, to check that a speed-up leaves every result bit for bit the same.
 // --repeat N: each timed seed annealed N times, its time the fastest run's (on a shared
 // machine; for a profiler, the annealing then dominates the run).
+// sa_*_ms is the annealer's critical path in thread CPU time (AnnealResult::critical_cpu_ms:
+// with annealing.threads 1, the caller's thread CPU time); the row also shows the wall time
+// (*_w) and all threads' CPU time (sa_s_all, sa_p_all).
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -30,6 +33,13 @@ namespace {
 double cpu_ms() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
+
+// All threads' CPU time (the annealer's workers too, annealing.threads).
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
 }
 
@@ -88,10 +98,11 @@ int main(int argc, char** argv) {
   }
   nlohmann::json out;
   out["maps"] = nlohmann::json::array();
-  // CPU columns are thread CPU time (the figures); *_w columns are wall time.
-  std::printf("%-16s %9s %5s %6s %7s %7s %8s %8s %8s %8s %9s %9s %9s %9s %8s %6s %8s %8s %8s %8s %8s %6s\n", "map", "cells", "nodes",
+  // CPU columns are thread CPU time (the figures; sa_*_ms along the annealer's
+  // critical path); *_w columns are wall time; *_all all threads' CPU time.
+  std::printf("%-16s %9s %5s %6s %7s %7s %8s %8s %8s %8s %9s %9s %9s %9s %8s %6s %8s %8s %8s %8s %8s %6s %8s %8s\n", "map", "cells", "nodes",
               "robots", "tg_ms", "tg_w", "sa_s_ms", "sa_s_w", "sa_p_ms", "sa_p_w", "search", "s_random", "s_best20",
-              "protect", "p_random", "cover", "s_greedy", "p_greedy", "s_med7", "s_worst7", "tg_cover", "placed");
+              "protect", "p_random", "cover", "s_greedy", "p_greedy", "s_med7", "s_worst7", "tg_cover", "placed", "sa_s_all", "sa_p_all");
   for (const std::string& path : maps) {
     auto grid = load_map_server(path);
     if (!grid) {
@@ -140,7 +151,7 @@ int main(int argc, char** argv) {
     for (const std::string mission : {"search", "protect"}) {
       if (std::find(missions.begin(), missions.end(), mission) == missions.end()) {
         for (const std::string& k : {"sa_" + mission + "_ms", mission + "_cost", mission + "_random_cost"}) row[k] = 0.0;
-        for (const std::string& k : {"sa_" + mission + "_wall_ms", mission + "_greedy_cost", mission + "_median7_cost",
+        for (const std::string& k : {"sa_" + mission + "_wall_ms", "sa_" + mission + "_total_cpu_ms", mission + "_greedy_cost", mission + "_median7_cost",
                                     mission + "_worst7_cost"}) {
           extra[k] = 0.0;
         }
@@ -160,21 +171,30 @@ int main(int argc, char** argv) {
       }
       std::vector<double> times;
       std::vector<double> walls;
+      std::vector<double> totals;
       std::vector<double> costs;
       AnnealResult first;
       for (int s = 1; s <= 7; ++s) {
         double cpu = 0.0;
         double wall = 0.0;
+        double total = 0.0;
         Expected<AnnealResult, SpareError> r = AnnealResult{};
         for (int k = 0; k < repeat; ++k) {  // the fastest of `repeat` identical runs
-          const double t0 = cpu_ms();
+          const double p0 = process_cpu_ms();
           const double w0 = wall_ms();
           r = anneal(**model, cfg.annealing, static_cast<std::uint64_t>(s));
-          cpu = k == 0 ? cpu_ms() - t0 : std::min(cpu, cpu_ms() - t0);
+          // With annealing.threads > 1 the caller's thread CPU time misses the workers and the
+          // process's adds them up: the annealer's critical path (the longest thread of each
+          // parallel stage, in thread CPU time) is the call's time on idle cores; with one
+          // thread it is the caller's thread CPU time, as before.
+          const double c = r->critical_cpu_ms;
+          cpu = k == 0 ? c : std::min(cpu, c);
           wall = k == 0 ? wall_ms() - w0 : std::min(wall, wall_ms() - w0);
+          total = k == 0 ? process_cpu_ms() - p0 : std::min(total, process_cpu_ms() - p0);
         }
         times.push_back(cpu);
         walls.push_back(wall);
+        totals.push_back(total);
         costs.push_back(r->cost);
         if (placements) {
           std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the placed vertex ids
@@ -186,6 +206,7 @@ int main(int argc, char** argv) {
       }
       row["sa_" + mission + "_ms"] = median(times);
       extra["sa_" + mission + "_wall_ms"] = median(walls);
+      extra["sa_" + mission + "_total_cpu_ms"] = median(totals);
       extra[mission + "_median7_cost"] = median(costs);  // seed 1 alone can be lucky
       extra[mission + "_worst7_cost"] = *std::max_element(costs.begin(), costs.end());
       row[mission + "_cost"] = first.cost;
@@ -196,15 +217,23 @@ int main(int argc, char** argv) {
         // The reference: 20x the levels, each with the paper's n picks (at least), so a lighter
         // annealing schedule in the config does not weaken the yardstick it is measured by; for
         // the same reason at least the local search of the shipped config (3 kicks per robot,
-        // 20,000 toggles) after it.
+        // 20,000 toggles) after it. Twenty such runs of the config's pipeline (with its
+        // crossover parents, when it has them) and, so that a stronger pipeline never makes
+        // the yardstick weaker than it was, twenty of the single run as before (one parent,
+        // the same seeds): the best of both.
         AnnealOptions longer = cfg.annealing;
         longer.cooling_steps *= 20;
         longer.picks_per_vertex = std::max(longer.picks_per_vertex, 1.0);
         longer.min_moves = std::max(longer.min_moves, 20000);
         longer.kicks_per_robot = std::max(longer.kicks_per_robot, 3.0);
         longer.min_kick_moves = std::max(longer.min_kick_moves, 20000L);
+        AnnealOptions single = longer;
+        single.crossover_parents = 1;
         double best = first.cost;
-        for (int s = 101; s <= (quick ? 100 : 120); ++s) best = std::min(best, anneal(**model, longer, static_cast<std::uint64_t>(s))->cost);
+        for (int s = 101; s <= (quick ? 100 : 120); ++s) {
+          best = std::min(best, anneal(**model, single, static_cast<std::uint64_t>(s))->cost);
+          if (longer.crossover_parents > 1) best = std::min(best, anneal(**model, longer, static_cast<std::uint64_t>(s))->cost);
+        }
         row["best_of_20_search_cost"] = best;
         std::vector<Eigen::Vector2d> views;
         for (const int v : first.placements) views.push_back(tg.vertex(v).position_m);
@@ -220,7 +249,7 @@ int main(int argc, char** argv) {
                                    .fraction();
       }
     }
-    std::printf("%-16s %9zu %5d %6d %7.1f %7.1f %8.2f %8.2f %8.2f %8.2f %9.0f %9.0f %9.0f %9.0f %8.0f %6.3f %8.0f %8.0f %8.0f %8.0f %8.3f %6d\n",
+    std::printf("%-16s %9zu %5d %6d %7.1f %7.1f %8.2f %8.2f %8.2f %8.2f %9.0f %9.0f %9.0f %9.0f %8.0f %6.3f %8.0f %8.0f %8.0f %8.0f %8.3f %6d %8.2f %8.2f\n",
                 name.c_str(), grid->cell_count(), tg.vertex_count(), rq.robots, row["tg_ms"].get<double>(), tg_wall_ms,
                 row["sa_search_ms"].get<double>(), extra["sa_search_wall_ms"].get<double>(),
                 row["sa_protect_ms"].get<double>(), extra["sa_protect_wall_ms"].get<double>(), row["search_cost"].get<double>(),
@@ -229,7 +258,8 @@ int main(int argc, char** argv) {
                 row["coverage"].get<double>(), extra["search_greedy_cost"].get<double>(),
                 extra["protect_greedy_cost"].get<double>(), extra["search_median7_cost"].get<double>(),
                 extra["search_worst7_cost"].get<double>(), extra["tg_coverage"].get<double>(),
-                extra["search_placed"].get<int>());
+                extra["search_placed"].get<int>(), extra["sa_search_total_cpu_ms"].get<double>(),
+                extra["sa_protect_total_cpu_ms"].get<double>());
     std::fflush(stdout);
     out["maps"].push_back(row);
   }

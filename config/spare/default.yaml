@@ -36,7 +36,12 @@ spare:
     min_kick_moves: 20000          # then more kicks up to this many toggles (small TGs)
     coverage_window_size: 7        # windows around unseen vertices (see annealer.hpp)
     coverage_window_robots: 3
-    crossover_parents: 1           # runs combined by partition crossover (see annealer.hpp)
+    crossover_parents: 2           # runs combined by partition crossover (see annealer.hpp)
+    parent_kick_share: 0.5         # each parent's share of the kicks
+    child_rounds: 2                # then rounds of kicks on copies of the child, crossed back
+    child_copies: 2
+    child_kick_share: 0.25         # each copy's share of the kicks
+    threads: 2                     # the parents and copies in parallel; same placement for any count
     initial_acceptance: 0.03
     relocate_probability: 0.6
     relocate_local_fraction: 1.0

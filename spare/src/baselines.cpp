@@ -77,17 +77,23 @@ long greedy_fill(const CostModel& m, Tracked& t) {
   return moves;
 }
 
-long polish(const CostModel& m, Tracked& t, int max_passes) {
+long polish(const CostModel& m, Tracked& t, int max_passes, const std::vector<int>* changed_only) {
   // Incremental bookkeeping: changed[y] is the clock of the last toggle that could change y's
   // toggle delta (for_each_affected), or of the count crossing N_R*; a vertex evaluated since
   // then would give the same, not improving, delta and is skipped, and so is a robot none of
   // whose relocation targets (near it) nor itself changed since its last scan. The moves
   // taken are those of the full rescan, in the same order.
   const auto sn = static_cast<std::size_t>(m.size());
+  // With changed_only, t was a local minimum before those vertices were toggled: every
+  // vertex counts as seen then (clock 0) and only what their toggles affect as changed since.
   std::vector<long> changed(sn, 0);
-  std::vector<long> toggle_seen(sn, -1);
-  std::vector<long> reloc_seen(sn, -1);
+  std::vector<long> toggle_seen(sn, changed_only != nullptr ? 0 : -1);
+  std::vector<long> reloc_seen(sn, changed_only != nullptr ? 0 : -1);
   long clock = 0;
+  if (changed_only != nullptr) {
+    clock = 1;
+    for (const int x : *changed_only) for_each_affected(m, t, x, [&](int y) { changed[static_cast<std::size_t>(y)] = clock; });
+  }
   long regime_at = 0;
   int regime = count_regime(m, t);
   const auto apply = [&](int x) {
@@ -288,7 +294,7 @@ long window_descent(const CostModel& m, Tracked& t, std::vector<int>& seeds, int
 
 }  // namespace
 
-long window_polish(const CostModel& m, Tracked& t, int window, int max_passes) {
+long window_polish(const CostModel& m, Tracked& t, int window, int max_passes, const std::vector<int>* changed_only) {
   // Every subset of a small window (a robot and the vertices nearest it along paths) is
   // visited in Gray-code order, so each step is one toggle with its local delta; the window
   // ends on its cheapest subset. This shifts two or three robots at once (a chain of robots
@@ -296,8 +302,19 @@ long window_polish(const CostModel& m, Tracked& t, int window, int max_passes) {
   // without going uphill. The start subset is a candidate, so the cost never increases.
   // After the first pass only windows near a change are looked at again.
   window = std::clamp(window, 1, 16);
-  std::vector<int> seeds = t.allocated_list();
-  std::sort(seeds.begin(), seeds.end());
+  std::vector<int> seeds;
+  if (changed_only == nullptr) {
+    seeds = t.allocated_list();
+    std::sort(seeds.begin(), seeds.end());
+  } else {
+    // The windows a change can reach, as window_descent's later passes pick them.
+    for (const int x : *changed_only) {
+      seeds.push_back(x);
+      for (const CostModel::Near& nb : m.near(x)) seeds.push_back(nb.v);
+    }
+    std::sort(seeds.begin(), seeds.end());
+    seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+  }
   WindowScratch scratch(m.size());
   return window_descent(m, t, seeds, window, max_passes, nullptr, scratch);
 }

@@ -109,10 +109,14 @@ long greedy_fill(const CostModel& m, Tracked& t);
 /// Deterministic descent to a local minimum of single toggles and of relocations of a robot
 /// to a vertex within c5's horizon (each pass takes every improving move it finds; a move
 /// whose neighbourhood has not changed since it was last found not improving is skipped).
-long polish(const CostModel& m, Tracked& t, int max_passes);
+/// With changed_only: t was such a local minimum before those vertices were toggled, and only
+/// the moves their toggles can have changed are looked at first.
+long polish(const CostModel& m, Tracked& t, int max_passes, const std::vector<int>* changed_only = nullptr);
 /// Exhaustive descent over small windows: for each robot, the cheapest allocation of the
 /// robot's vertex and its window - 1 nearest neighbours (others fixed); never raises the cost.
-long window_polish(const CostModel& m, Tracked& t, int window, int max_passes);
+/// With changed_only: only the windows of the robots at or near those vertices, at first.
+long window_polish(const CostModel& m, Tracked& t, int window, int max_passes,
+                   const std::vector<int>* changed_only = nullptr);
 /// Exhaustive descent over windows centred on the vertices no robot sees: the vertex, up to
 /// `robots` robots nearest it and its nearest free vertices, `window` in all, set to their
 /// cheapest subset; until a pass changes nothing or max_passes; never raises the cost.

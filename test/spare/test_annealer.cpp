@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <utility>
 
 #include "centibots/common/rng.hpp"
@@ -554,6 +556,86 @@ TEST_F(Annealer, CrossoverParentsStayReproducibleExactAndStoppable) {
     ASSERT_TRUE(late);
     EXPECT_TRUE(late->deadline_reached);
     EXPECT_NEAR(late->cost, m.total(late->alloc), 1e-6);
+  }
+}
+
+// The shipped pipeline's shape (crossover_parents 2, child_rounds 2 on 2 copies): the
+// placement depends on the seed alone, not on how many threads run the parents and the
+// copies, and stays exact and no worse than greedy.
+AnnealOptions parallel_pipeline(AnnealOptions o) {
+  o.crossover_parents = 2;
+  o.parent_kick_share = 0.5;
+  o.child_rounds = 2;
+  o.child_copies = 2;
+  o.child_kick_share = 0.25;
+  return o;
+}
+
+TEST_F(Annealer, ThreadsChangeNoPlacement) {
+  for (const char* mission : {"search", "protect"}) {
+    for (const int robots : {10, 30}) {
+      const auto model = model_of(mission, robots);
+      ASSERT_TRUE(model);
+      const CostModel& m = *model;
+      AnnealOptions o = parallel_pipeline(planner_->config().annealing);
+      const double greedy = greedy_baseline(m).cost;
+      for (std::uint64_t seed : {1U, 2U, 3U}) {
+        o.threads = 1;
+        auto one = anneal(m, o, seed);
+        ASSERT_TRUE(one);
+        for (const int threads : {2, 3, 2}) {
+          o.threads = threads;
+          auto more = anneal(m, o, seed);
+          ASSERT_TRUE(more);
+          EXPECT_EQ(more->alloc, one->alloc) << mission << " robots " << robots << " seed " << seed << " threads " << threads;
+          EXPECT_EQ(more->cost, one->cost);
+        }
+        EXPECT_NEAR(one->cost, m.total(one->alloc), 1e-6);
+        EXPECT_LE(one->cost, greedy + 1e-9) << mission << " robots " << robots << " seed " << seed;
+        EXPECT_GT(one->critical_cpu_ms, 0.0);
+      }
+    }
+  }
+}
+
+// On worker threads the stages see the deadline and a flag the caller's thread raises: the
+// cancel callback is only ever called from the thread that called anneal, which then returns
+// kCancelled; a deadline gives the best so far, exact.
+TEST_F(Annealer, WorkersStopWithTheCallerAndNeverCallItsCancel) {
+  const auto model = model_of("search", 30);
+  ASSERT_TRUE(model);
+  const CostModel& m = *model;
+  AnnealOptions o = parallel_pipeline(planner_->config().annealing);
+  o.threads = 2;
+  const std::thread::id caller = std::this_thread::get_id();
+  for (const int calls_before_cancel : {0, 3, 30, 300}) {
+    std::atomic<int> calls{0};
+    std::atomic<int> foreign{0};
+    const auto cancel = [&] {
+      if (std::this_thread::get_id() != caller) foreign.fetch_add(1);
+      return calls.fetch_add(1) >= calls_before_cancel;
+    };
+    auto r = anneal(m, o, 1, StopWhen{std::nullopt, cancel});
+    EXPECT_EQ(foreign.load(), 0) << "after " << calls_before_cancel;
+    // Late enough, the run may end before the cancel fires; never an allocation afterwards.
+    if (!r) {
+      EXPECT_EQ(r.error().kind, SpareError::Kind::kCancelled);
+    } else {
+      EXPECT_NEAR(r->cost, m.total(r->alloc), 1e-6);
+    }
+    if (calls_before_cancel == 0) {
+      EXPECT_FALSE(r);
+    }
+  }
+  for (const int ms : {0, 1}) {
+    auto late = anneal(m, o, 1, StopWhen{std::chrono::steady_clock::now() + std::chrono::milliseconds(ms), nullptr});
+    ASSERT_TRUE(late);
+    EXPECT_NEAR(late->cost, m.total(late->alloc), 1e-6);
+    EXPECT_EQ(static_cast<int>(late->placements.size()),
+              static_cast<int>(std::count(late->alloc.begin(), late->alloc.end(), std::uint8_t{1})));
+    if (ms == 0) {
+      EXPECT_TRUE(late->deadline_reached);
+    }
   }
 }
 

@@ -11,7 +11,21 @@
 // one vertex), which costs a single-move search an uphill climb; on the benchmark maps these
 // two lowered the cost more per millisecond than more annealing picks did (they do not reach
 // the best of 20 runs 20x longer on every map). Last, windows centred on the vertices no robot
-// sees (say, a robot off a junction and three onto the vertices around it, at once). Plus the
+// sees (say, a robot off a junction and three onto the vertices around it, at once).
+//
+// With crossover_parents > 1 (the shipped config/spare/default.yaml: 2), several such
+// annealings (the paper's algorithm, each on its own stream) are the parents of a partition
+// crossover, and the child goes through rounds of the local search on copies, crossed back.
+// The cost is nearly a sum over places (with the count beyond N_R*, c10 adds w10 per robot
+// wherever it is), and independent runs get different places right: on willow_garage the
+// best of 20 long runs differs from a short run in groups of 10 to 14 vertices (8 robots
+// placed, 6 removed in one group of cubicles), far beyond what a window or a kick moves,
+// while the crossover takes each group from the run cheaper there. The parents and the
+// copies run in parallel (threads), with the same placement for any thread count. Over 21
+// seeds on the 12 benchmark maps, against one run: the sum of the median gaps to the best of
+// 20 long runs 0.349 -> 0.152, seeds within 2 % 140 -> 181 of 252 (willow_garage's median
+// gap 0.100 -> 0.034, ipa_lab_a's 0.083 -> 0.049), the critical path +7 % on willow_garage
+// and up to +22 % on the small maps (two cores), twice the CPU time in all. Plus the
 // baselines the paper compares against.
 #include <chrono>
 #include <cstdint>
@@ -88,8 +102,32 @@ struct AnnealOptions {
   /// vertices. Over 31 seeds (mean search cost; ms on a loaded machine), 1 / 3 / 4 runs:
   /// willow_garage 1965 / 1896 / 1887 (6.5 / 9.2 / 11 ms), ipa_lab_a -374 / -388 / -390,
   /// the shipped office -1386 / -1391 / -1389. The annealing and the windows are paid per
-  /// run, so 3 runs cost ~1.5x the time of one: off by default (sa_search_ms <= 5).
+  /// run, so 3 runs cost ~1.5x the CPU time of one. The shipped config runs 2 on two threads
+  /// with the child rounds below (see the top of this file); 1 here (one thread) keeps the
+  /// processes that read no spare config on the single run.
   int crossover_parents = 1;
+  /// with crossover_parents > 1: each parent's share of the kicks (kicks_per_robot and
+  /// min_kick_moves); when absent, 1 / crossover_parents
+  std::optional<double> parent_kick_share;
+  /// with crossover_parents > 1: after the crossover, child_rounds rounds of the local search
+  /// on child_copies copies of the child, each on its own stream with child_kick_share of the
+  /// kicks, crossed back into the child (the copies run in parallel with threads > 1). Two
+  /// kick searches from the same child end in different places (a kick is kept when it does
+  /// not raise the cost, so each drifts its own way), and the crossover keeps each place from
+  /// the copy cheaper there. 0 rounds: none. Over 21 seeds on the 12 benchmark maps, 2
+  /// parents with half the kicks each, then: no rounds but the whole kicks per parent 0.188
+  /// (sum of median gaps, as above), 1 round of 2 copies x 1/2 0.168, 2 rounds x 1/4 0.152,
+  /// 3 rounds x 1/6 0.170; parents with 0.3 and 2 rounds x 0.35 0.178.
+  int child_rounds = 0;
+  int child_copies = 2;
+  double child_kick_share = 0.25;
+  /// threads for the parents, the greedy allocation beside them and the child's copies: the
+  /// placement does not depend on it (each job has its own stream and the results are
+  /// combined in a fixed order), only the time does (AnnealResult::critical_cpu_ms). Each
+  /// stage ends when its slowest thread does: on a loaded machine a worker preempted in the
+  /// middle of a stage holds the caller up (beside two twin processes on the 2 cores, the
+  /// wall time was 2 to 5 times the critical path), so processes that share their cores keep 1
+  int threads = 1;
 };
 
 void read_config(ConfigReader& reader, AnnealOptions& options);
@@ -106,6 +144,10 @@ struct AnnealResult {
   double cost = 0.0;                ///< C(alpha), fully recomputed
   long moves = 0;
   bool deadline_reached = false;
+  /// thread CPU time along the longest thread of each parallel stage (AnnealOptions::threads)
+  /// and the caller's thread elsewhere: the call's time on idle cores, unlike the caller's
+  /// thread CPU time (which misses the workers) or the process's (which adds them up)
+  double critical_cpu_ms = 0.0;
 };
 
 Expected<AnnealResult, SpareError> anneal(const CostModel& model, const AnnealOptions& options,
