@@ -7,6 +7,7 @@ centibots_add_library(common
     src/radio.cpp
     src/distance_transform.cpp
     src/inflation.cpp
+    src/wall_distance.cpp
     src/map_io.cpp
     src/image_io.cpp
     src/office_generator.cpp

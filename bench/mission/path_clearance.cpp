@@ -19,6 +19,7 @@
 
 #include "centibots/common/inflation.hpp"
 #include "centibots/common/map_io.hpp"
+#include "centibots/common/wall_distance.hpp"
 #include "centibots/robot/path_planner.hpp"
 #include "centibots/world/robot_type.hpp"
 #include "centibots/world/world.hpp"
@@ -26,25 +27,7 @@
 namespace {
 using centibots::CellIndex;
 using centibots::OccupancyGrid;
-
-/// Distance from p to the nearest non-free cell square within `window` cells (or `window`
-/// cells' width when there is none).
-double wall_distance(const OccupancyGrid& g, const Eigen::Vector2d& p, int window) {
-  const CellIndex c = g.cell_at(p);
-  const double res = g.resolution_m();
-  double best2 = std::pow(window * res, 2);
-  for (int dy = -window; dy <= window; ++dy)
-    for (int dx = -window; dx <= window; ++dx) {
-      const CellIndex k{c.x + dx, c.y + dy};
-      if (g.in_bounds(k) && g.is_free(k)) continue;
-      const double x0 = g.origin_m().x() + k.x * res;
-      const double y0 = g.origin_m().y() + k.y * res;
-      const double ex = std::max({x0 - p.x(), 0.0, p.x() - (x0 + res)});
-      const double ey = std::max({y0 - p.y(), 0.0, p.y() - (y0 + res)});
-      best2 = std::min(best2, ex * ex + ey * ey);
-    }
-  return std::sqrt(best2);
-}
+using centibots::wall_distance_m;
 
 /// The smallest wall distance along the polyline start -> waypoints (1 cm samples).
 double polyline_clearance(const OccupancyGrid& g, const Eigen::Vector2d& start,
@@ -53,7 +36,7 @@ double polyline_clearance(const OccupancyGrid& g, const Eigen::Vector2d& start,
   Eigen::Vector2d a = start;
   for (const auto& b : wps) {
     const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
-    for (int i = 0; i <= steps; ++i) best = std::min(best, wall_distance(g, a + (b - a) * (double(i) / steps), window));
+    for (int i = 0; i <= steps; ++i) best = std::min(best, wall_distance_m(g, a + (b - a) * (double(i) / steps), window));
     a = b;
   }
   return best;
@@ -126,7 +109,7 @@ DriveStats drive(const OccupancyGrid& raw, const centibots::robot::PathPlanner& 
       const double moved = (s.pose.position() - prev).norm();
       out.drove_m += moved;
       prev = s.pose.position();
-      out.min_clearance_m = std::min(out.min_clearance_m, wall_distance(raw, prev, window));
+      out.min_clearance_m = std::min(out.min_clearance_m, wall_distance_m(raw, prev, window));
       if (s.bumped_wall) {
         if (!bumped && verbose) {
           std::cerr << "bump leg " << i << " at " << prev.transpose() << " yaw " << s.pose.yaw_rad

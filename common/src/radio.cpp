@@ -85,6 +85,10 @@ void Radio::receive(const Frame& frame) {
       return;
     }
     const auto it = handlers_.find(frame.kind);
+    if (it == handlers_.end() && ignored_.contains(frame.kind)) {
+      ++stats_.dropped_overheard;
+      return;
+    }
     if (it == handlers_.end()) {
       ++stats_.dropped_unknown_kind;
       if (log_drop_ && unknown_logged_.insert(frame.kind).second) {
@@ -115,6 +119,11 @@ void Radio::receive(const Frame& frame) {
     ++stats_.handler_errors;
     if (log_drop_) log_drop_("radio: handler of " + name + " failed: " + e.what());
   }
+}
+
+void Radio::ignore(std::uint16_t kind) {
+  std::lock_guard lock(mutex_);
+  ignored_.insert(kind);
 }
 
 RadioStats Radio::stats() const {

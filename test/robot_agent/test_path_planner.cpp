@@ -5,6 +5,7 @@
 #include <random>
 
 #include "centibots/common/inflation.hpp"
+#include "centibots/common/wall_distance.hpp"
 #include "centibots/robot/path_planner.hpp"
 #include "fakes.hpp"
 
@@ -120,24 +121,6 @@ TEST(PathPlanner, WallSideSpotIsTheNearestFreeCellAgainstAWall) {
 namespace centibots::robot {
 namespace {
 
-/// Distance from p to the nearest non-free cell square of `g` (the walls as sim_world's
-/// WallMap sees them), searched within `window` cells.
-double wall_distance(const OccupancyGrid& g, const Eigen::Vector2d& p, int window) {
-  const CellIndex c = g.cell_at(p);
-  const double res = g.resolution_m();
-  double best2 = std::pow(window * res, 2);
-  for (int dy = -window; dy <= window; ++dy)
-    for (int dx = -window; dx <= window; ++dx) {
-      const CellIndex k{c.x + dx, c.y + dy};
-      if (g.in_bounds(k) && g.is_free(k)) continue;
-      const double x0 = g.origin_m().x() + k.x * res, y0 = g.origin_m().y() + k.y * res;
-      const double ex = std::max({x0 - p.x(), 0.0, p.x() - (x0 + res)});
-      const double ey = std::max({y0 - p.y(), 0.0, p.y() - (y0 + res)});
-      best2 = std::min(best2, ex * ex + ey * ey);
-    }
-  return std::sqrt(best2);
-}
-
 /// Rooms with pillars, a door and a diagonal wall: wall corners at every angle to cut.
 OccupancyGrid cluttered_room() {
   OccupancyGrid g = test::room(true);
@@ -172,7 +155,7 @@ TEST(PathPlanner, EveryPlannedSegmentKeepsTheBodyRadiusFromTheWalls) {
     Eigen::Vector2d prev = r->cells_m.front();
     for (const auto& w : r->waypoints_m) {
       for (double t = 0.0; t <= 1.0; t += 0.005)
-        ASSERT_GE(wall_distance(raw, prev + t * (w - prev), 4), kBody)
+        ASSERT_GE(wall_distance_m(raw, prev + t * (w - prev), 4), kBody)
             << "pair " << i << " segment " << prev.transpose() << " -> " << w.transpose();
       prev = w;
     }

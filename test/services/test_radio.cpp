@@ -67,6 +67,31 @@ TEST(Radio, MalformedAndUnknownFramesAreCountedAndDropped) {
   EXPECT_EQ(handled, 1);
 }
 
+TEST(Radio, IgnoredKindsAreCountedNotLoggedAndOtherUnknownKindsStillAre) {
+  // A base service overhears the robots' one-hop traffic (BaseRadios): that is no error, but
+  // a kind nobody declared must still reach the log.
+  Harness h;
+  std::vector<std::string> logged;
+  Radio logging_b(*h.eb, {}, [&] { return h.now; }, [&](const std::string& s) { logged.push_back(s); });
+  logging_b.ignore(4242);
+  for (int i = 0; i < 3; ++i) h.a.send_raw(2, 4242, {0x01});
+  auto s = logging_b.stats();
+  EXPECT_EQ(s.dropped_overheard, 3U);
+  EXPECT_EQ(s.dropped_unknown_kind, 0U);
+  EXPECT_TRUE(logged.empty());
+  h.a.send_raw(2, 4243, {0x01});
+  s = logging_b.stats();
+  EXPECT_EQ(s.dropped_unknown_kind, 1U);
+  EXPECT_EQ(logged.size(), 1U);
+  // A handler for an ignored kind takes precedence: the radio now speaks it.
+  logging_b.ignore(Ping::kKind);
+  int handled = 0;
+  logging_b.on<Ping>([&](const Envelope&, const Ping&) { ++handled; });
+  h.a.send(2, Ping{1, ""});
+  EXPECT_EQ(handled, 1);
+  EXPECT_EQ(logging_b.stats().dropped_overheard, 3U);
+}
+
 TEST(Radio, OversizeFramesAreRefusedAtSend) {
   InMemoryBus bus;
   auto e = bus.attach(1);

@@ -84,6 +84,8 @@ struct RadioStats {
   std::uint64_t received = 0;
   std::uint64_t dropped_malformed = 0;
   std::uint64_t dropped_unknown_kind = 0;
+  /// Frames of a kind passed to Radio::ignore: another component's traffic, not an error.
+  std::uint64_t dropped_overheard = 0;
   std::uint64_t dropped_oversize = 0;
   std::uint64_t dropped_own = 0;
   std::uint64_t handler_errors = 0;
@@ -135,6 +137,11 @@ class Radio {
     names_[M::kKind] = M::kName;
   }
 
+  /// Frames of `kind` are traffic this radio overhears on a shared medium but has no use
+  /// for (another component's message): they are only counted (dropped_overheard), where a
+  /// kind nobody declared is logged as unknown. A handler for the kind, registered before or
+  /// after, takes precedence.
+  void ignore(std::uint16_t kind);
   /// Sends an already-encoded body (for relays and tests of malformed input).
   SendResult send_raw(int destination, std::uint16_t kind, std::vector<std::uint8_t> body);
 
@@ -155,6 +162,7 @@ class Radio {
   /// Unknown kinds already logged: each is logged once, then only counted (a robot's
   /// broadcasts reach services that do not speak that message, every few seconds).
   std::unordered_set<std::uint16_t> unknown_logged_;
+  std::unordered_set<std::uint16_t> ignored_;
   RadioStats stats_;
   std::uint32_t next_sequence_ = 1;
   double tokens_;

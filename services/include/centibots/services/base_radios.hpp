@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "centibots/common/radio.hpp"
+#include "centibots/common/radio_kinds.hpp"
 #include "centibots/common/radio_queue.hpp"
 #include "centibots/services/process.hpp"
 #include "centibots/services/sim_radio.hpp"
@@ -23,6 +24,14 @@ class BaseRadios {
     radio_transport_ = std::make_unique<SimRadioTransport>(ctx.participant(), address);
     radio_queue_ = std::make_unique<radio::QueuedTransport>(*radio_transport_);
     radio_ = std::make_unique<radio::Radio>(*radio_queue_, base_station_limits(ctx), clock_of(ctx), log_of(ctx));
+    // The base station is a radio neighbour of the robots near the command center, so every
+    // base service overhears their one-hop messages to each other (radio::kNeighbours):
+    // MakeWay (a robot asking the robots in its way to clear it) and PostRelief (a new guard
+    // telling the old one, next to it, that it holds the post). Neither is for a base service:
+    // a post in the base's reach is known held from its new guard's JobDone, one beyond reach
+    // from the relieved guard's PostHandover (dispatch/guard_roster.hpp). Counted, not logged,
+    // so that a kind nobody speaks still shows in the log.
+    for (const std::uint16_t kind : {radio::kinds::kMakeWay, radio::kinds::kPostRelief}) radio_->ignore(kind);
   }
   radio::Radio& wired() { return wired_; }
   /// Only with with_radio.
