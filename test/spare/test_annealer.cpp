@@ -8,42 +8,13 @@
 
 #include "centibots/common/rng.hpp"
 #include "centibots/spare/planner.hpp"
+#include "office_planner_suite.hpp"
 #include "test_helpers.hpp"
 
 namespace centibots::spare {
 namespace {
 
-class Annealer : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    auto p = Planner::create(test::office(4, 40.0, 26.0), SpareConfig{});
-    ASSERT_TRUE(p) << p.error().message;
-    planner_ = new Planner(std::move(p).value());
-  }
-  static void TearDownTestSuite() {
-    delete planner_;
-    planner_ = nullptr;
-  }
-  static PlaceRequest request(const std::string& mission) {
-    PlaceRequest r;
-    r.mission = mission;
-    r.robots = 30;
-    const TopoGraph& g = planner_->graph();
-    r.command_center_m = g.vertex(0).position_m;
-    r.ooi_m = g.vertex(g.vertex_count() - 1).position_m;
-    return r;
-  }
-  // The cost model of request(mission) for `robots` robots (a failed request fails the test).
-  static std::shared_ptr<const CostModel> model_of(const std::string& mission, int robots) {
-    PlaceRequest r = request(mission);
-    r.robots = robots;
-    auto model = planner_->model_for(r);
-    EXPECT_TRUE(model) << mission;
-    return model ? *model : nullptr;
-  }
-  static Planner* planner_;
-};
-Planner* Annealer::planner_ = nullptr;
+class Annealer : public test::OfficePlannerSuite {};
 
 TEST_F(Annealer, BelowRandomAndNoWorseThanGreedy) {
   for (const char* mission : {"search", "protect"}) {

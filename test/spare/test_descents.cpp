@@ -8,36 +8,13 @@
 
 #include "centibots/spare/planner.hpp"
 #include "descents.hpp"
+#include "office_planner_suite.hpp"
 #include "test_helpers.hpp"
 
 namespace centibots::spare {
 namespace {
 
-class Descents : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    auto p = Planner::create(test::office(4, 40.0, 26.0), SpareConfig{});
-    ASSERT_TRUE(p) << p.error().message;
-    planner_ = new Planner(std::move(p).value());
-  }
-  static void TearDownTestSuite() {
-    delete planner_;
-    planner_ = nullptr;
-  }
-  static std::shared_ptr<const CostModel> model_of(const std::string& mission, int robots) {
-    PlaceRequest r;
-    r.mission = mission;
-    r.robots = robots;
-    const TopoGraph& g = planner_->graph();
-    r.command_center_m = g.vertex(0).position_m;
-    r.ooi_m = g.vertex(g.vertex_count() - 1).position_m;
-    auto model = planner_->model_for(r);
-    EXPECT_TRUE(model) << mission;
-    return model ? *model : nullptr;
-  }
-  static Planner* planner_;
-};
-Planner* Descents::planner_ = nullptr;
+class Descents : public test::OfficePlannerSuite {};
 
 // No toggle and no relocation to a vertex within c5's horizon lowers the full cost.
 void expect_local_minimum(const CostModel& m, const std::vector<std::uint8_t>& alloc, const std::string& what) {
