@@ -85,11 +85,11 @@ void Radio::receive(const Frame& frame) {
       return;
     }
     const auto it = handlers_.find(frame.kind);
-    if (it == handlers_.end() && ignored_.contains(frame.kind)) {
-      ++stats_.dropped_overheard;
-      return;
-    }
     if (it == handlers_.end()) {
+      if (ignored_.contains(frame.kind)) {
+        ++stats_.dropped_overheard;
+        return;
+      }
       ++stats_.dropped_unknown_kind;
       if (log_drop_ && unknown_logged_.insert(frame.kind).second) {
         log_drop_("radio: dropped frame of unknown kind " + std::to_string(frame.kind) + " from " +

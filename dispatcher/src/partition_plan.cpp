@@ -6,7 +6,6 @@
 #include <map>
 #include <tuple>
 
-
 namespace centibots::dispatch {
 namespace {
 
@@ -37,9 +36,6 @@ void PartitionPlan::build(const std::vector<Job>& jobs, std::size_t k, const Poi
   start_m_ = start_m;
   requested_ = k;
   job_cost_m_ = params.job_cost_m;
-  posts_.clear();
-  for (const JobCluster& c : clusters_)
-    posts_.push_back(c.post ? std::optional<Point2>(c.post->position_m) : std::nullopt);
   std::vector<std::tuple<double, RobotId, std::size_t>> pairs;
   for (const auto& [robot, at] : previous) {
     for (std::size_t c = 0; c < clusters_.size(); ++c) {
@@ -56,8 +52,8 @@ void PartitionPlan::build(const std::vector<Job>& jobs, std::size_t k, const Poi
 
 std::optional<Point2> PartitionPlan::link_post(RobotId robot) const {
   const auto it = home_.find(robot);
-  if (it == home_.end() || it->second >= posts_.size()) return std::nullopt;
-  return posts_[it->second];
+  if (it == home_.end() || it->second >= clusters_.size() || !clusters_[it->second].post) return std::nullopt;
+  return clusters_[it->second].post->position_m;
 }
 
 void PartitionPlan::add_job(const Job& job, const TravelCost& cost) {

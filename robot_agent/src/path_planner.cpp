@@ -207,9 +207,7 @@ std::optional<Eigen::Vector2d> PathPlanner::wall_side_spot(const Eigen::Vector2d
   return grid_.cell_center(*best);
 }
 
-bool PathPlanner::line_of_sight(CellIndex a, CellIndex b) const { return sight(a, b, false); }
-
-bool PathPlanner::sight(CellIndex a, CellIndex b, bool with_obstacles) const {
+bool PathPlanner::line_of_sight(CellIndex a, CellIndex b) const {
   // Supercover-ish walk: sample the segment at quarter-cell steps.
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
@@ -219,8 +217,7 @@ bool PathPlanner::sight(CellIndex a, CellIndex b, bool with_obstacles) const {
     const CellIndex c{static_cast<int>(std::floor(a.x + 0.5 + t * dx)),
                       static_cast<int>(std::floor(a.y + 0.5 + t * dy))};
     if (!grid_.in_bounds(c)) return false;
-    const auto k = padded(c);
-    if (free_[k] == 0 || (with_obstacles && blocked_[k] == generation_)) return false;
+    if (free_[padded(c)] == 0) return false;
   }
   return true;
 }

@@ -68,7 +68,6 @@ class PartitionPlan {
 
  private:
   std::vector<JobCluster> clusters_;
-  std::vector<std::optional<Point2>> posts_;  ///< per cluster: its link post, if any (empty: none)
   std::vector<std::size_t> owners_;      ///< owner count per cluster
   std::map<RobotId, std::size_t> home_;  ///< robot -> cluster
   std::map<RobotId, std::size_t> away_;  ///< released robot -> the cluster it had

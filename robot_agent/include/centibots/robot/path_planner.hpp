@@ -117,8 +117,6 @@ class PathPlanner {
                                                         const Eigen::Vector2d& goal_m,
                                                         const std::vector<PlanObstacle>& avoid,
                                                         const PlanStop& stop) const;
-  /// line_of_sight, also refusing cells under this plan's obstacles when asked.
-  [[nodiscard]] bool sight(CellIndex a, CellIndex b, bool with_obstacles) const;
   /// String pulling's test: every point of the segment a-b has the four cell centres around
   /// it free (and off this plan's obstacles when asked). On a grid inflated by the body
   /// radius plus a margin, a point between four free cell centres keeps at least the
