@@ -6,6 +6,7 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <type_traits>
 
 #include "centibots/spare/costs.hpp"
 
@@ -25,29 +26,29 @@ inline float c5_of_mask(const std::array<float, 32>& level_c5, std::uint32_t mas
 // decoding is constant shifts and masks (a shift by a variable count is 2 or 3 uops on x86).
 struct AllocationOps {
   static double delta_toggle(const Allocation& a, int v) {
-    return a.m_->level_shift_ == kFixedLevelShift ? delta_toggle_with<true>(a, v) : delta_toggle_with<false>(a, v);
+    return a.m_->level_shift_ == kFixedLevelShift ? walk<true, false>(a, v) : walk<false, false>(a, v);
   }
   static double toggle(Allocation& a, int v) {
-    return a.m_->level_shift_ == kFixedLevelShift ? toggle_with<true>(a, v) : toggle_with<false>(a, v);
+    return a.m_->level_shift_ == kFixedLevelShift ? walk<true, true>(a, v) : walk<false, true>(a, v);
   }
-  template <bool kFixed>
-  static double delta_toggle_with(const Allocation& a, int v);
-  template <bool kFixed>
-  static double toggle_with(Allocation& a, int v);
+  /// One walk over v's neighbourhood that accumulates the toggle's delta and, with kApply,
+  /// applies the change on the way (so an accepted move costs a single walk, and the delta
+  /// and the toggle cannot drift apart).
+  template <bool kFixed, bool kApply>
+  static double walk(std::conditional_t<kApply, Allocation, const Allocation>& a, int v);
 };
 
 // The deltas below add the same terms as a full recomputation (costs.cpp, breakdown); with
 // the costs we ship (small integers and halves) they are exact in any order, so the
 // decisions are those a full recomputation would take.
-template <bool kFixed>
-inline double AllocationOps::delta_toggle_with(const Allocation& a, int v) {
+template <bool kFixed, bool kApply>
+inline double AllocationOps::walk(std::conditional_t<kApply, Allocation, const Allocation>& a, int v) {
   const CostModel& m = *a.m_;
   const auto& w = m.weights();
   const auto sv = static_cast<std::size_t>(v);
-  const std::uint8_t* on = a.on_.data();
-  const std::int32_t* cover = a.cover_.data();
-  const std::uint32_t* mask = a.level_mask_.data();
-  const std::int32_t* count = a.level_count_.data();
+  auto* cover = a.cover_.data();
+  auto* mask = a.level_mask_.data();
+  auto* count = a.level_count_.data();
   const int shift = kFixed ? kFixedLevelShift : m.level_shift_;
   const auto& level_bit = m.level_bit_;
   const auto& level_below = m.level_below_;
@@ -61,109 +62,69 @@ inline double AllocationOps::delta_toggle_with(const Allocation& a, int v) {
   double c5 = c5_of_mask(table, mask[sv], far_bit);  // v's own term, + when added, - when removed
   int charged = 0;  // vertices whose uncovered charge appears (+) or goes (-)
   double d = 0.0;
-  if (on[sv] == 0) {
+  if (a.on_[sv] == 0) {
     // Each robot u near v: its c5 with v's level set.
     for (; e != e_end; ++e) {
       const std::size_t u = *e >> shift;
       const std::uint32_t level = *e & level_of;
       const std::uint32_t before = mask[u];
+      if constexpr (kApply) {
+        mask[u] = before | level_bit[level];
+        ++count[*e];
+      }
+      // A robot's c5 changes only when v is nearer than its nearest (no level at or below
+      // v's set): seldom, so one branch on one compare.
       if ((before & level_below[level]) == kOnBit) c5 += table[level] - c5_of_mask(table, before, far_bit);
     }
     // Coverage: v and the vertices only v will see stop being charged.
     charged -= static_cast<int>(cover[sv] == 0);
-    for (; x != x_end; ++x) charged -= static_cast<int>(cover[*x] == 0);
+    if constexpr (kApply) cover[sv] += 1;
+    for (; x != x_end; ++x) {
+      charged -= static_cast<int>(cover[*x] == 0);
+      if constexpr (kApply) cover[*x] += 2;
+    }
     d = m.static_weighted(v) + w[9] * a.c10_delta(+1);
+    if constexpr (kApply) {
+      a.on_[sv] = 1;
+      mask[sv] |= kOnBit;
+      ++a.count_;
+    }
   } else {
     c5 = -c5;
     // Each robot u near v: its c5 with v's level cleared when v was its only robot there.
     for (; e != e_end; ++e) {
       const std::size_t u = *e >> shift;
       const std::uint32_t level = *e & level_of;
-      const std::uint32_t cleared = (0U - static_cast<std::uint32_t>(count[*e] == 1)) & level_bit[level];
       const std::uint32_t before = mask[u];
-      if ((before & level_below[level]) == (kOnBit | cleared)) c5 += c5_of_mask(table, before & ~cleared, far_bit) - table[level];
-    }
-    charged += static_cast<int>(cover[sv] == 1);  // allocated, seen by no other
-    for (; x != x_end; ++x) charged += static_cast<int>(cover[*x] == 2);
-    d = -m.static_weighted(v) + w[9] * a.c10_delta(-1);
-  }
-  return d + w[4] * (c5 + charged * m.uncovered_cost());
-}
-
-template <bool kFixed>
-inline double AllocationOps::toggle_with(Allocation& a, int v) {
-  // One pass that applies the change and accumulates its delta (the same terms as
-  // delta_toggle), so an accepted move costs a single walk over v's neighbourhood.
-  const CostModel& m = *a.m_;
-  const auto& w = m.weights();
-  const auto sv = static_cast<std::size_t>(v);
-  const std::uint8_t* on = a.on_.data();
-  std::int32_t* cover = a.cover_.data();
-  std::uint32_t* mask = a.level_mask_.data();
-  std::int32_t* count = a.level_count_.data();
-  const int shift = kFixed ? kFixedLevelShift : m.level_shift_;
-  const auto& level_bit = m.level_bit_;
-  const auto& level_below = m.level_below_;
-  const std::uint32_t level_of = (1U << shift) - 1;
-  const std::uint32_t far_bit = 1U << m.levels_;
-  const auto& table = m.level_c5_;
-  const std::uint32_t* e = m.near_packed_.data() + m.near_begin_[sv];
-  const std::uint32_t* e_end = m.near_packed_.data() + m.near_begin_[sv + 1];
-  const std::int32_t* x = m.sees_flat_.data() + m.sees_begin_[sv];
-  const std::int32_t* x_end = m.sees_flat_.data() + m.sees_begin_[sv + 1];
-  double c5 = c5_of_mask(table, mask[sv], far_bit);
-  int charged = 0;
-  double d = 0.0;
-  if (on[sv] == 0) {
-    for (; e != e_end; ++e) {
-      const std::size_t u = *e >> shift;
-      const std::uint32_t level = *e & level_of;
-      const std::uint32_t before = mask[u];
-      mask[u] = before | level_bit[level];
-      ++count[*e];
-      // A robot's c5 changes only when v is nearer than its nearest (no level at or below
-      // v's set): seldom, so one branch on one compare.
-      if ((before & level_below[level]) == kOnBit) c5 += table[level] - c5_of_mask(table, before, far_bit);
-    }
-    charged -= static_cast<int>(cover[sv] == 0);
-    cover[sv] += 1;
-    for (; x != x_end; ++x) {
-      std::int32_t& c = cover[*x];
-      charged -= static_cast<int>(c == 0);
-      c += 2;
-    }
-    d = m.static_weighted(v) + w[9] * a.c10_delta(+1);
-    a.on_[sv] = 1;
-    mask[sv] |= kOnBit;
-    ++a.count_;
-  } else {
-    c5 = -c5;
-    for (; e != e_end; ++e) {
-      const std::size_t u = *e >> shift;
-      const std::uint32_t level = *e & level_of;
-      const std::uint32_t before = mask[u];
-      const std::int32_t left = --count[*e];
+      const std::int32_t left = count[*e] - 1;
       const std::uint32_t cleared = (0U - static_cast<std::uint32_t>(left == 0)) & level_bit[level];  // bit or 0
       const std::uint32_t after = before & ~cleared;
-      mask[u] = after;
+      if constexpr (kApply) {
+        count[*e] = left;
+        mask[u] = after;
+      }
       // Changes only when v was alone at the robot's lowest level (bit set, as v is counted:
       // equality needs cleared == bit).
       if ((before & level_below[level]) == (kOnBit | cleared)) c5 += c5_of_mask(table, after, far_bit) - table[level];
     }
-    cover[sv] -= 1;
-    charged += static_cast<int>(cover[sv] == 0);
+    // Coverage: v (allocated, seen by no other) and the vertices only v saw start being charged.
+    const std::int32_t left_v = cover[sv] - 1;
+    if constexpr (kApply) cover[sv] = left_v;
+    charged += static_cast<int>(left_v == 0);
     for (; x != x_end; ++x) {
-      std::int32_t& c = cover[*x];
-      c -= 2;
+      const std::int32_t c = cover[*x] - 2;
+      if constexpr (kApply) cover[*x] = c;
       charged += static_cast<int>(c == 0);
     }
     d = -m.static_weighted(v) + w[9] * a.c10_delta(-1);
-    a.on_[sv] = 0;
-    mask[sv] &= ~kOnBit;
-    --a.count_;
+    if constexpr (kApply) {
+      a.on_[sv] = 0;
+      mask[sv] &= ~kOnBit;
+      --a.count_;
+    }
   }
   const double delta = d + w[4] * (c5 + charged * m.uncovered_cost());
-  a.cost_ += delta;
+  if constexpr (kApply) a.cost_ += delta;
   return delta;
 }
 

@@ -160,7 +160,7 @@ struct Run {
 // The kick search (detail::kick_search) on t with `share` of the kicks (kicks_per_robot x
 // N_R, and more up to min_kick_moves toggles), then the descent; how it stopped.
 Stop kicks(const CostModel& m, const AnnealOptions& o, double share, Tracked& t, Fast& f, const StopCheck& stop,
-           Descents* descents, long& moves) {
+           Descents& descents, long& moves) {
   Stop why = Stop::kNo;
   const auto over = [&] {
     why = stop.now();
@@ -169,7 +169,7 @@ Stop kicks(const CostModel& m, const AnnealOptions& o, double share, Tracked& t,
   moves += detail::kick_search(m, t, f, o.window_size, std::lround(o.kicks_per_robot * share * t.a.count()),
                                std::lround(static_cast<double>(o.min_kick_moves) * share), over);
   if (why == Stop::kNo) why = stop.now();
-  if (why == Stop::kNo) moves += descents != nullptr ? descents->polish(t) : detail::polish(m, t, 50);
+  if (why == Stop::kNo) moves += descents.polish(t);
   return why;
 }
 
@@ -231,7 +231,7 @@ Run one_run(const CostModel& m, const AnnealOptions& o, const Mover& mover, cons
     moves += descents.windows(w);
     moves += descents.polish(w);
     if (o.kicks_per_robot > 0 && kick_share > 0) {
-      const Stop why = kicks(m, o, kick_share, w, c.f, stop, &descents, moves);
+      const Stop why = kicks(m, o, kick_share, w, c.f, stop, descents, moves);
       if (why == Stop::kCancelled) {
         run.cancelled = true;
         return run;
@@ -362,7 +362,7 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
         mine.converged_at(copy);  // the child's descents converged there
         Fast f{derive_seed(seed, "spare.anneal.child", static_cast<std::uint64_t>(round * copies + k))};
         Run& out = kicked[static_cast<std::size_t>(k)];
-        const Stop why = kicks(m, o, o.child_kick_share, copy, f, check(caller), &mine, out.moves);
+        const Stop why = kicks(m, o, o.child_kick_share, copy, f, check(caller), mine, out.moves);
         out.cancelled = why == Stop::kCancelled;
         out.deadline = why == Stop::kDeadline;
         out.cost = copy.a.cost();

@@ -4,9 +4,9 @@
 // toggle u out and evaluate v instead (cheaper there); this is the reference for tests and
 // callers that must not change the allocation.
 #include <algorithm>
-#include <bit>
 
 #include "centibots/spare/costs.hpp"
+#include "allocation_ops.hpp"
 
 namespace centibots::spare {
 
@@ -17,9 +17,7 @@ double Allocation::delta_relocate(int u, int v) const {
   const int shift = m.level_shift_;
   const std::uint32_t level_of = (1U << shift) - 1;
   const std::uint32_t far_bit = 1U << m.levels_;
-  const auto c5_of_mask = [&](std::uint32_t mask) {
-    return static_cast<double>(m.level_c5_[static_cast<std::size_t>(std::countr_zero(mask | far_bit))]);
-  };
+  const auto c5_of_mask = [&](std::uint32_t mask) { return static_cast<double>(detail::c5_of_mask(m.level_c5_, mask, far_bit)); };
   const std::uint32_t* packed = m.near_packed_.data();
   const std::uint32_t* u_begin = packed + m.near_begin_[su];
   const std::uint32_t* u_end = packed + m.near_begin_[su + 1];

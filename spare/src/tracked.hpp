@@ -36,14 +36,14 @@ class Tracked {
     }
     return d;
   }
+  /// a.delta_toggle(v) and a.toggle(v) (the list left as it is), inline
+  [[nodiscard]] double delta_toggle(int v) const { return AllocationOps::delta_toggle(a, v); }
+  double toggle_unlisted(int v) { return AllocationOps::toggle(a, v); }
   /// Adds v to the robot list when it is not there, else removes it, leaving the allocation
   /// as it is: detail::cheapest_subset reads a vertex's toggles as deltas but keeps the list
   /// in the order the toggles would have left it (the random picks read it), so a seed gives
   /// the placement it gave when they were toggles. Between calls the list and the allocation
   /// may disagree; the caller makes them agree again.
-  /// a.delta_toggle(v) and a.toggle(v) (the list left as it is), inline
-  [[nodiscard]] double delta_toggle(int v) const { return AllocationOps::delta_toggle(a, v); }
-  double toggle_unlisted(int v) { return AllocationOps::toggle(a, v); }
   void relist(int v) {
     if (pos_[static_cast<std::size_t>(v)] < 0) {
       add(v);
