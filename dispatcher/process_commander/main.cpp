@@ -32,6 +32,7 @@ constexpr double kProgressWallS = 5.0;
 
 struct TeamState {
   std::vector<dispatch::Job> jobs;  ///< everything given to this team so far
+  std::uint32_t robots = 0;         ///< the robots expected to prefer it (TeamJobs::robots)
   std::optional<twin::DispatcherReport> report;
   double last_sent_s = -1e9;
   bool seen = false;  ///< its dispatcher was in the registry once
@@ -146,6 +147,7 @@ class CommandCenter {
     for (const auto& tj : split) {
       auto& team = teams_[tj.team];
       team.jobs.insert(team.jobs.end(), tj.jobs.begin(), tj.jobs.end());
+      if (tj.robots > 0) team.robots = static_cast<std::uint32_t>(tj.robots);
       team.last_sent_s = -1e9;  // send at once
     }
   }
@@ -156,7 +158,7 @@ class CommandCenter {
       const bool known = team.report && team.report->jobs_known >= team.jobs.size();
       if (known || t - team.last_sent_s < kResendJobsS) continue;
       team.last_sent_s = t;
-      radios_.wired().send(radio::kDispatcherBase + static_cast<int>(id), twin::TeamJobList{id, team.jobs});
+      radios_.wired().send(radio::kDispatcherBase + static_cast<int>(id), twin::TeamJobList{id, team.jobs, team.robots});
     }
   }
 

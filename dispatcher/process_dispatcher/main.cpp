@@ -17,6 +17,8 @@
 #include "centibots/twin/map_fetch.hpp"
 #include "centibots/twin/mission_config.hpp"
 #include "centibots/twin/tg_travel_cost.hpp"
+#include "centibots/twin/world_link_model.hpp"
+#include "centibots/world/world_config.hpp"
 
 namespace {
 using namespace centibots;
@@ -28,6 +30,7 @@ constexpr double kReportS = 1.0;
 int main(int argc, char** argv) {
   twin::MissionConfig mission;
   dispatch::DispatcherConfig config;
+  world::RadioConfig radio;  // sim_world's, for the link chains' radio model
   BaseServiceSpec spec;
   spec.kind = "dispatcher";
   spec.description = "One team's job queue: managed and auction modes, the strategies.";
@@ -39,6 +42,10 @@ int main(int argc, char** argv) {
     mission = twin::read_mission_config(root, errors);
     config = dispatch::read_dispatcher_config(root["dispatcher"], "dispatcher", errors);
     dispatch::validate(config, "dispatcher", errors);
+    if (const YAML::Node sw = root["sim_world"]; sw.IsMap() && sw["world"].IsMap() && sw["world"]["radio"]) {
+      ConfigReader r(sw["world"]["radio"], "sim_world.world.radio", errors);
+      world::read_radio_config(r, radio);
+    }
   };
   spec.run = [&](ProcessContext& ctx, int team, ServiceRegistry&) {
     const int address = radio::kDispatcherBase + team;
@@ -54,7 +61,9 @@ int main(int argc, char** argv) {
     config.team = static_cast<dispatch::TeamId>(team);
     config.start_m = map->command_center_m;
     config.protect.enabled = mission.protect;
+    const world::WallMap walls(map->grid);  // before the dispatcher: its link model reads it
     dispatch::Dispatcher dispatcher(config, cost);
+    dispatcher.set_link_model(std::make_shared<twin::WorldLinkModel>(walls, radio));
     ctx.log().info("team {} dispatcher: {} mode, {} strategy, TG of {} vertices", team,
                    dispatch::to_string(config.mode), dispatch::to_string(config.strategy),
                    tg->graph().vertices().size());
@@ -76,6 +85,7 @@ int main(int argc, char** argv) {
     });
     radios.wired().on<twin::TeamJobList>([&](const radio::Envelope&, const twin::TeamJobList& m) {
       if (m.team != static_cast<dispatch::TeamId>(team)) return;
+      if (m.robots > 0) dispatcher.expect_robots(m.robots);
       const auto added = dispatcher.add_jobs(m.jobs);
       if (added > 0) ctx.log().info("{} new jobs from the commander ({} known)", added, dispatcher.jobs().size());
     });

@@ -78,12 +78,15 @@ void Dispatcher::ensure_partition(double now_s) {
   if (config_.strategy != StrategyKind::partition) return;
   if (plan_.built() && config_.partition.regions) return;
   // One region per robot that works for this dispatcher (the paper has no a priori number of
-  // salesmen, 4.1). Robots ask one after the other at the start, so the plan is rebuilt while
-  // their number grows: at once when it grew by a quarter, otherwise at most once per
-  // rebuild_interval_s (the burst of first requests then costs few rebuilds). Robots beyond
-  // k share the region with the most open jobs per owner.
-  const std::size_t clients =
-      std::max<std::size_t>(1, robots_.active_clients(now_s, config_.requeue_after_s));
+  // salesmen, 4.1): the robots the commander expects to prefer this team, or more when more
+  // ask. Without an expectation, robots ask one after the other at the start, so the plan is
+  // rebuilt while their number grows: at once when it grew by a quarter, otherwise at most
+  // once per rebuild_interval_s. Each rebuild re-plans every region, and the first robots
+  // are by then on their way to jobs of a plan for a few: an expectation saves both. Robots
+  // beyond k share the region with the most open jobs per owner; regions nobody owns (an
+  // expected robot that never asks) are free for all to steal (PartitionPlan::stealable).
+  const std::size_t clients = std::max<std::size_t>(
+      {std::size_t{1}, robots_.active_clients(now_s, config_.requeue_after_s), expected_robots_});
   std::size_t k = clients;
   if (config_.partition.regions) k = static_cast<std::size_t>(*config_.partition.regions);
   if (plan_.built()) {
@@ -114,6 +117,7 @@ void Dispatcher::ensure_partition(double now_s) {
   pp.job_cost_m = config_.partition.job_cost_m;
   pp.kicks = static_cast<std::size_t>(config_.partition.kicks);
   pp.links = config_.partition.links;
+  pp.links.radio = config_.partition.links.by_radio ? link_model_.get() : nullptr;
   plan_.build(open, k, config_.start_m, *cost_, pp,
               [this](RobotId robot) { return whereabouts(robot); });
   plan_built_at_s_ = now_s;

@@ -76,6 +76,7 @@ DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::strin
         l.get("spacing_m", c.partition.links.spacing_m);
         l.get("detour_m", c.partition.links.detour_m);
         l.get("max_walk_m", c.partition.links.max_walk_m);
+        l.get("by_radio", c.partition.links.by_radio);
       }
     }
     {

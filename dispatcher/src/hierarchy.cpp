@@ -10,7 +10,7 @@ namespace {
 std::vector<TeamJobs> split_by(const std::vector<Job>& jobs, const std::vector<TeamId>& teams,
                                const std::vector<JobCluster>& clusters) {
   std::vector<TeamJobs> out;
-  for (TeamId t : teams) out.push_back(TeamJobs{t, {}});
+  for (TeamId t : teams) out.push_back(TeamJobs{t, {}, 0});
   std::map<JobId, const Job*> by_id;
   for (const Job& j : jobs) by_id[j.id] = &j;
   for (std::size_t c = 0; c < clusters.size() && c < teams.size(); ++c) {
@@ -24,6 +24,18 @@ std::vector<TeamJobs> split_by(const std::vector<Job>& jobs, const std::vector<T
 }
 
 }  // namespace
+
+TeamId preferred_team(std::uint32_t robot, const std::vector<TeamId>& teams) {
+  return teams.empty() ? TeamId{0} : teams[robot % teams.size()];
+}
+
+std::size_t robots_preferring(TeamId team, std::size_t robots, const std::vector<TeamId>& teams) {
+  std::size_t n = 0;
+  for (std::size_t r = 0; r < robots && !teams.empty(); ++r) {
+    n += preferred_team(static_cast<std::uint32_t>(r), teams) == team ? 1 : 0;
+  }
+  return n;
+}
 
 std::vector<TeamJobs> split_jobs_among_teams(const std::vector<Job>& jobs,
                                              const std::vector<TeamId>& teams,

@@ -23,7 +23,11 @@ std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
   }
   std::optional<std::size_t> last;
   double reached_m = 0.0;  // the last post's travel from the start
-  while ((last ? to[*last] : total) > config.spacing_m) {
+  const auto at = [&](std::optional<std::size_t> i) { return i ? sites[*i].position_m : start_m; };
+  const auto reaches = [&](std::optional<std::size_t> post, const Job& to_site, double hop_m) {
+    return config.radio ? config.radio->hears(at(post), to_site.position_m) : hop_m <= config.spacing_m;
+  };
+  while (!reaches(last, target, last ? to[*last] : total)) {
     // The site on the way that gets farthest from the start in one hop (a strictly farther
     // one each time, so the chain ends).
     std::optional<std::size_t> best;
@@ -32,7 +36,7 @@ std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
       if (sites[i].id == target.id || !(from[i] + to[i] <= total + config.detour_m)) continue;
       if (!(from[i] > best_from)) continue;
       const double hop = last ? cost.between_jobs_m(sites[*last], sites[i]) : from[i];
-      if (!(hop <= config.spacing_m)) continue;
+      if (!reaches(last, sites[i], hop)) continue;
       best = i;
       best_from = from[i];
     }
@@ -54,7 +58,8 @@ std::vector<std::optional<Job>> tour_link_posts(const Point2& start_m, const std
   for (std::size_t r = 0; r < tours.size(); ++r) {
     if (!tours[r].last) continue;
     const double d = cost.to_job_m(start_m, *tours[r].last);
-    if (std::isfinite(d) && d > config.spacing_m) order.emplace_back(-d, r);
+    const bool heard = config.radio ? config.radio->hears(start_m, tours[r].last->position_m) : d <= config.spacing_m;
+    if (std::isfinite(d) && !heard) order.emplace_back(-d, r);
   }
   std::sort(order.begin(), order.end());
   std::vector<std::size_t> wanted;

@@ -4,6 +4,7 @@
 #include "centibots/common/map_io.hpp"
 #include "centibots/common/radio_queue.hpp"
 #include "centibots/dispatch/dispatcher_config.hpp"
+#include "centibots/dispatch/hierarchy.hpp"
 #include "centibots/robot/brain.hpp"
 #include "centibots/robot/planning_inflation.hpp"
 #include "centibots/spare/planner.hpp"
@@ -104,7 +105,7 @@ int run_brain(ProcessContext& ctx, const BrainSetup& setup_in, int robot_id, con
   if (home_m) bc.start_m = *home_m;
   bc.teams.clear();
   for (int t = 0; t < setup->mission.dispatchers; ++t) bc.teams.push_back(static_cast<dispatch::TeamId>(t));
-  bc.preferred_team = bc.teams[static_cast<std::size_t>(robot_id) % bc.teams.size()];
+  bc.preferred_team = dispatch::preferred_team(bc.robot, bc.teams);
   bc.mode = setup->dispatcher.mode;
   bc.strategy = setup->dispatcher.strategy;
   bc.chooser = setup->chooser;

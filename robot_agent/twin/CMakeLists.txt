@@ -8,6 +8,7 @@ centibots_add_library(twin
     src/failure_spec.cpp
     src/mission_record.cpp
     src/tg_travel_cost.cpp
+    src/world_link_model.cpp
     src/twin.cpp
     src/world_radio.cpp
     src/wired_messages.cpp

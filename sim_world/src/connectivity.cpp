@@ -56,6 +56,20 @@ Eigen::Vector2d Connectivity::cell_center(int cell) const {
          Eigen::Vector2d(((cell % ncx_) + 0.5) * s, ((cell / ncx_) + 0.5) * s);
 }
 
+bool Connectivity::in_reach(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double d = (a - b).norm();
+  if (d > config_.range_m) return false;
+  const int ca = cell_of(a);
+  const int cb = cell_of(b);
+  for (int c : {ca, cb}) {
+    if (!hostable_[static_cast<std::size_t>(c)]) make_hostable(c);
+  }
+  const auto& links = cell_links(ca);
+  const auto it = std::lower_bound(links.begin(), links.end(), cb,
+                                   [](const CellLink& l, int c) { return l.cell < c; });
+  return it != links.end() && it->cell == cb && d <= it->range_m;
+}
+
 void Connectivity::make_hostable(int cell) {
   hostable_[static_cast<std::size_t>(cell)] = 1;
   // Lists computed before did not include this cell: recompute them lazily.

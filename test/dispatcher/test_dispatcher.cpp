@@ -1,6 +1,8 @@
 // Managed mode, auction-as-managed, completions, re-queue on silence, nearby claims.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "fixtures.hpp"
 
 namespace centibots::dispatch {
@@ -321,6 +323,39 @@ TEST(PartitionAhead, AnAssignmentCarriesTheNextJobsOfTheRobotsRegion) {
   const auto claimed = d.handle(JobClaim{1, a[0].ahead[0].id}, 1.0);
   EXPECT_EQ(of_type<ClaimRejected>(claimed).size(), 0U);
   EXPECT_EQ(d.jobs().holder(a[0].ahead[0].id), 1U);
+}
+
+TEST(PartitionExpect, TheFirstRequestPlansARegionForEveryExpectedRobot) {
+  // Robots ask one after the other: without the commander's count the first plan is for the
+  // one robot that asked; with it, for the whole team, and later requests keep that plan.
+  const auto twelve = [] {
+    std::vector<Job> jobs;
+    for (JobId id = 0; id < 12; ++id) jobs.push_back(job_at(id, 2.0 + 3.0 * id, (id % 3) * 4.0));
+    return jobs;
+  };
+  Dispatcher alone(managed(StrategyKind::partition), testing::euclid());
+  alone.add_jobs(twelve());
+  alone.handle(request(1, 0, 0), 0.0);
+  EXPECT_EQ(alone.partition().clusters().size(), 1U);
+
+  Dispatcher team(managed(StrategyKind::partition), testing::euclid());
+  team.expect_robots(4);
+  team.add_jobs(twelve());
+  const auto first = of_type<JobAssignment>(team.handle(request(1, 0, 0), 0.0));
+  ASSERT_EQ(first.size(), 1U);
+  ASSERT_EQ(team.partition().clusters().size(), 4U);
+  const auto plan = team.partition().clusters();
+  std::set<JobId> given{first[0].job.id};
+  for (RobotId r = 2; r <= 4; ++r) {
+    const auto a = of_type<JobAssignment>(team.handle(request(r, 0, 0), 0.1 * r));
+    ASSERT_EQ(a.size(), 1U);
+    EXPECT_TRUE(given.insert(a[0].job.id).second);  // four robots, four different jobs
+  }
+  ASSERT_EQ(team.partition().clusters().size(), 4U);  // not re-planned
+  for (std::size_t c = 0; c < plan.size(); ++c) EXPECT_EQ(team.partition().clusters()[c].jobs, plan[c].jobs);
+  // A fifth robot (a fallback from another team) still grows the plan.
+  team.handle(request(5, 0, 0), 10.0);
+  EXPECT_EQ(team.partition().clusters().size(), 5U);
 }
 
 TEST(PartitionAhead, ByDefaultAWholeTenJobRegionRidesAlong) {

@@ -25,6 +25,22 @@ std::vector<Job> three_rooms() {
   return jobs;
 }
 
+TEST(Split, RobotsAreDealtToTheirPreferredTeamsRoundRobin) {
+  const std::vector<TeamId> teams{10, 20, 30};
+  EXPECT_EQ(preferred_team(0, teams), 10U);
+  EXPECT_EQ(preferred_team(4, teams), 20U);
+  EXPECT_EQ(preferred_team(8, teams), 30U);
+  std::size_t total = 0;
+  for (TeamId t : teams) {
+    const std::size_t n = robots_preferring(t, 100, teams);
+    EXPECT_TRUE(n == 33U || n == 34U) << n;
+    total += n;
+  }
+  EXPECT_EQ(total, 100U);
+  EXPECT_EQ(robots_preferring(40, 100, teams), 0U);  // not a team
+  EXPECT_EQ(robots_preferring(10, 100, {}), 0U);
+}
+
 TEST(Split, EveryJobGoesToExactlyOneTeamBySpace) {
   const auto split = split_jobs_among_teams(three_rooms(), {10, 20, 30}, {0, 0}, kEuclid);
   ASSERT_EQ(split.size(), 3U);

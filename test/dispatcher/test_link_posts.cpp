@@ -48,6 +48,43 @@ TEST(LinkChain, PostsAlongTheWayEachWithinSpacingOfTheLastUpToTheTarget) {
   EXPECT_EQ(chain.size(), 5U);  // 7, 14, 21, 28, 35 then 40 is within 7.5
 }
 
+/// A radio that hears 12 m in the open but only 4 m across the wall at x = 20.
+class WallAtTwenty final : public LinkModel {
+ public:
+  [[nodiscard]] bool hears(const Point2& a, const Point2& b) const override {
+    const bool across = (a.x_m < 20.0) != (b.x_m < 20.0);
+    return kEuclid.between_m(a, b) <= (across ? 4.0 : 12.0);
+  }
+};
+
+TEST(LinkChain, ByARadioModelEveryPostHearsTheOneBeforeAndTheTargetTheLast) {
+  const auto sites = corridor(40);
+  const Job target = sites.back();
+  const WallAtTwenty radio;
+  LinkConfig c = spaced(7.5);  // switches posts on; the radio decides the hops
+  c.radio = &radio;
+  const auto chain = link_chain({0, 0}, target, sites, kEuclid, c);
+  ASSERT_FALSE(chain.empty());
+  Point2 last{0, 0};
+  bool crossed_short = false;
+  for (const std::size_t i : chain) {
+    EXPECT_TRUE(radio.hears(last, sites[i].position_m)) << "post at x = " << sites[i].position_m.x_m;
+    EXPECT_GT(sites[i].position_m.x_m, last.x_m);
+    crossed_short = crossed_short || (last.x_m < 20.0 && sites[i].position_m.x_m >= 20.0);
+    last = sites[i].position_m;
+  }
+  EXPECT_TRUE(radio.hears(last, target.position_m));
+  EXPECT_TRUE(crossed_short);
+  // 12, then 19 (the last before the wall: 23 would be 4 m across it only from 19), 23, 35,
+  // then 40 is heard: four posts where 7.5 m of travel needs five.
+  std::vector<double> xs;
+  for (const std::size_t i : chain) xs.push_back(sites[i].position_m.x_m);
+  EXPECT_EQ(xs, (std::vector<double>{12, 19, 23, 35}));
+  // by_radio is the dispatcher's switch; link_chain follows the model it is given.
+  c.radio = nullptr;
+  EXPECT_EQ(link_chain({0, 0}, target, sites, kEuclid, c).size(), 5U);
+}
+
 TEST(LinkChain, SitesOffTheWayAreNeverPostsAndAGapEndsTheChain) {
   auto sites = corridor(12);
   for (int i = 1; i <= 12; ++i) sites.push_back(job_at(static_cast<JobId>(100 + i), i, 8.0));  // a parallel row
@@ -128,9 +165,15 @@ TEST(PartitionLinks, AnAssignmentCarriesItsRegionsLinkPostAndOnlyWithLinksOn) {
 TEST(PartitionLinks, ConfigIsReadAndBadValuesAreNamed) {
   ConfigErrors errors;
   const auto c = read_dispatcher_config(
-      YAML::Load("{strategy: partition, partition: {links: {spacing_m: 10, detour_m: 2, max_walk_m: 20}}}"),
+      YAML::Load("{strategy: partition, partition: {links: {spacing_m: 10, detour_m: 2, max_walk_m: 20, by_radio: false}}}"),
       "dispatcher", errors);
   EXPECT_TRUE(errors.empty());
+  EXPECT_FALSE(c.partition.links.by_radio);
+  EXPECT_TRUE(DispatcherConfig{}.partition.links.by_radio);
+  ConfigErrors bad_switch;
+  read_dispatcher_config(YAML::Load("{partition: {links: {by_radio: maybe}}}"), "dispatcher", bad_switch);
+  EXPECT_NE(bad_switch.to_string().find("dispatcher.partition.links.by_radio"), std::string::npos)
+      << bad_switch.to_string();
   EXPECT_DOUBLE_EQ(c.partition.links.spacing_m, 10.0);
   EXPECT_DOUBLE_EQ(c.partition.links.detour_m, 2.0);
   EXPECT_DOUBLE_EQ(c.partition.links.max_walk_m, 20.0);

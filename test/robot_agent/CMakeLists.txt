@@ -17,3 +17,6 @@ centibots_add_test(robot_agent_dispatch_events_tests
 centibots_add_test(robot_agent_world_radio_tests
   SOURCES test_world_radio.cpp
   DEPS centibots::twin LABELS robot_agent TIMEOUT 60)
+centibots_add_test(robot_agent_wired_messages_tests
+  SOURCES test_wired_messages.cpp
+  DEPS centibots::twin LABELS robot_agent TIMEOUT 60)

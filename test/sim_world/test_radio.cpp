@@ -236,6 +236,37 @@ TEST(WorldRadio, ComponentsAreTheConnectedPartsOfTheLinkGraph) {
   }
 }
 
+TEST(WorldRadio, InReachOfTwoPlacesIsTheLinkOfNodesStandingThere) {
+  // The dispatcher's link model asks about places where no node stands: the answer must be
+  // the link the graph would have between nodes there, walls and all.
+  OccupancyGrid g = test::box_grid(400, 300, 0.1);  // 40 m x 30 m
+  test::add_wall_x(g, 130, 0, 220);                   // walls with gaps
+  test::add_wall_x(g, 260, 80, 299);
+  const WallMap walls(g);
+  const RadioConfig cfg = open_radio();  // 5 m, 2.5 m lost per wall
+  Connectivity graph(walls, cfg);
+  Connectivity places(walls, cfg);
+  Rng rng(11);
+  std::uniform_real_distribution<double> ux(0.2, 39.8);
+  std::uniform_real_distribution<double> uy(0.2, 29.8);
+  std::vector<Eigen::Vector2d> p;
+  for (int i = 0; i < 200; ++i) p.emplace_back(ux(rng), uy(rng));
+  graph.rebuild(p, std::vector<std::uint8_t>(p.size(), 1));
+  int linked = 0;
+  int cut_by_walls = 0;
+  for (int a = 0; a < 200; ++a) {
+    for (int b = a + 1; b < 200; ++b) {
+      const bool link = graph.linked(a, b);
+      ASSERT_EQ(places.in_reach(p[static_cast<std::size_t>(a)], p[static_cast<std::size_t>(b)]), link) << a << " " << b;
+      ASSERT_EQ(places.in_reach(p[static_cast<std::size_t>(b)], p[static_cast<std::size_t>(a)]), link);
+      linked += link ? 1 : 0;
+      cut_by_walls += !link && (p[static_cast<std::size_t>(a)] - p[static_cast<std::size_t>(b)]).norm() <= cfg.range_m ? 1 : 0;
+    }
+  }
+  EXPECT_GT(linked, 0);
+  EXPECT_GT(cut_by_walls, 0);  // the walls did cut some links in range
+}
+
 TEST(WorldRadio, AFloodSaturatesTheChannelAndDrops) {
   const WallMap walls(corridor(false));
   RadioConfig cfg = small_radio();

@@ -24,7 +24,11 @@ Expected<std::vector<dispatch::TeamJobs>, std::string> Commander::start_search(i
   if (!placed) return unexpected("search placement: " + placed.error());
   search_jobs_ = dispatch::jobs_from_placements(*placed, dispatch::JobKind::search_for, 0, 0);
   stage_change(Stage::kSearch, now_s);
-  return search_ledger_.split(search_jobs_, config_.teams, config_.start_m, *cost_);
+  auto split = search_ledger_.split(search_jobs_, config_.teams, config_.start_m, *cost_);
+  for (auto& tj : split) {
+    tj.robots = dispatch::robots_preferring(tj.team, static_cast<std::size_t>(std::max(robots, 0)), config_.teams);
+  }
+  return split;
 }
 
 void Commander::on_completion(dispatch::JobId job) {

@@ -12,6 +12,7 @@
 #include "centibots/common/radio_addresses.hpp"
 #include "centibots/common/rng.hpp"
 #include "centibots/dispatch/dispatcher.hpp"
+#include "centibots/dispatch/hierarchy.hpp"
 #include "centibots/dispatch/lower_bound.hpp"
 #include "centibots/robot/brain.hpp"
 #include "centibots/robot/planning_inflation.hpp"
@@ -20,6 +21,7 @@
 #include "centibots/twin/tg_travel_cost.hpp"
 #include "centibots/twin/world_body.hpp"
 #include "centibots/twin/world_radio.hpp"
+#include "centibots/twin/world_link_model.hpp"
 #include "centibots/twin/spare_placements.hpp"
 
 namespace centibots::twin {
@@ -270,6 +272,8 @@ Expected<bool, std::string> Mission::setup() {
   std::vector<dispatch::TeamId> team_ids;
   for (int k = 0; k < c_.dispatchers; ++k) team_ids.push_back(static_cast<dispatch::TeamId>(k));
   const auto clock = [this] { return now(); };
+  // The dispatchers lay their link chains by the world's radio rule on the known map.
+  const auto link_model = std::make_shared<WorldLinkModel>(world_->walls(), world_->config().radio);
   for (auto team : team_ids) {
     dispatch::DispatcherConfig dc = c_.dispatcher.value_or(dispatch::DispatcherConfig{});
     dc.team = team;
@@ -283,6 +287,7 @@ Expected<bool, std::string> Mission::setup() {
     TeamSlot t;
     t.team = team;
     t.dispatcher = std::make_unique<dispatch::Dispatcher>(dc, cost_);
+    t.dispatcher->set_link_model(link_model);
     t.transport = hub_.attach(radio::kDispatcherBase + static_cast<int>(team));
     t.radio = std::make_unique<radio::Radio>(*t.transport, kLimits, clock);
     teams_.push_back(std::move(t));
@@ -321,7 +326,7 @@ Expected<bool, std::string> Mission::setup() {
     bc.robot = id;
     bc.start_m = cc;
     bc.teams = team_ids;
-    bc.preferred_team = team_ids[static_cast<std::size_t>(i) % team_ids.size()];
+    bc.preferred_team = dispatch::preferred_team(id, team_ids);
     bc.mode = c_.mode;
     bc.strategy = c_.strategy;
     bc.connectivity_wait_s = c_.connectivity_wait_s;
@@ -350,7 +355,10 @@ Expected<bool, std::string> Mission::setup() {
 void Mission::add_jobs(const std::vector<dispatch::TeamJobs>& split) {
   for (const auto& tj : split)
     for (auto& t : teams_)
-      if (t.team == tj.team && t.alive) t.dispatcher->add_jobs(tj.jobs);
+      if (t.team == tj.team && t.alive) {
+        if (tj.robots > 0) t.dispatcher->expect_robots(tj.robots);
+        t.dispatcher->add_jobs(tj.jobs);
+      }
 }
 
 void Mission::on_incoming(TeamSlot& t, const dispatch::Incoming& in) {

@@ -94,10 +94,13 @@ void from_json(const json& j, PlacementReply& m) {
     m.placements.push_back({e.at(0).get<dispatch::NodeId>(), {e.at(1).get<double>(), e.at(2).get<double>()}});
 }
 
-void to_json(json& j, const TeamJobList& m) { j = json{{"team", m.team}, {"jobs", robot::jobs_json(m.jobs)}}; }
+void to_json(json& j, const TeamJobList& m) {
+  j = json{{"team", m.team}, {"jobs", robot::jobs_json(m.jobs)}, {"robots", m.robots}};
+}
 void from_json(const json& j, TeamJobList& m) {
   m.team = j.at("team").get<dispatch::TeamId>();
   m.jobs = robot::jobs_of(j.at("jobs"));
+  m.robots = j.value("robots", std::uint32_t{0});
 }
 
 void to_json(json& j, const DispatcherReport& m) {

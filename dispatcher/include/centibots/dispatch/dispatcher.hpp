@@ -59,6 +59,14 @@ class Dispatcher {
   /// Jobs from the commander's split or a hand-over; known ids are ignored. They become this
   /// team's jobs. Returns how many were new.
   std::size_t add_jobs(const std::vector<Job>& jobs);
+  /// The commander's count of the robots that prefer this team (TeamJobs::robots). The
+  /// partition strategy plans that many regions from the first request on, instead of
+  /// growing its plan with the requests (robots ask one after the other at the start); more
+  /// robots asking than expected (fallbacks from another team) still grow it.
+  void expect_robots(std::size_t robots) { expected_robots_ = robots; }
+  /// The building's radio as predicted from its map: the partition's link chains are laid
+  /// by it (LinkConfig::radio). None: by travel spacing alone.
+  void set_link_model(std::shared_ptr<const LinkModel> model) { link_model_ = std::move(model); }
   /// One incoming message at sim time now_s.
   std::vector<Outgoing> handle(const Incoming& message, double now_s);
   /// Time passes: auction deadlines, re-queue on silence, guard replacement.
@@ -127,6 +135,8 @@ class Dispatcher {
   GuardRoster roster_;
   PartitionPlan plan_;
   double plan_built_at_s_ = 0.0;
+  std::size_t expected_robots_ = 0;  ///< expect_robots; 0: unknown
+  std::shared_ptr<const LinkModel> link_model_;
   /// Robots whose region's next jobs (JobAssignment::ahead) predate the last rebuild of the
   /// plan: their next status gets their held job again with the new ones.
   std::set<RobotId> stale_ahead_;

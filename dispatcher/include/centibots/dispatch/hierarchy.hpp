@@ -4,6 +4,8 @@
 // (one region per team, so a team's robots stay in one part of the building) and the ledger
 // remembers it, so that when a team's dispatcher dies its unfinished jobs go to the others
 // and none is lost (the dead dispatcher cannot hand anything over itself).
+#include <cstddef>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <vector>
@@ -17,7 +19,16 @@ namespace centibots::dispatch {
 struct TeamJobs {
   TeamId team = 0;
   std::vector<Job> jobs;  ///< job.team set to `team`
+  /// The robots that prefer this team (robots_preferring), 0 when not known: the dispatcher
+  /// plans its regions for that many from the first request (Dispatcher::expect_robots).
+  std::size_t robots = 0;
 };
+
+/// The team a robot prefers (paper 4.2: a robot registers with several dispatchers, one of
+/// them preferred): robots are dealt to the teams round-robin by id, so each gets a share.
+TeamId preferred_team(std::uint32_t robot, const std::vector<TeamId>& teams);
+/// How many of the robots 0 .. robots - 1 prefer `team` (0 when it is not among `teams`).
+std::size_t robots_preferring(TeamId team, std::size_t robots, const std::vector<TeamId>& teams);
 
 /// Spatial split: balanced k-medoids with one region per team, regions given to teams in
 /// the order listed. Every job lands in exactly one team.

@@ -10,22 +10,27 @@
 // no robot is idle before the far ones are done. The posts must be planned with the tours.
 //
 // How: relay chains run from the start toward the ends of the tours that end farthest out,
-// along their shortest paths, each post within `spacing_m` of travel of the one before (so
-// neighbouring posts hear each other: the radio reaches farther than that through a wall or
-// two). Posts are job positions (TG vertices: free, reachable places spread over the
-// building), so a chain needs no geometry beyond the travel metric. Each post goes to the
-// region whose tour ends nearest to it (within max_walk_m); then partition_jobs balances the
-// tours with the walks to their posts counted (a post may pass to another tour there,
-// partition_routes.hpp). The region's robot, its tour done, drives there and stands as a link.
-// Spacing: 15 m of travel beat 10 m (20-robot twin, 14 seeds: 140.4 against 145.5 s), as
-// fewer posts cost fewer walks; radio-aware chains (hops in line of sight, or walls counted
-// on the map as the radio does) were tried and did worse (143-152 s): the simulated radio
-// counts walls between 2 m cells, which a planner on the exact places misjudges.
+// along their shortest paths. Each post is the site on the way farthest out that hears the
+// one before by the dispatcher's radio model (link_model.hpp: the building's multi-wall rule,
+// exactly as sim_world applies it, 2 m cells and all), and the chain ends where the target
+// hears its last post; without a model, each post is within `spacing_m` of travel of the one
+// before. Posts are job positions (TG vertices: free, reachable places spread over the
+// building). Each post goes to the region whose tour ends nearest to it (within max_walk_m);
+// then partition_jobs balances the tours with the walks to their posts counted (a post may
+// pass to another tour there, partition_routes.hpp). The region's robot, its tour done,
+// drives there and stands as a link.
+// Measured (20-robot twin, 14 seeds, managed): by the radio model 138.7 s against 139.5 s
+// by 15 m of travel, and 159.3 against 169.8 s with congestion on; 15 m had beaten 10 m
+// (140.4 against 145.5 s). An approximate model is worse than none: walls counted between
+// the exact places instead of the cells' centres gave 143-152 s (session 12), and trusting a
+// link only when it holds 0.3 m around both ends, or with 2-6 m of range to spare, left too
+// few links for the posts there are (139.6 s; 155-158 s).
 #include <cstddef>
 #include <optional>
 #include <vector>
 
 #include "centibots/dispatch/job.hpp"
+#include "centibots/dispatch/link_model.hpp"
 #include "centibots/dispatch/travel_cost.hpp"
 
 namespace centibots::dispatch {
@@ -37,6 +42,13 @@ struct LinkConfig {
   double detour_m = 3.0;
   /// A robot drives at most this far from its tour's last job to its post.
   double max_walk_m = 15.0;
+  /// Lay the chains by the dispatcher's radio model when it has one (Dispatcher::
+  /// set_link_model): the next post is the site on the way farthest out that hears the last
+  /// one, and the chain ends once the target hears it; spacing_m then only switches posts on.
+  /// Off, or without a model: neighbouring posts are spacing_m of travel apart.
+  bool by_radio = true;
+  /// The model by_radio uses (not owned; the Dispatcher sets it from its link model).
+  const LinkModel* radio = nullptr;
 };
 
 /// The chain of posts (indices into `sites`) from `start_m` toward `target`: each the site on

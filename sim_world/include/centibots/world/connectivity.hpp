@@ -46,6 +46,10 @@ class Connectivity {
   /// of lazily during the first rebuilds that reach each cell (a predictable step time).
   void precompute();
 
+  /// The link rule for two places, whether nodes stand there or not: the walls between their
+  /// cells' centres, the distance between the places themselves. Independent of rebuild().
+  [[nodiscard]] bool in_reach(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
   /// Range left after crossing `walls`; 0 when the walls cut the link.
   [[nodiscard]] double effective_range_m(int walls) const;
 

@@ -66,6 +66,7 @@ struct TeamJobList {
   static constexpr const char* kName = "TeamJobList";
   dispatch::TeamId team = 0;
   std::vector<dispatch::Job> jobs;  ///< every job the commander gave this team so far
+  std::uint32_t robots = 0;  ///< the robots expected to prefer this team (0: not known)
 };
 
 struct DispatcherReport {
