@@ -1,11 +1,13 @@
 // SPARE benchmark (issue 3, item 2): per map, TG build time, annealing times, costs against
 // random and best-of-20, and camera coverage. A row per map, then one JSON line.
 //   bench_spare [--config FILE] [--quick] [--mission search|protect] [--placements] [--repeat N]
-//               MAP.yaml...
+//               [--seeds N] MAP.yaml...
 // --placements: also, on stderr, per map, mission and timed seed, the exact cost (hex) and a
 // hash of the placements, to check that a speed-up leaves every result bit for bit the same.
 // --repeat N: each timed seed annealed N times, its time the fastest run's (on a shared
 // machine; for a profiler, the annealing then dominates the run).
+// --seeds N: seeds 1..N timed (7 when absent; s_med7 and s_worst7 are then over N seeds);
+// with --placements, the per-seed costs for a median gap over more seeds.
 // sa_*_ms is the annealer's critical path in thread CPU time (AnnealResult::critical_cpu_ms:
 // with annealing.threads 1, the caller's thread CPU time); the row also shows the wall time
 // (*_w) and all threads' CPU time (sa_s_all, sa_p_all).
@@ -68,6 +70,7 @@ int main(int argc, char** argv) {
   bool quick = false;  // --quick: skip the 20 long runs (best_of_20 = the short run)
   bool placements = false;
   int repeat = 1;
+  int seeds = 7;
   // --mission NAME: anneal only that mission (for a profiler: callgrind --toggle-collect on
   // anneal then counts one mission's instructions; the other's columns show 0)
   std::vector<std::string> missions = {"search", "protect"};
@@ -79,6 +82,8 @@ int main(int argc, char** argv) {
       placements = true;
     } else if (a == "--repeat" && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--seeds" && i + 1 < argc) {
+      seeds = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--mission" && i + 1 < argc) {
       missions = {argv[++i]};
       if (missions[0] != "search" && missions[0] != "protect") {
@@ -174,7 +179,7 @@ int main(int argc, char** argv) {
       std::vector<double> totals;
       std::vector<double> costs;
       AnnealResult first;
-      for (int s = 1; s <= 7; ++s) {
+      for (int s = 1; s <= seeds; ++s) {
         double cpu = 0.0;
         double wall = 0.0;
         double total = 0.0;
@@ -220,7 +225,8 @@ int main(int argc, char** argv) {
         // 20,000 toggles) after it. Twenty such runs of the config's pipeline (with its
         // crossover parents, when it has them) and, so that a stronger pipeline never makes
         // the yardstick weaker than it was, twenty of the single run as before (one parent,
-        // the same seeds): the best of both.
+        // the same seeds) and, with greedy_parent, twenty of the pipeline without it (the
+        // random start for every parent, as before): the best of all.
         AnnealOptions longer = cfg.annealing;
         longer.cooling_steps *= 20;
         longer.picks_per_vertex = std::max(longer.picks_per_vertex, 1.0);
@@ -229,10 +235,16 @@ int main(int argc, char** argv) {
         longer.min_kick_moves = std::max(longer.min_kick_moves, 20000L);
         AnnealOptions single = longer;
         single.crossover_parents = 1;
+        AnnealOptions random_parents = longer;
+        random_parents.greedy_parent = false;
         double best = first.cost;
         for (int s = 101; s <= (quick ? 100 : 120); ++s) {
-          best = std::min(best, anneal(**model, single, static_cast<std::uint64_t>(s))->cost);
-          if (longer.crossover_parents > 1) best = std::min(best, anneal(**model, longer, static_cast<std::uint64_t>(s))->cost);
+          const auto seed = static_cast<std::uint64_t>(s);
+          best = std::min(best, anneal(**model, single, seed)->cost);
+          if (longer.crossover_parents > 1) best = std::min(best, anneal(**model, longer, seed)->cost);
+          if (longer.crossover_parents > 1 && longer.greedy_parent) {
+            best = std::min(best, anneal(**model, random_parents, seed)->cost);
+          }
         }
         row["best_of_20_search_cost"] = best;
         std::vector<Eigen::Vector2d> views;

@@ -38,6 +38,7 @@ spare:
     coverage_window_robots: 3
     crossover_parents: 2           # runs combined by partition crossover (see annealer.hpp)
     parent_kick_share: 0.5         # each parent's share of the kicks
+    greedy_parent: true            # the last parent anneals from the greedy allocation (see annealer.hpp)
     child_rounds: 2                # then rounds of kicks on copies of the child, crossed back
     child_copies: 2
     child_kick_share: 0.25         # each copy's share of the kicks

@@ -29,6 +29,7 @@ void read_config(ConfigReader& r, AnnealOptions& o) {
   r.get("coverage_window_size", o.coverage_window_size);
   r.get("coverage_window_robots", o.coverage_window_robots);
   r.get("crossover_parents", o.crossover_parents);
+  r.get("greedy_parent", o.greedy_parent);
   r.get("parent_kick_share", o.parent_kick_share);
   r.get("child_rounds", o.child_rounds);
   r.get("child_copies", o.child_copies);
@@ -303,14 +304,21 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
   // beside the parents. A single run lets it compete before its windows, as it always did;
   // with parents it is one more input to the crossover, so the child is never above it.
   const bool guard = o.greedy_guard && !o.greedy_start;
+  // greedy_parent (annealer.hpp): the last parent anneals from the greedy allocation, and its
+  // job makes the guard from the same fill, in place of the job beside the parents.
+  const bool greedy_parent = parents > 1 && o.greedy_parent && !o.greedy_start;
   std::optional<Tracked> greedy;
   long greedy_moves = 0;
-  const auto make_greedy = [&] {
-    greedy.emplace(m, std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
-    greedy_moves += detail::greedy_fill(m, *greedy);
+  const auto greedy_filled = [&] {
+    Tracked t(m, std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
+    greedy_moves += detail::greedy_fill(m, t);
+    return t;
+  };
+  const auto make_greedy = [&](Tracked filled) {
+    greedy.emplace(std::move(filled));
     if (o.polish) greedy_moves += detail::polish(m, *greedy, 50);
   };
-  if (guard && parents == 1) make_greedy();
+  if (guard && parents == 1) make_greedy(greedy_filled());
   // The parents, each from the start on its own stream (stream p), with parent_kick_share of
   // the kicks; jobs 0..parents-1, then the greedy one. Only the start is shared: sharing the
   // first half of the cooling as well (to pay its picks once) raised willow_garage's median
@@ -318,14 +326,24 @@ Expected<AnnealResult, SpareError> anneal(const CostModel& m, const AnnealOption
   // that the crossover lives on form early.
   const double parent_share = parents == 1 ? 1.0 : (o.parent_kick_share ? *o.parent_kick_share : 1.0 / parents);
   std::vector<Run> runs(static_cast<std::size_t>(parents));
-  detail::run_jobs(parents + (guard && parents > 1 ? 1 : 0), o.threads, stop, cancelled, path, [&](int job, bool caller) {
+  const int guard_jobs = guard && parents > 1 && !greedy_parent ? 1 : 0;
+  detail::run_jobs(parents + guard_jobs, o.threads, stop, cancelled, path, [&](int job, bool caller) {
     if (job == parents) {
-      make_greedy();
+      make_greedy(greedy_filled());
       return;
     }
     Chain c = start;
     if (job > 0) c.f = Fast{derive_seed(seed, "spare.anneal", static_cast<std::uint64_t>(job))};
-    runs[static_cast<std::size_t>(job)] = one_run(m, o, mover, sched, std::move(c), check(caller),
+    Schedule own = sched;
+    if (greedy_parent && job == parents - 1) {
+      c.t = greedy_filled();
+      if (guard) make_greedy(c.t);
+      c.best = c.t.a.flags();
+      c.best_cost = c.t.a.cost();
+      // T0 by the same rule, from this start's uphill moves
+      if (!o.initial_temperature) own.t0 = initial_temperature(c.t, c.f, n, o.initial_acceptance);
+    }
+    runs[static_cast<std::size_t>(job)] = one_run(m, o, mover, own, std::move(c), check(caller),
                                                   parents == 1 && guard ? &*greedy : nullptr, parent_share, parents == 1);
   });
   moves += greedy_moves;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <string>
 #include <thread>
 #include <utility>
 
@@ -543,27 +544,66 @@ AnnealOptions parallel_pipeline(AnnealOptions o) {
 }
 
 TEST_F(Annealer, ThreadsChangeNoPlacement) {
+  for (const bool greedy_parent : {false, true}) {
+    for (const char* mission : {"search", "protect"}) {
+      for (const int robots : {10, 30}) {
+        const auto model = model_of(mission, robots);
+        ASSERT_TRUE(model);
+        const CostModel& m = *model;
+        AnnealOptions o = parallel_pipeline(planner_->config().annealing);
+        o.greedy_parent = greedy_parent;
+        const double greedy = greedy_baseline(m).cost;
+        for (std::uint64_t seed : {1U, 2U, 3U}) {
+          const std::string what = std::string(mission) + " robots " + std::to_string(robots) + " seed " +
+                                   std::to_string(seed) + (greedy_parent ? " greedy parent" : "");
+          o.threads = 1;
+          auto one = anneal(m, o, seed);
+          ASSERT_TRUE(one);
+          for (const int threads : {2, 3, 2}) {
+            o.threads = threads;
+            auto more = anneal(m, o, seed);
+            ASSERT_TRUE(more);
+            EXPECT_EQ(more->alloc, one->alloc) << what << " threads " << threads;
+            EXPECT_EQ(more->cost, one->cost);
+          }
+          EXPECT_NEAR(one->cost, m.total(one->alloc), 1e-6);
+          EXPECT_LE(one->cost, greedy + 1e-9) << what;
+          EXPECT_GT(one->critical_cpu_ms, 0.0);
+        }
+      }
+    }
+  }
+}
+
+// greedy_parent: the last parent anneals from the greedy allocation, so even without the
+// guard the result is never above the greedy baseline (that parent never ends above its
+// start, the crossover never above its cheapest input), for any seed, robot count and
+// schedule; the same seed gives the same placement, its cost exact (with the count term
+// on: the greedy fill stops where one more robot would cost more than it saves).
+TEST_F(Annealer, GreedyParentIsNeverAboveGreedyAndReproducible) {
   for (const char* mission : {"search", "protect"}) {
-    for (const int robots : {10, 30}) {
+    for (const int robots : {3, 12, 45}) {
       const auto model = model_of(mission, robots);
       ASSERT_TRUE(model);
       const CostModel& m = *model;
-      AnnealOptions o = parallel_pipeline(planner_->config().annealing);
+      ASSERT_NE(m.weights()[9], 0.0);  // w10: the count term is on
       const double greedy = greedy_baseline(m).cost;
-      for (std::uint64_t seed : {1U, 2U, 3U}) {
-        o.threads = 1;
-        auto one = anneal(m, o, seed);
-        ASSERT_TRUE(one);
-        for (const int threads : {2, 3, 2}) {
-          o.threads = threads;
-          auto more = anneal(m, o, seed);
-          ASSERT_TRUE(more);
-          EXPECT_EQ(more->alloc, one->alloc) << mission << " robots " << robots << " seed " << seed << " threads " << threads;
-          EXPECT_EQ(more->cost, one->cost);
+      for (const int steps : {2, 60}) {
+        AnnealOptions o = parallel_pipeline(planner_->config().annealing);
+        o.greedy_parent = true;
+        o.greedy_guard = false;
+        o.cooling_steps = steps;
+        o.min_moves = 0;
+        for (std::uint64_t seed : {11U, 12U}) {
+          const std::string what = std::string(mission) + " robots " + std::to_string(robots) + " steps " +
+                                   std::to_string(steps) + " seed " + std::to_string(seed);
+          auto a = anneal(m, o, seed);
+          auto b = anneal(m, o, seed);
+          ASSERT_TRUE(a && b) << what;
+          EXPECT_EQ(a->alloc, b->alloc) << what;
+          EXPECT_NEAR(a->cost, m.total(a->alloc), 1e-6) << what;
+          EXPECT_LE(a->cost, greedy + 1e-9) << what;
         }
-        EXPECT_NEAR(one->cost, m.total(one->alloc), 1e-6);
-        EXPECT_LE(one->cost, greedy + 1e-9) << mission << " robots " << robots << " seed " << seed;
-        EXPECT_GT(one->critical_cpu_ms, 0.0);
       }
     }
   }

@@ -14,7 +14,8 @@
 // sees (say, a robot off a junction and three onto the vertices around it, at once).
 //
 // With crossover_parents > 1 (the shipped config/spare/default.yaml: 2), several such
-// annealings (the paper's algorithm, each on its own stream) are the parents of a partition
+// annealings (the paper's algorithm, each on its own stream; with greedy_parent the last one
+// from the greedy allocation instead of the random start) are the parents of a partition
 // crossover, and the child goes through rounds of the local search on copies, crossed back.
 // The cost is nearly a sum over places (with the count beyond N_R*, c10 adds w10 per robot
 // wherever it is), and independent runs get different places right: on willow_garage the
@@ -106,6 +107,21 @@ struct AnnealOptions {
   /// with the child rounds below (see the top of this file); 1 here (one thread) keeps the
   /// processes that read no spare config on the single run.
   int crossover_parents = 1;
+  /// with crossover_parents > 1: the last parent anneals from the greedy allocation (T0 by
+  /// initial_acceptance from that start) instead of the shared random start, the others from the
+  /// paper's random start; its job also makes the greedy guard from the same fill, in place of
+  /// the job beside the parents, so the critical path stays about the same. The two starts put
+  /// different places right, and the crossover takes each from the parent cheaper there
+  /// (ipa_lab_a's short runs mostly miss its best placement in one group of ~15 vertices, 8
+  /// robots placed and 9 removed). Over 81 seeds on the 12 benchmark maps: the sum of the
+  /// median gaps to the best of 20 long runs 0.170 -> 0.168, seeds within 2 % 675 -> 714 of 972
+  /// (ipa_lab_a 12 -> 18 of 81, median 0.044 -> 0.039; willow_garage's median 0.059 -> 0.053;
+  /// ipa_nlb's and ipa_office_f's medians rose, 0.006 -> 0.015 and 0.006 -> 0.012); over seeds
+  /// 1-21 (scripts/bench/spare --seeds 21) 0.174 -> 0.158. Both parents from the greedy start
+  /// (greedy_start): 0.180 and 373 of 492 over 41 seeds, against 0.175 and 346 (both random) and
+  /// 0.160 and 362 (one of each). The other parent's run is as before, and the single run
+  /// (crossover_parents 1) is unchanged.
+  bool greedy_parent = false;
   /// with crossover_parents > 1: each parent's share of the kicks (kicks_per_robot and
   /// min_kick_moves); when absent, 1 / crossover_parents
   std::optional<double> parent_kick_share;
