@@ -19,6 +19,7 @@ centibots_add_library(dispatch
     src/partition.cpp
     src/partition_plan.cpp
     src/partition_routes.cpp
+    src/post_assignment.cpp
     src/robot_registry.cpp
     src/strategy.cpp
   DEPS centibots::common yaml-cpp)

@@ -313,6 +313,11 @@ void Dispatcher::on_status(const RobotStatus& m, double now_s, Out& out) {
     }
     // Carried news made it the post's holder (PostHandover): the book's holder is stale.
     if (post && roster_.holds(m.robot, *m.current_job)) return;
+    // On a post beyond reach, held by another as far as carried news tells: it relieved that
+    // one since (GuardRoster::heard_on_post).
+    if (post && state == JobState::done && m.task_status == TaskStatus::working &&
+        roster_.heard_on_post(*job, m.robot, now_s))
+      return;
   }
   if (someone_else) {
     out.emplace_back(JobRevoked{m.robot, *m.current_job, RevokeReason::reminder});
@@ -346,6 +351,11 @@ void Dispatcher::on_request(const JobRequest& m, double now_s, Out& out) {
   if (use_request && m.battery) r.battery = *m.battery;
   r.jobs_done = std::max(r.jobs_done, m.jobs_done);
   if (resend_held(m.robot, out)) return;
+  // Protect stage: open guard posts are planned for all free robots at once, this one too.
+  if (config_.protect.enabled) {
+    plan_guard_posts(now_s, m.robot, out);
+    if (!book_.held_by(m.robot).empty()) return;
+  }
 
   PreferenceInput in = overheard_preference(m.robot, now_s);
   auto candidates = offerable(m.robot, now_s);

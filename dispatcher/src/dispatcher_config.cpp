@@ -84,6 +84,7 @@ DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::strin
       p.get("replace_below_battery", c.protect.replace_below_battery);
       p.get("guard_silent_after_s", c.protect.guard_silent_after_s);
       p.get("out_of_reach_recheck_s", c.protect.out_of_reach_recheck_s);
+      p.get("plan_heard_within_s", c.protect.plan_heard_within_s);
     }
   }  // readers report unknown keys here
   validate(c, path, errors);
@@ -147,6 +148,7 @@ void validate(const DispatcherConfig& c, const std::string& path, ConfigErrors& 
     errors.add(join(path, "protect.replace_below_battery"), "must be in [0, 1], got " + num(b));
   }
   positive(c.protect.guard_silent_after_s, "protect.guard_silent_after_s");
+  positive(c.protect.plan_heard_within_s, "protect.plan_heard_within_s");
   if (!(c.protect.out_of_reach_recheck_s >= c.protect.guard_silent_after_s)) {
     errors.add(join(path, "protect.out_of_reach_recheck_s"),
                "must be >= protect.guard_silent_after_s (" + num(c.protect.guard_silent_after_s) +

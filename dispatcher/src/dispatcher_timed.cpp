@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "centibots/dispatch/dispatcher.hpp"
+#include "centibots/dispatch/post_assignment.hpp"
 
 namespace centibots::dispatch {
 
@@ -133,6 +134,36 @@ void Dispatcher::replace_guards(double now_s, Out& out) {
     }
     if (best) assign(*best, j.id, out);
   }
+  plan_guard_posts(now_s, std::nullopt, out);
+}
+
+void Dispatcher::plan_guard_posts(double now_s, std::optional<RobotId> asking, Out& out) {
+  // The open guard posts go at once to the free robots, all planned together (ours,
+  // post_assignment.hpp): one request at a time, the first robots to ask took the posts the
+  // others were nearest to. Only robots that asked us for work count (a status overheard
+  // from another team's robot is no offer to work), and not for a post they just gave back.
+  // While other work is open (the protect stage started before the search was over), the
+  // strategy ranks the posts with it, request by request, as before.
+  std::vector<Job> posts;
+  for (const Job& j : book_.open_jobs()) {
+    if (!is_post_job(j.kind)) return;
+    if (j.kind == JobKind::guard) posts.push_back(j);
+  }
+  if (posts.empty()) return;
+  std::vector<FreeRobot> free;
+  for (const auto& [id, r] : robots_.all()) {
+    const bool idle = r.task_status == TaskStatus::idle || id == asking;
+    const bool fit = r.client && !r.lost && r.has_position && idle &&
+                     now_s - r.last_heard_s <= config_.protect.plan_heard_within_s &&
+                     r.battery >= config_.protect.replace_below_battery && !roster_.is_guarding(id) &&
+                     book_.held_by(id).empty();
+    if (fit) free.push_back({id, r.position_m});
+  }
+  const auto gave_up = [&](RobotId robot, JobId job) {
+    const auto it = gave_up_.find(job);
+    return it != gave_up_.end() && it->second.first == robot && now_s - it->second.second < config_.requeue_after_s;
+  };
+  for (const auto& [robot, post] : plan_posts(posts, free, *cost_, gave_up)) assign(robot, post, out);
 }
 
 }  // namespace centibots::dispatch

@@ -61,6 +61,22 @@ bool GuardRoster::handed_over(const Job& job, RobotId from, RobotId to, double s
   return true;
 }
 
+bool GuardRoster::heard_on_post(const Job& job, RobotId robot, double now_s) {
+  const std::optional<JobId> post = post_id(job.id);
+  if (!post) return false;
+  Post& p = posts_[*post];
+  if (!p.beyond_reach || p.occupant == robot) return false;
+  // Two robots on one post settle it between them (the first comer leaves, robot::PostRelief):
+  // the one heard there now is the one that stays. Told it does not hold the post, it would
+  // leave it empty (the twin, 12 m radio, 20 robots: the news of the guard it relieved came
+  // back first, and the reminder sent it off).
+  p.occupant = robot;
+  p.held_since_s = now_s;
+  p.news_s = now_s;
+  if (p.pending_replace == job.id) p.pending_replace.reset();
+  return true;
+}
+
 void GuardRoster::left_post(RobotId robot) {
   for (auto& [id, p] : posts_) {
     if (p.occupant != robot) continue;

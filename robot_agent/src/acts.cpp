@@ -68,7 +68,19 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
     std::vector<PlanObstacle> avoid;
     for (const auto& b : bumped_into_) avoid.push_back(b.obstacle);
     auto path = planner_.plan(p, goal_m_, avoid);
-    if (!path && !avoid.empty()) path = planner_.plan(p, goal_m_);  // boxed in: the map's way
+    if (!avoid.empty()) {
+      // Boxed in: the map's way. So too when keeping clear of the bodies bumped into means a
+      // long way round (ours): they are robots, and a crowd moves on. Worth it is a detour no
+      // longer than the drive for as long as the bumps are remembered (ActParams::
+      // bump_memory_s): a guard passed in its corridor, another door of the room. In the
+      // twin's protect stage (100 robots) robots jammed a few metres from the corridor they
+      // were to take turned back through the start room, 40 to 60 m round, and held the last
+      // posts long after the jam had cleared (seeds 1 and 4: the stage took 104 s, 58 and 70 s
+      // without the long way round).
+      auto direct = planner_.plan(p, goal_m_);
+      const double detour_limit_m = params_.nominal_speed_mps * params_.bump_memory_s;
+      if (direct && (!path || path->length_m > direct->length_m + detour_limit_m)) path = std::move(direct);
+    }
     if (!path) {
       return give_up(p, d, drive, "no path to the goal");
     }

@@ -11,6 +11,8 @@ centibots_add_test(test_dispatch_hierarchy SOURCES test_hierarchy.cpp DEPS centi
                    LABELS dispatch)
 centibots_add_test(test_dispatch_protect SOURCES test_protect.cpp DEPS centibots::dispatch
                    LABELS dispatch)
+centibots_add_test(test_dispatch_post_assignment SOURCES test_post_assignment.cpp DEPS centibots::dispatch
+                   LABELS dispatch)
 centibots_add_test(test_dispatch_config SOURCES test_config.cpp DEPS centibots::dispatch
                    LABELS dispatch)
 centibots_add_test(test_dispatch_mission SOURCES test_mission.cpp DEPS centibots::dispatch

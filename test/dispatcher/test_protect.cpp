@@ -121,6 +121,31 @@ HandedOver handed_over_beyond_reach() {
   return {std::move(d), r};
 }
 
+TEST(Protect, ARobotHeardOnAPostBeyondReachHoldsItThoughCarriedNewsNamedAnother) {
+  // Robot 3 came to post 1 after robot 2 (the news of that hand-over is still on its way):
+  // heard there now, it holds the post, and is not told to leave it.
+  auto [d, r] = handed_over_beyond_reach();
+  ASSERT_EQ(d.guards().occupant(1), 2U);
+  RobotStatus on_post = status(3, 10, 0, 1.0, TaskStatus::working);
+  on_post.current_job = 1;
+  EXPECT_TRUE(of_type<JobRevoked>(d.handle(on_post, 70.0)).empty());
+  EXPECT_EQ(d.guards().occupant(1), 3U);
+  // The news of it, when it comes, agrees.
+  d.handle(PostHandover{2, 3, 1, 65.0}, 80.0);
+  EXPECT_EQ(d.guards().occupant(1), 3U);
+  EXPECT_EQ(d.guards().occupied_posts(), 1U);
+}
+
+TEST(Protect, ARobotHeardOnAPostInReachHeldByAnotherIsToldItIsNotItsJob) {
+  Dispatcher d = guarded();  // robot 1 holds post 1, heard directly
+  RobotStatus on_post = status(3, 10, 0, 1.0, TaskStatus::working);
+  on_post.current_job = 1;
+  const auto revoked = of_type<JobRevoked>(d.handle(on_post, 22.0));
+  ASSERT_EQ(revoked.size(), 1U);
+  EXPECT_EQ(revoked[0].robot, 3U);
+  EXPECT_EQ(d.guards().occupant(1), 1U);
+}
+
 TEST(Protect, NewsCarriedBackByTheRelievedGuardUpdatesTheRosterAndFreesIt) {
   Dispatcher d = guarded();
   d.add_jobs({job_at(2, 0, 5)});  // work for the relieved guard
@@ -181,7 +206,11 @@ TEST(Protect, TheRecheckOfAPostBeyondReachWaitsWhileAPostHasNoGuard) {
   auto [d, r] = handed_over_beyond_reach();
   d.add_jobs({job_at(5, -20, 0, JobKind::guard)});  // a post nobody holds yet
   for (double t = 61.0; t <= 200.0; t += 1.0) d.handle(status(1, 0, 0), t);
-  EXPECT_TRUE(of_type<JobAssignment>(d.tick(200.0)).empty());
+  // No re-check yet: the idle robot goes to the empty post instead (post_assignment.hpp).
+  const auto first = of_type<JobAssignment>(d.tick(200.0));
+  ASSERT_EQ(first.size(), 1U);
+  EXPECT_EQ(first[0].robot, 1U);
+  EXPECT_EQ(first[0].job.id, 5U);
   EXPECT_EQ(d.stats().replacements_created, 1U);
   // Robot 1 takes the empty post; then the re-check goes out, to the next idle robot.
   ASSERT_EQ(of_type<JobAssignment>(d.handle(request(1, 0, 0), 201.0)).size(), 1U);

@@ -85,6 +85,63 @@ TEST(GoTo, BumpedEvadesThenReplans) {
   EXPECT_EQ(go.state(), GoTo::Phase::kPlanning);
 }
 
+// A 1 m corridor along y = 0.6 m under a wall, open above it at x in [0.5, 1.5] m (behind the
+// robot), at the far end, and (near_gap) just past the goal too.
+OccupancyGrid corridor_under_a_wall(bool near_gap) {
+  OccupancyGrid g(400, 100, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kFree);
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 400; ++x) {
+      const bool border = x == 0 || y == 0 || x == 399 || y == 99;
+      const bool gap = (x >= 5 && x < 15) || x >= 360 || (near_gap && x >= 110 && x < 120);
+      const bool wall = (y == 11 || y == 12) && !gap;
+      if (border || wall) g.set({x, y}, OccupancyGrid::kOccupied);
+    }
+  }
+  return g;
+}
+
+// Pressed against a body ahead in the corridor for longer than evade_after_bumped_s: the act
+// backs off and plans again, keeping clear of where it bumped. The highest y of that plan.
+double replanned_after_a_bump_max_y(const PathPlanner& planner) {
+  test::FakeRobot bot;
+  bot.s.odometry_pose = {2.0, 0.6, 0.0};
+  ActParams params;
+  GoTo go(planner, {10.0, 0.6}, params);
+  double t = 0.0;
+  go.step({t, bot.state(), {}}, bot);
+  bot.waypoints.clear();  // the body stays where it is
+  bot.s.waypoints_done = false;
+  bot.s.bumped = true;
+  for (int i = 0; i < 20 && go.state() != GoTo::Phase::kEvading; ++i) {
+    go.step({t, bot.state(), {}}, bot);
+    t += 0.1;
+  }
+  EXPECT_EQ(go.state(), GoTo::Phase::kEvading);
+  bot.s.odometry_pose.x_m = 1.7;  // backed off (the fake body does not integrate velocity)
+  bot.s.bumped = false;
+  for (int i = 0; i < 30 && go.state() != GoTo::Phase::kDriving; ++i) {
+    go.step({t, bot.state(), {}}, bot);
+    bot.waypoints.clear();
+    bot.s.waypoints_done = false;
+    t += 0.1;
+  }
+  EXPECT_EQ(go.state(), GoTo::Phase::kDriving);
+  double max_y = 0.0;
+  if (const auto* cells = go.planned_path())
+    for (const auto& c : *cells) max_y = std::max(max_y, c.y());
+  return max_y;
+}
+
+TEST(GoTo, AfterABumpAShortWayRoundIsTakenALongOneIsNot) {
+  // Round through the gap just past the goal: a few metres more, taken.
+  const PathPlanner near(inflate_obstacles(corridor_under_a_wall(true), 0.2));
+  EXPECT_GT(replanned_after_a_bump_max_y(near), 1.3);
+  // Round only by the far end, 60 m more: the corridor as the map has it (the body is a
+  // robot, and a crowd moves on).
+  const PathPlanner far(inflate_obstacles(corridor_under_a_wall(false), 0.2));
+  EXPECT_LT(replanned_after_a_bump_max_y(far), 1.1);
+}
+
 TEST(RotateAct, StartingTurningDone) {
   Rig r;
   RotateAct rot(M_PI, r.params);

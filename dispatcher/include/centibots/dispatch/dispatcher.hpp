@@ -101,6 +101,9 @@ class Dispatcher {
   /// Held jobs of `m.robot` its status does not name: reopened once that lasts long enough.
   void reclaim_disowned(const RobotStatus& m, double now_s, Out& out);
   void replace_guards(double now_s, Out& out);
+  /// Protect stage: the open guard posts go to the free robots, planned together
+  /// (post_assignment.hpp). `asking` is free whatever its last status said (it asks for work).
+  void plan_guard_posts(double now_s, std::optional<RobotId> asking, Out& out);
   /// Re-sends the held job, if any; true when it did.
   bool resend_held(RobotId robot, Out& out);
   void assign(RobotId robot, JobId job, Out& out);

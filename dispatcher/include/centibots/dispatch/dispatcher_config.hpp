@@ -74,6 +74,11 @@ struct ProtectConfig {
   /// this long after the news at the latest (the replacement holds the post on arrival),
   /// once no post is left without a guard (spare robots go there first).
   double out_of_reach_recheck_s = 600.0;
+  /// The open guard posts go to the free robots all at once, planned together
+  /// (post_assignment.hpp; ours): a robot counts as free when its last status, heard at most
+  /// this long ago, said idle (statuses come every second, paper 4.2). Older, it may have
+  /// moved out of reach since, and an assignment it never hears holds its post for nothing.
+  double plan_heard_within_s = 5.0;
 };
 
 struct DispatcherConfig {

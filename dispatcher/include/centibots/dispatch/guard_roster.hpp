@@ -45,6 +45,11 @@ class GuardRoster {
   /// alive there at seen_at_s. `to` holds the post unless the roster knows of a newer holder
   /// (news of an older hand-over arriving late). False when `job` is no post of ours.
   bool handed_over(const Job& job, RobotId from, RobotId to, double seen_at_s);
+  /// `robot` is heard now working at the post of `job`, which the roster gives to another
+  /// known there only from carried news (a post beyond reach): `robot` came since and relieved
+  /// it on the spot (PostRelief), the news of it still on its way. It holds the post; true.
+  /// False (nothing changed) for a post not beyond reach or held by `robot` already.
+  bool heard_on_post(const Job& job, RobotId robot, double now_s);
   /// `robot` has left whatever post it occupied (it asked for work: a guard never does). Its
   /// post is vacant and gets a replace job (with no one to relieve) at the next check.
   void left_post(RobotId robot);
