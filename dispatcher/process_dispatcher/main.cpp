@@ -42,8 +42,11 @@ int main(int argc, char** argv) {
     mission = twin::read_mission_config(root, errors);
     config = dispatch::read_dispatcher_config(root["dispatcher"], "dispatcher", errors);
     dispatch::validate(config, "dispatcher", errors);
-    if (const YAML::Node sw = root["sim_world"]; sw.IsMap() && sw["world"].IsMap() && sw["world"]["radio"]) {
-      ConfigReader r(sw["world"]["radio"], "sim_world.world.radio", errors);
+    // A missing key gives an invalid node, which throws on any question but its truth.
+    const YAML::Node sw = root["sim_world"];
+    const YAML::Node w = sw && sw.IsMap() ? sw["world"] : YAML::Node();
+    if (w && w.IsMap() && w["radio"]) {
+      ConfigReader r(w["radio"], "sim_world.world.radio", errors);
       world::read_radio_config(r, radio);
     }
   };

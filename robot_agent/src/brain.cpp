@@ -43,9 +43,12 @@ bool RobotBrain::heard_recently() const {
   return now_s_ - last_heard_s_ < config_.connectivity_wait_s;
 }
 bool RobotBrain::should_head_back() const {
-  if (!heard_recently()) return true;  // paper 4.2: the 2-minute wait is over
-  // On a link post: out of reach for now, the chain toward the base is still forming.
+  // On a link post: out of reach for now, the chain toward the base is still forming. First:
+  // a robot that worked its region out of reach reaches its post about when the 2-minute wait
+  // below runs out, counted from when it left the base's reach; leaving the post then broke
+  // the chain it was sent to complete (20-robot twin, seed 12: 152.4 s, the field done at 134.4).
   if (link_post_ && now_s_ < link_post_until_s_) return false;
+  if (!heard_recently()) return true;  // paper 4.2: the 2-minute wait is over
   // Finished work nobody has heard of is worth nothing until it is reported.
   if (config_.report_carry_after_s > 0.0 && !unconfirmed_done_.empty() &&
       now_s_ - last_heard_s_ >= config_.report_carry_after_s)

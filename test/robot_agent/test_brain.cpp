@@ -3,6 +3,8 @@
 
 #include <deque>
 #include <map>
+#include <string>
+#include <utility>
 
 #include "centibots/common/inflation.hpp"
 #include "centibots/common/radio_addresses.hpp"
@@ -240,9 +242,10 @@ TEST(RobotBrain, ItsToursDoneItStandsOnItsLinkPostUnheardThenCarriesItsReportsBa
   // Partition with link posts (dispatch/link_posts.hpp): the assignment names where to stand
   // once the region's tour is done. Out of reach, it goes there and stays although nothing is
   // heard for longer than report_carry_after_s and link_regain_after_s (the chain toward the
-  // base is still forming), for link_post_hold_s; then it carries its reports back.
+  // base is still forming), for link_post_hold_s; then it carries its reports back. That holds
+  // even when the paper's connectivity wait, counted from when it left the base's reach, runs
+  // out on the post (a robot reaches its post about when its 2 minutes are over).
   BrainConfig c;
-  c.connectivity_wait_s = 120.0;
   c.report_carry_after_s = 5.0;
   c.link_regain_after_s = 15.0;
   c.link_post_hold_s = 40.0;
@@ -252,8 +255,9 @@ TEST(RobotBrain, ItsToursDoneItStandsOnItsLinkPostUnheardThenCarriesItsReportsBa
   dc.start_m = {1.0, 1.0};
   dc.partition.regions = 1;
   dc.partition.links.max_walk_m = 10.0;
-  for (const bool links : {false, true}) {
-    SCOPED_TRACE(links);
+  for (const auto& [links, wait_s] : {std::pair{false, 120.0}, std::pair{true, 120.0}, std::pair{true, 5.0}}) {
+    SCOPED_TRACE(std::to_string(links) + " " + std::to_string(wait_s));
+    c.connectivity_wait_s = wait_s;
     World w(c);
     dc.partition.links.spacing_m = links ? 3.5 : 0.0;
     w.dispatcher = dispatch::Dispatcher(dc, w.cost);

@@ -69,16 +69,18 @@ bool apply_config_file(const std::string& path, const CLI::App& app, twin::TwinC
   const YAML::Node d = (*root)["dispatcher"];
   if (dc) c.dispatcher = *dc;
   if (dc && d.IsMap() && d["requeue_after_s"]) c.requeue_after_s = dc->requeue_after_s;
-  if ((*root)["mission"] && (*root)["mission"]["connectivity_wait_s"])
-    c.connectivity_wait_s = mission.connectivity_wait_s;
-  if ((*root)["mission"] && (*root)["mission"]["report_carry_after_s"])
-    c.report_carry_after_s = mission.report_carry_after_s;
-  if ((*root)["mission"] && (*root)["mission"]["link_regain_after_s"])
-    c.link_regain_after_s = mission.link_regain_after_s;
-  if ((*root)["mission"] && (*root)["mission"]["link_post_hold_s"])
-    c.link_post_hold_s = mission.link_post_hold_s;
-  if ((*root)["mission"] && (*root)["mission"]["make_way_clearance_m"])
-    c.make_way_clearance_m = mission.make_way_clearance_m;
+  // The mission keys the document sets (the twin's own defaults differ where it says why).
+  const YAML::Node m = (*root)["mission"];
+  const auto set = [&m](const char* key) { return m && m.IsMap() && m[key]; };
+  if (set("connectivity_wait_s")) c.connectivity_wait_s = mission.connectivity_wait_s;
+  if (set("report_carry_after_s")) c.report_carry_after_s = mission.report_carry_after_s;
+  if (set("link_regain_after_s")) c.link_regain_after_s = mission.link_regain_after_s;
+  if (set("link_post_hold_s")) c.link_post_hold_s = mission.link_post_hold_s;
+  if (set("make_way_clearance_m")) c.make_way_clearance_m = mission.make_way_clearance_m;
+  if (set("protect")) c.protect = mission.protect;
+  if (set("protect_after_search")) c.protect_after_search = mission.protect_after_search;
+  if (set("protect_hold_s")) c.protect_hold_s = mission.protect_hold_s;
+  if (set("guard_fraction")) c.guard_fraction = mission.guard_fraction;
   if (dc && d.IsMap() && d["mode"] && !given("--mode")) c.mode = dc->mode;
   if (dc && d.IsMap() && d["strategy"] && !given("--strategy")) c.strategy = dc->strategy;
   if (congestion && !given("--congestion")) c.congestion = *congestion;
@@ -129,7 +131,7 @@ int main(int argc, char** argv) {
   strategy = strategy_name(c.strategy);
   congestion = c.congestion ? "on" : "off";
   c.kill_fraction = kill_fraction;
-  c.protect = !no_protect;
+  if (no_protect) c.protect = false;
   if (!out_dir.empty()) c.record_dir = out_dir;
   if (!timeline.empty()) c.timeline_csv = timeline;
 

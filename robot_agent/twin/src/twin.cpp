@@ -302,6 +302,7 @@ Expected<bool, std::string> Mission::setup() {
   cc_config.start_m = start;
   cc_config.protect = c_.protect;
   cc_config.protect_after_search = c_.protect_after_search;
+  cc_config.guard_fraction = c_.guard_fraction;
   commander_ = std::make_unique<Commander>(cc_config, cost_, placements_, record_);
   commander_transport_ = hub_.attach(radio::kCommanderAddress);
   commander_radio_ = std::make_unique<radio::Radio>(*commander_transport_, kLimits, clock);

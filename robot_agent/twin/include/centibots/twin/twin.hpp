@@ -42,6 +42,8 @@ struct TwinConfig {
   bool protect = true;
   /// The protect stage ends this long after every post is occupied.
   double protect_hold_s = 10.0;
+  /// Guard posts: at most this fraction of the live robots (MissionConfig::guard_fraction).
+  double guard_fraction = 0.8;
   double max_sim_s = 3600.0;
   /// Stop the search when the OOI is found (the paper's mission) instead of finishing it.
   bool protect_after_search = true;
