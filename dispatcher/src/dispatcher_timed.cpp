@@ -1,5 +1,7 @@
 // Dispatcher: auction rounds, and the work driven by time (round deadlines, re-queue of the
 // jobs of silent robots, replacement of guards).
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "centibots/dispatch/dispatcher.hpp"
@@ -93,7 +95,7 @@ void Dispatcher::requeue_silent(double now_s, Out& out) {
   // Paper 4.2: "put jobs back in the queue if a robot is not heard from for an extended
   // period of time". The revocation is sent in case the robot is alive but unheard.
   for (const auto& [id, r] : robots_.all()) {
-    if (r.lost || now_s - r.last_heard_s <= config_.requeue_after_s) continue;
+    if (r.lost || now_s - r.last_heard_s <= silence_allowed_s(id, r)) continue;
     for (JobId job : book_.held_by(id)) {
       if (book_.reopen(job)) {
         ++stats_.requeued_jobs;
@@ -103,6 +105,25 @@ void Dispatcher::requeue_silent(double now_s, Out& out) {
     plan_.release(id);
     if (RobotRecord* rec = robots_.find(id)) rec->lost = true;
   }
+}
+
+double Dispatcher::silence_allowed_s(RobotId robot, const RobotRecord& r) const {
+  // Protect stage (ours): a robot sent to a post beyond the base's radio reach is silent
+  // from where it left reach until it is back in reach to report its arrival (the robots
+  // that relayed during the search are on posts of their own by then; RobotBrain::
+  // report_arrival), at worst the drive there and on to the base. Re-queued after
+  // requeue_after_s alone, its post went to a second robot who drove out for nothing (the
+  // twin, 20 robots: 1 or 2 such posts in 3 of 6 seeds; the first robot's report came back
+  // while the second was still on its way).
+  double allowed_s = config_.requeue_after_s;
+  if (!config_.protect.enabled || !r.has_position || config_.partition.speed_mps <= 0.0) return allowed_s;
+  for (JobId id : book_.held_by(robot)) {
+    const Job* job = book_.find(id);
+    if (job == nullptr || !is_post_job(job->kind)) continue;
+    const double drive_m = cost_->to_job_m(r.position_m, *job) + cost_->to_job_m(config_.start_m, *job);
+    if (std::isfinite(drive_m)) allowed_s = std::max(allowed_s, config_.requeue_after_s + drive_m / config_.partition.speed_mps);
+  }
+  return allowed_s;
 }
 
 void Dispatcher::replace_guards(double now_s, Out& out) {

@@ -243,6 +243,8 @@ std::string_view GuardAct::phase() const {
     case Phase::kTravelling: return "travelling";
     case Phase::kParking: return "parking";
     case Phase::kOnPost: return "on-post";
+    case Phase::kReporting: return "reporting";
+    case Phase::kBackToPost: return "back-to-post";
     case Phase::kFailed: return "failed";
   }
   return "?";
@@ -261,13 +263,37 @@ ActStatus GuardAct::step(const ActInput& in, Drive& drive) {
     }
   }
   // Parked or not, the guard is at its post: a blocked parking drive just stays where it is.
-  if (phase_ == Phase::kParking && park_->step(in, drive) != ActStatus::kRunning) {
+  // So too back from a report: blocked on the way, it guards from where it got to (the post's
+  // guard is expected there, and a robot from elsewhere relieves only who it meets there).
+  if ((phase_ == Phase::kParking || phase_ == Phase::kBackToPost) && park_->step(in, drive) != ActStatus::kRunning) {
     drive.stop();
     phase_ = Phase::kOnPost;
   }
-  // On post the guard stays: arrival is reported as success, and the act keeps holding.
-  if (phase_ == Phase::kOnPost || phase_ == Phase::kParking) return ActStatus::kSucceeded;
-  return phase_ == Phase::kFailed ? ActStatus::kFailed : ActStatus::kRunning;
+  if (phase_ == Phase::kReporting && !report_ended_s_ && park_->step(in, drive) != ActStatus::kRunning) {
+    drive.stop();
+    report_ended_s_ = in.now_s;
+  }
+  // On post the guard stays: arrival is reported as success, and the act keeps holding; it
+  // has arrived once and for all, away to report or not.
+  if (phase_ == Phase::kFailed) return ActStatus::kFailed;
+  return phase_ == Phase::kTravelling ? ActStatus::kRunning : ActStatus::kSucceeded;
+}
+
+bool GuardAct::leave_to_report(const Eigen::Vector2d& toward_m) {
+  if (phase_ != Phase::kOnPost && phase_ != Phase::kParking) return false;
+  held_m_ = park_ ? park_->goal() : go_.goal();  // its parking spot, or the post
+  park_.emplace(planner_, toward_m, params_);
+  phase_ = Phase::kReporting;
+  report_ended_s_.reset();
+  ++report_trips_;
+  return true;
+}
+
+bool GuardAct::back_to_post() {
+  if (phase_ != Phase::kReporting) return false;
+  park_.emplace(planner_, held_m_, params_);
+  phase_ = Phase::kBackToPost;
+  return true;
 }
 
 bool GuardAct::hold_at(const Eigen::Vector2d& spot) {

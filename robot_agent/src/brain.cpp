@@ -159,6 +159,13 @@ void RobotBrain::register_handlers() {
   });
   radio_.on<JobRevokedMsg>([this](const radio::Envelope& e, const JobRevokedMsg& m) {
     heard_from(e);
+    // A guard on its post told it was silent or slow (re-queued, taken over by a closer robot)
+    // is told so by a dispatcher that had not heard of its arrival (a post beyond reach): it
+    // stays, and its report settles it (the job done by it, the other robot told: Dispatcher::
+    // record_completion; its status alone does too, Dispatcher::on_status). Leaving, it
+    // emptied the post it had just reported (the twin, 20 robots, seed 2: refilled 78 s later).
+    const bool stale = m.reason == dispatch::RevokeReason::silent || m.reason == dispatch::RevokeReason::taken_over;
+    if (mode_ == Mode::kGuarding && stale) return;
     if (job_ && job_->id == m.job && (mode_ == Mode::kWorking || mode_ == Mode::kGuarding)) {
       // A guard that leaves its post no longer claims it: its completion report would
       // tell the dispatcher it holds a post nobody holds.
@@ -423,6 +430,7 @@ void RobotBrain::step(double now_s) {
     case Mode::kGuarding:
       act_->step(in, drive_);
       if (now_s >= next_announce_s_ && now_s < announce_until_s_) announce_post();
+      report_arrival();
       break;
     case Mode::kReturning:
       // Back toward the start while checking connectivity; nearby jobs meanwhile.
@@ -463,6 +471,34 @@ void RobotBrain::step(double now_s) {
       if (state_.battery_level >= config_.battery_home_below) ask_for_work();
       break;
   }
+}
+
+void RobotBrain::report_arrival() {
+  // A guard whose arrival no dispatcher confirmed (its post beyond the base's radio reach, the
+  // robots that relayed its way out gone to posts of their own) is known to nobody there: the
+  // dispatcher takes its silence for absence, re-queues its job and sends another robot, who
+  // relieves it on the spot, and only then does the news come back (the twin, 20 robots, seed
+  // 5: all 16 posts held 17 s into the protect stage, known 170 s into it). It carries the news
+  // itself, once: toward the start until a dispatcher answers (at the start, unanswered for as
+  // long again, the dispatcher is not there either), then back to its post. Its own
+  // hand-over news (from itself to itself) tells the dispatcher the post lies beyond reach, so
+  // its silence there from now on says nothing (GuardRoster::handed_over).
+  auto* guard = dynamic_cast<GuardAct*>(act_.get());
+  if (guard == nullptr || !job_ || config_.report_carry_after_s <= 0.0) return;
+  const bool unconfirmed = std::any_of(unconfirmed_done_.begin(), unconfirmed_done_.end(),
+                                       [&](const PendingDone& p) { return p.job.id == job_->id; });
+  if (guard->state() == GuardAct::Phase::kReporting) {
+    const auto ended_s = guard->report_drive_ended_s();
+    if (!unconfirmed || (ended_s && now_s_ - *ended_s >= config_.report_carry_after_s)) guard->back_to_post();
+    return;
+  }
+  if (!unconfirmed || guard->report_trips() > 0) return;
+  if (now_s_ - on_post_since_s_ < config_.report_carry_after_s ||
+      now_s_ - last_heard_s_ < config_.report_carry_after_s)
+    return;
+  if (!guard->leave_to_report(config_.start_m)) return;
+  if (event_log_) event_log_("arrival at the post of job " + std::to_string(job_->id) + " unheard: reporting it");
+  carried_news_.push_back({{config_.robot, config_.robot, job_->id, now_s_}, job_->team, -1.0e9});
 }
 
 void RobotBrain::announce_post() {

@@ -91,8 +91,20 @@ CENTIBOTS_ROBOT_JOB_PAIR(JobDoneMsg)
 CENTIBOTS_ROBOT_JOB_PAIR(JobClaimMsg)
 CENTIBOTS_ROBOT_JOB_PAIR(JobAbandonedMsg)
 CENTIBOTS_ROBOT_JOB_PAIR(ClaimAcceptedMsg)
-CENTIBOTS_ROBOT_JOB_PAIR(JobRevokedMsg)
 #undef CENTIBOTS_ROBOT_JOB_PAIR
+
+// The reason goes along: a guard on its post obeys only some (RobotBrain, JobRevokedMsg).
+// Without one (an older sender), or an unknown one: silent, as before.
+void to_json(json& j, const JobRevokedMsg& m) {
+  j = json{{"r", m.robot}, {"job", m.job}, {"why", static_cast<int>(m.reason)}};
+}
+void from_json(const json& j, JobRevokedMsg& m) {
+  m.robot = j.at("r").get<dispatch::RobotId>();
+  m.job = j.at("job").get<dispatch::JobId>();
+  const int why = j.value("why", static_cast<int>(dispatch::RevokeReason::silent));
+  const bool known = why >= 0 && why <= static_cast<int>(dispatch::RevokeReason::reminder);
+  m.reason = known ? static_cast<dispatch::RevokeReason>(why) : dispatch::RevokeReason::silent;
+}
 
 void to_json(json& j, const JobAssignmentMsg& m) {
   j = json{{"r", m.robot}, {"job", job_json(m.job)}, {"nearby", jobs_json(m.nearby_open)}};

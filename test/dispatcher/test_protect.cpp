@@ -261,17 +261,26 @@ TEST(Protect, AGuardThatAsksForWorkHasLeftItsPostWhichGetsAGuardAgain) {
   EXPECT_EQ(d.guards().occupant(1), a[0].robot);
 }
 
+/// When the holder of a guard job at (x_m, 0), last heard at the start (0, 0), is presumed
+/// gone: requeue_after_s after the drive there and back to the start (Dispatcher::
+/// silence_allowed_s; the start is the config's, (0, 0)).
+double post_holder_silent_after_s(const DispatcherConfig& c, double x_m) {
+  return c.requeue_after_s + 2.0 * x_m / c.partition.speed_mps;
+}
+
 TEST(Protect, AGuardOnItsPostKeepsItWhenTheJobWentToAnotherRobotMeanwhile) {
-  Dispatcher d(protect_config(), testing::euclid());  // requeue_after_s = 100
+  Dispatcher d(protect_config(), testing::euclid());
   d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
   ASSERT_EQ(of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0)).size(), 1U);
   // Robot 1 is out of reach on its way: the job goes back in the queue, to robot 2.
-  d.tick(101.0);
-  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(2, 0, 0), 102.0)).size(), 1U);
+  const double t = post_holder_silent_after_s(protect_config(), 10.0) + 1.0;
+  d.tick(t);
+  ASSERT_TRUE(d.jobs().is_open(1));
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(2, 0, 0), t + 1.0)).size(), 1U);
   // Robot 1 is heard again, on the post (working): its status arrives before its JobDone.
   RobotStatus s = status(1, 10, 0, 0.9, TaskStatus::working);
   s.current_job = 1;
-  const auto out = d.handle(s, 110.0);
+  const auto out = d.handle(s, t + 9.0);
   const auto revoked = of_type<JobRevoked>(out);
   ASSERT_EQ(revoked.size(), 1U);
   EXPECT_EQ(revoked[0].robot, 2U);  // the one still on its way is told, not the guard
@@ -283,13 +292,64 @@ TEST(Protect, NewsOfAGuardJobWhoseCompletionWasNeverHeardRecordsThePost) {
   Dispatcher d(protect_config(), testing::euclid());
   d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
   ASSERT_EQ(of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0)).size(), 1U);
-  d.tick(101.0);  // robot 1 silent: the guard job is re-queued ...
-  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(2, 0, 0), 102.0)).size(), 1U);  // ... to robot 2
+  const double t = post_holder_silent_after_s(protect_config(), 10.0) + 1.0;
+  d.tick(t);  // robot 1 silent: the guard job is re-queued ...
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(2, 0, 0), t + 1.0)).size(), 1U);  // ... to robot 2
   // Robot 2 got there and relieved robot 1, whose JobDone was never heard.
-  d.handle(PostHandover{1, 2, 1, 130.0}, 140.0);
+  d.handle(PostHandover{1, 2, 1, t + 29.0}, t + 39.0);
   EXPECT_EQ(d.guards().occupant(1), 2U);
   EXPECT_EQ(d.jobs().state(1), JobState::done);
   EXPECT_EQ(d.jobs().holder(1), 2U);
+}
+
+TEST(Protect, ARobotSentToAPostIsGivenTheDriveThereAndBackBeforeItsJobIsRequeued) {
+  // A robot on its way to a post beyond reach is silent until it has been there and come back
+  // into reach to report (robot::RobotBrain::report_arrival); a search job's holder is not.
+  const DispatcherConfig c = protect_config();
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(1, 30, 0, JobKind::guard)});
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0)).size(), 1U);
+  d.add_jobs({job_at(2, 30, 0)});
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(2, 0, 0), 0.0)).size(), 1U);
+  const double post_s = post_holder_silent_after_s(c, 30.0);
+  ASSERT_GT(post_s, c.requeue_after_s + 1.0);
+  d.tick(c.requeue_after_s + 1.0);
+  EXPECT_TRUE(d.jobs().is_open(2));  // the search job goes back
+  EXPECT_EQ(d.jobs().holder(1), 1U);  // the post does not
+  d.tick(post_s - 1.0);
+  EXPECT_EQ(d.jobs().holder(1), 1U);
+  const auto out = d.tick(post_s + 1.0);
+  EXPECT_TRUE(d.jobs().is_open(1));  // robot 1 has had its time: gone, presumably
+  const auto revoked = of_type<JobRevoked>(out);
+  ASSERT_EQ(revoked.size(), 1U);
+  EXPECT_EQ(revoked[0].robot, 1U);
+  EXPECT_EQ(revoked[0].reason, RevokeReason::silent);
+}
+
+TEST(Protect, AGuardsOwnReportOfItsArrivalFromAfarMarksItsPostBeyondReach) {
+  // Its arrival unheard, the guard drove back into reach to report it, as news of itself
+  // (robot::RobotBrain::report_arrival), and went back: its silence on the post from then on
+  // is no sign of death (as after a hand-over carried back, out_of_reach_recheck_s).
+  DispatcherConfig c = protect_config();
+  c.protect.out_of_reach_recheck_s = 1000.0;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(1, 10, 0, JobKind::guard)});
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(1, 0, 0), 0.0)).size(), 1U);
+  d.handle(PostHandover{1, 1, 1, 30.0}, 40.0);
+  EXPECT_EQ(d.guards().occupant(1), 1U);
+  EXPECT_EQ(d.jobs().state(1), JobState::done);
+  EXPECT_EQ(d.jobs().holder(1), 1U);
+  // Its JobDone, re-sent with the news, is acknowledged (the robot stops re-sending it).
+  const auto ack = of_type<ClaimAccepted>(d.handle(JobDone{1, 1}, 40.1));
+  ASSERT_EQ(ack.size(), 1U);
+  EXPECT_TRUE(ack[0].acknowledges_done);
+  d.handle(status(2, 0, 0), 41.0);  // an idle robot that could replace it
+  for (double t = 41.0; t <= 40.0 + 10.0 * c.protect.guard_silent_after_s; t += 1.0) {
+    d.handle(status(2, 0, 0), t);
+    EXPECT_TRUE(of_type<JobAssignment>(d.tick(t)).empty()) << t;
+  }
+  EXPECT_EQ(d.stats().replacements_created, 0U);
+  EXPECT_EQ(d.guards().occupant(1), 1U);
 }
 
 TEST(Protect, NewsOfAJobThatIsNoPostIsIgnored) {

@@ -306,6 +306,31 @@ TEST(GuardAct, TravelsThenHoldsPost) {
   EXPECT_EQ(guard.state(), GuardAct::Phase::kOnPost);
 }
 
+TEST(GuardAct, LeavesToReportThenComesBackToWhereItStood) {
+  Rig r;
+  GuardAct guard(r.planner, {3.0, 4.0}, r.params);
+  EXPECT_FALSE(guard.leave_to_report({8.0, 4.0}));  // travelling: no post to leave yet
+  for (int i = 0; i < 50 && !guard.reached(); ++i) r.step(guard);
+  ASSERT_TRUE(guard.reached());
+  for (int i = 0; i < 50 && guard.state() != GuardAct::Phase::kOnPost; ++i) r.step(guard);
+  const Eigen::Vector2d held = r.bot.s.odometry_pose.position();
+  EXPECT_FALSE(guard.back_to_post());  // not away
+  EXPECT_EQ(guard.report_trips(), 0);
+  ASSERT_TRUE(guard.leave_to_report({8.0, 4.0}));
+  EXPECT_EQ(guard.state(), GuardAct::Phase::kReporting);
+  EXPECT_EQ(guard.report_trips(), 1);
+  EXPECT_FALSE(guard.leave_to_report({8.0, 4.0}));  // away already
+  // Away, the act still counts as arrived (the brain reported it once and for all).
+  for (int i = 0; i < 100 && !guard.report_drive_ended_s(); ++i) EXPECT_EQ(r.step(guard), ActStatus::kSucceeded);
+  ASSERT_TRUE(guard.report_drive_ended_s().has_value());
+  EXPECT_GT((r.bot.s.odometry_pose.position() - held).norm(), 3.0);
+  ASSERT_TRUE(guard.back_to_post());
+  EXPECT_EQ(guard.state(), GuardAct::Phase::kBackToPost);
+  for (int i = 0; i < 100 && guard.state() != GuardAct::Phase::kOnPost; ++i) r.step(guard);
+  EXPECT_EQ(guard.state(), GuardAct::Phase::kOnPost);
+  EXPECT_LE((r.bot.s.odometry_pose.position() - held).norm(), r.params.goal_tolerance_m + 0.3);
+}
+
 TEST(GuardAct, ReplaceNamesTheRelievedGuardAndFailsWhenUnreachable) {
   Rig r;
   const PathPlanner closed(inflate_obstacles(test::room(false), 0.2));

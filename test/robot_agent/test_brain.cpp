@@ -636,6 +636,50 @@ TEST(RobotBrain, AGuardThatReachesItsPostAnnouncesItToTheRobotsNextToIt) {
   EXPECT_EQ(heard.size(), n);
 }
 
+TEST(RobotBrain, AGuardWhoseArrivalNobodyHeardReportsItInReachOnceAndGoesBack) {
+  PostBeyondReach w;
+  constexpr dispatch::JobId kPost = 7;
+  w.dispatcher.add_jobs({job(kPost, 8.0, 4.0, dispatch::JobKind::guard)});
+  ASSERT_TRUE(w.run_until([&] { return w.brain1->mode() == RobotBrain::Mode::kGuarding; }, 30.0));
+  EXPECT_FALSE(w.dispatcher.guards().occupant(kPost).has_value());  // beyond reach: unheard
+  const Eigen::Vector2d held = w.bot1.s.odometry_pose.position();
+  // It leaves its post toward the start, still the post's guard ...
+  const auto* guard = dynamic_cast<const GuardAct*>(w.brain1->act());
+  ASSERT_NE(guard, nullptr);
+  ASSERT_TRUE(w.run_until([&] { return guard->state() == GuardAct::Phase::kReporting; }, 30.0));
+  EXPECT_EQ(w.brain1->mode(), RobotBrain::Mode::kGuarding);
+  // ... in reach the dispatcher learns it holds the post, beyond reach ...
+  ASSERT_TRUE(w.run_until([&] { return w.dispatcher.guards().occupant(kPost) == 1U; }, 60.0));
+  EXPECT_LT(w.bot1.s.odometry_pose.x_m, 5.0);
+  EXPECT_EQ(w.dispatcher.jobs().state(kPost), dispatch::JobState::done);
+  // ... and it goes back to where it stood, and stays.
+  ASSERT_TRUE(w.run_until([&] { return guard->state() == GuardAct::Phase::kOnPost; }, 60.0));
+  EXPECT_LT((w.bot1.s.odometry_pose.position() - held).norm(), 1.0);
+  w.run(100.0);  // silent there far longer than guard_silent_after_s
+  EXPECT_EQ(guard->state(), GuardAct::Phase::kOnPost);
+  EXPECT_EQ(guard->report_trips(), 1);
+  EXPECT_EQ(w.dispatcher.stats().replacements_created, 0U);
+  EXPECT_EQ(w.dispatcher.guards().occupant(kPost), 1U);
+  EXPECT_NE(w.brain2->mode(), RobotBrain::Mode::kGuarding);  // nobody was sent after it
+}
+
+TEST(RobotBrain, AGuardOnItsPostToldItWasSilentOrSlowStays) {
+  // The dispatcher decided before it heard of the arrival; only news that the post is
+  // another's (done by another, a reminder) sends the guard off.
+  World w;
+  w.dispatcher.add_jobs({job(7, 3.0, 3.0, dispatch::JobKind::guard)});
+  w.run(20.0);
+  ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding);
+  for (const auto reason : {dispatch::RevokeReason::silent, dispatch::RevokeReason::taken_over}) {
+    w.disp_radio.send(1, JobRevokedMsg({1, 7, reason}));
+    w.bus.pump();
+    EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kGuarding) << dispatch::to_string(reason);
+  }
+  w.disp_radio.send(1, JobRevokedMsg({1, 7, dispatch::RevokeReason::done_by_other}));
+  w.bus.pump();
+  EXPECT_NE(w.brain->mode(), RobotBrain::Mode::kGuarding);
+}
+
 TEST(MakeWay, TheSpotOffAWayThroughADoorIsClearOfItInSightAndNear) {
   const PathPlanner planner{inflate_obstacles(test::room(true), 0.2)};
   const MakeWayParams params;

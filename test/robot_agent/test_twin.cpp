@@ -56,6 +56,9 @@ TEST(Twin, ProtectHoldsEveryPostOnceWithPostsBeyondTheBasesRadioReach) {
     c.congestion = false;
     c.radio_range_m = 12.0;
     c.seed = seed;
+    // A guard whose arrival nobody heard drives back into reach to report it, then back to its
+    // post (RobotBrain::report_arrival): the post is held again once it is back.
+    c.protect_hold_s = 60.0;
     const auto r = run_twin(c);
     ASSERT_TRUE(r.has_value()) << r.error();
     ASSERT_GT(r->guard_posts, 0U);
@@ -76,6 +79,7 @@ TEST(Twin, WithCongestionTheProtectStageHoldsEveryPostInGroundTruth) {
     SCOPED_TRACE(seed);
     auto c = office(20);
     c.seed = seed;
+    c.protect_hold_s = 60.0;  // as above: reporting guards are back on their posts
     const auto r = run_twin(c);
     ASSERT_TRUE(r.has_value()) << r.error();
     ASSERT_TRUE(r->protect_complete_s.has_value()) << r->final_modes;

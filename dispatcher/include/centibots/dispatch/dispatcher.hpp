@@ -98,6 +98,8 @@ class Dispatcher {
   std::vector<Job> overtakeable(RobotId robot, const Point2& from_m) const;
   void close_round(bool timed_out, Out& out);
   void requeue_silent(double now_s, Out& out);
+  /// How long `robot` may be silent before its jobs go back (requeue_silent).
+  [[nodiscard]] double silence_allowed_s(RobotId robot, const RobotRecord& r) const;
   /// Held jobs of `m.robot` its status does not name: reopened once that lasts long enough.
   void reclaim_disowned(const RobotStatus& m, double now_s, Out& out);
   void replace_guards(double now_s, Out& out);

@@ -199,7 +199,7 @@ std::optional<Eigen::Vector2d> parking_spot(const PathPlanner& planner, const Ei
 
 class GuardAct final : public Act {
  public:
-  enum class Phase : std::uint8_t { kTravelling, kParking, kOnPost, kFailed };
+  enum class Phase : std::uint8_t { kTravelling, kParking, kOnPost, kReporting, kBackToPost, kFailed };
   GuardAct(const PathPlanner& planner, Eigen::Vector2d post_m, ActParams params,
            std::optional<std::uint32_t> relieves = std::nullopt);
   ActStatus step(const ActInput& in, Drive& drive) override;
@@ -212,9 +212,23 @@ class GuardAct final : public Act {
   [[nodiscard]] std::optional<std::uint32_t> relieves() const { return relieves_; }
   /// On the post (parked or parking): park at `spot` instead. Travelling: false.
   bool hold_at(const Eigen::Vector2d& spot) override;
+  /// On the post: leave it for a drive toward `toward_m`, to report the arrival that nobody
+  /// heard (RobotBrain::report_arrival); the spot held is kept to come back to. False when not
+  /// on the post.
+  bool leave_to_report(const Eigen::Vector2d& toward_m);
+  /// Reporting: drive back to the spot held. False when not reporting.
+  bool back_to_post();
+  /// Reporting: when the drive toward the report's goal ended (there, or given up).
+  [[nodiscard]] std::optional<double> report_drive_ended_s() const {
+    return phase_ == Phase::kReporting ? report_ended_s_ : std::nullopt;
+  }
+  /// How many times the guard left its post to report.
+  [[nodiscard]] int report_trips() const { return report_trips_; }
   [[nodiscard]] std::string_view failure() const override { return go_.failure(); }
   [[nodiscard]] const std::vector<Eigen::Vector2d>* planned_path() const override {
-    return phase_ == Phase::kTravelling ? go_.planned_path() : nullptr;
+    if (phase_ == Phase::kTravelling) return go_.planned_path();
+    if (phase_ == Phase::kReporting || phase_ == Phase::kBackToPost) return park_->planned_path();
+    return nullptr;
   }
 
  private:
@@ -223,9 +237,14 @@ class GuardAct final : public Act {
   GoTo go_;
   /// After arrival: the short drive to the wall side of the post (PathPlanner::wall_side_spot),
   /// so a guard in a corridor does not block the robots still on their way to theirs.
+  /// The report drive (kReporting) and the drive back (kBackToPost) too.
   std::optional<GoTo> park_;
   Phase phase_ = Phase::kTravelling;
   std::optional<std::uint32_t> relieves_;
+  /// Where the guard stood on its post when it left to report.
+  Eigen::Vector2d held_m_ = Eigen::Vector2d::Zero();
+  std::optional<double> report_ended_s_;
+  int report_trips_ = 0;
 };
 
 /// video(direction): face a direction and film (runs until the brain ends it).

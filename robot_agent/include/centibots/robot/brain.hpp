@@ -110,6 +110,9 @@ class RobotBrain {
   void make_way(const MakeWay& m);
   /// The same for a guard: it parks off the way, within reach of its post.
   void guard_make_way(const Eigen::Vector2d& here, const std::vector<Eigen::Vector2d>& way, std::uint32_t asker);
+  /// Guarding, our arrival unconfirmed for report_carry_after_s: off toward the start to
+  /// report it (and that the post lies beyond reach), then back (once per post).
+  void report_arrival();
   /// Guarding: tell the robots next to us that we hold our post now (PostRelief).
   void announce_post();
   /// Another robot has reached a post: if it is ours and we got there first, we are relieved,
