@@ -18,6 +18,9 @@ dispatcher:
     max_iterations: 20
     # regions: 20          # omit for one region per robot asking for work
     rebuild_interval_s: 1.0
+    # Link posts at the tours' ends (dispatch/link_posts.hpp); spacing_m 0: none. by_radio:
+    # chains laid by the building's radio rule, else a post every spacing_m of travel.
+    links: {spacing_m: 15.0, detour_m: 3.0, max_walk_m: 25.0, by_radio: true}
   protect:
     enabled: false
     replace_below_battery: 0.25
@@ -25,6 +28,8 @@ dispatcher:
     # A guard known alive only from news a relieved guard carried back (its post is beyond the
     # base's radio reach) is re-checked, by sending a replacement, this long after the news.
     out_of_reach_recheck_s: 600.0
+    # Posts are planned for the free robots heard within this long (post_assignment.hpp).
+    plan_heard_within_s: 5.0
 chooser:
   answer_timeout_s: 3.0
   retry_unreachable_after_s: 20.0

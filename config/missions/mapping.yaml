@@ -56,10 +56,12 @@ dispatcher:
   strategy: partition
   requeue_after_s: 30.0
   partition:
-    # ours: relay chains toward the tours that end farthest out, a post every 15 m of travel;
-    # each post ends a tour (first the one ending nearest, within 25 m; then the tours are
-    # balanced with the walks to their posts); its robot stands there once done (0: off)
-    links: {spacing_m: 15.0, max_walk_m: 25.0}
+    # ours: relay chains toward the tours that end farthest out, each post the farthest site
+    # on the way that hears the last by the building's radio (by_radio; off: a post every
+    # spacing_m of travel); each post ends a tour (first the one ending nearest, within 25 m;
+    # then the tours are balanced with the walks to their posts); its robot stands there once
+    # done (spacing_m 0: no posts)
+    links: {spacing_m: 15.0, max_walk_m: 25.0, by_radio: true}
   protect:
     replace_below_battery: 0.25
     guard_silent_after_s: 60.0

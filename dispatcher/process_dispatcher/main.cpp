@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
     if (w && w.IsMap() && w["radio"]) {
       ConfigReader r(w["radio"], "sim_world.world.radio", errors);
       world::read_radio_config(r, radio);
+      world::validate_radio_config(radio, "sim_world.world.radio", errors);
     }
   };
   spec.run = [&](ProcessContext& ctx, int team, ServiceRegistry&) {

@@ -164,7 +164,8 @@ void Dispatcher::plan_guard_posts(double now_s, std::optional<RobotId> asking, O
   // others were nearest to. Only robots that asked us for work count (a status overheard
   // from another team's robot is no offer to work), and not for a post they just gave back.
   // While other work is open (the protect stage started before the search was over), the
-  // strategy ranks the posts with it, request by request, as before.
+  // strategy ranks the posts with it, request by request, as before. In every mode, as replace
+  // jobs are: an auction round would also hand the posts out one bidder at a time.
   std::vector<Job> posts;
   for (const Job& j : book_.open_jobs()) {
     if (!is_post_job(j.kind)) return;

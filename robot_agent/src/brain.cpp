@@ -110,8 +110,12 @@ void RobotBrain::register_handlers() {
     }
     const bool can_work = state_.battery_level >= config_.battery_home_below &&
                           (mode_ == Mode::kHeadingHome || mode_ == Mode::kHome);
-    if (mode_ != Mode::kWaiting && mode_ != Mode::kIdle && mode_ != Mode::kReturning && !can_work)
+    if (mode_ != Mode::kWaiting && mode_ != Mode::kIdle && mode_ != Mode::kReturning && !can_work) {
+      // Busy (another dispatcher's job, a post): give it back at once, or it stays booked to
+      // us until its dispatcher reclaims it (a guard post pushed unasked, post_assignment.hpp).
+      if (!job_ || job_->id != m.job.id) radio_.send(e.source, JobAbandonedMsg({config_.robot, m.job.id}));
       return;
+    }
     chooser_.on_job(team_of(e), now_s_);
     nearby_known_ = m.nearby_open;
     ahead_ = m.ahead;

@@ -112,8 +112,10 @@ void validate_world_config(const WorldConfig& c, const std::string& p, ConfigErr
             "id " + std::to_string(c.base_stations[k].id) + " used twice");
     }
   }
-  const RadioConfig& r = c.radio;
-  const std::string rp = join(p, "radio");
+  validate_radio_config(c.radio, join(p, "radio"), e);
+}
+
+void validate_radio_config(const RadioConfig& r, const std::string& rp, ConfigErrors& e) {
   check(r.range_m > 0.0, e, join(rp, "range_m"), "must be > 0", r.range_m);
   check(r.range_loss_per_wall_m >= 0.0, e, join(rp, "range_loss_per_wall_m"), "must be >= 0",
         r.range_loss_per_wall_m);

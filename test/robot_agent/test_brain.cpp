@@ -285,6 +285,29 @@ TEST(RobotBrain, ItsToursDoneItStandsOnItsLinkPostUnheardThenCarriesItsReportsBa
   }
 }
 
+TEST(RobotBrain, ABusyRobotGivesBackAJobItWillNotTakeAtOnce) {
+  // Another dispatcher pushes a guard post to a robot working for this one: it says so at
+  // once, so that dispatcher reopens the post instead of keeping it booked for a robot that
+  // never comes. Its own job, sent again, is not given back.
+  World w;
+  w.dispatcher.add_jobs({job(1, 8.0, 4.0)});
+  w.run(0.5);
+  ASSERT_EQ(w.brain->mode(), RobotBrain::Mode::kWorking);
+  radio::Radio other{w.bus.attach(radio::kDispatcherBase + 1), {}, [&w] { return w.t; }};
+  std::vector<dispatch::JobId> given_back;
+  other.on<JobAbandonedMsg>([&](const radio::Envelope&, const JobAbandonedMsg& m) { given_back.push_back(m.job); });
+  dispatch::JobAssignment pushed;
+  pushed.robot = 1;
+  pushed.job = job(7, 2.0, 2.0);
+  pushed.job.kind = dispatch::JobKind::guard;
+  pushed.job.team = 1;
+  other.send(1, JobAssignmentMsg(pushed));
+  w.run(0.3);
+  EXPECT_EQ(given_back, (std::vector<dispatch::JobId>{7}));
+  EXPECT_EQ(w.brain->mode(), RobotBrain::Mode::kWorking);
+  EXPECT_EQ(w.brain->job()->id, 1U);
+}
+
 TEST(RobotBrain, LowBatteryGivesJobBackAndHeadsHome) {
   World w;
   w.dispatcher.add_jobs({job(1, 8.0, 4.0)});

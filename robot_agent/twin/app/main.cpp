@@ -69,7 +69,7 @@ bool apply_config_file(const std::string& path, const CLI::App& app, twin::TwinC
   const YAML::Node d = (*root)["dispatcher"];
   if (dc) c.dispatcher = *dc;
   if (dc && d.IsMap() && d["requeue_after_s"]) c.requeue_after_s = dc->requeue_after_s;
-  // The mission keys the document sets (the twin's own defaults differ where it says why).
+  // The mission keys the document sets win over TwinConfig's defaults (which serve the tests).
   const YAML::Node m = (*root)["mission"];
   const auto set = [&m](const char* key) { return m && m.IsMap() && m[key]; };
   if (set("connectivity_wait_s")) c.connectivity_wait_s = mission.connectivity_wait_s;

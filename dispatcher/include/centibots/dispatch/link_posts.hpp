@@ -12,7 +12,8 @@
 // How: relay chains run from the start toward the ends of the tours that end farthest out,
 // along their shortest paths. Each post is the site on the way farthest out that hears the
 // one before by the dispatcher's radio model (link_model.hpp: the building's multi-wall rule,
-// exactly as sim_world applies it, 2 m cells and all), and the chain ends where the target
+// as sim_world applies it, 2 m cells and all; exact on the building's map, approximate on a
+// map the robots fused, where unknown cells count as walls), and the chain ends where the target
 // hears its last post; without a model, each post is within `spacing_m` of travel of the one
 // before. Posts are job positions (TG vertices: free, reachable places spread over the
 // building). Each post goes to the region whose tour ends nearest to it (within max_walk_m);
@@ -22,7 +23,7 @@
 // Measured (20-robot twin, 14 seeds, managed): by the radio model 138.7 s against 139.5 s
 // by 15 m of travel, and 159.3 against 169.8 s with congestion on; 15 m had beaten 10 m
 // (140.4 against 145.5 s). An approximate model is worse than none: walls counted between
-// the exact places instead of the cells' centres gave 143-152 s (session 12), and trusting a
+// the exact places instead of the cells' centres gave 143-152 s, and trusting a
 // link only when it holds 0.3 m around both ends, or with 2-6 m of range to spare, left too
 // few links for the posts there are (139.6 s; 155-158 s).
 #include <cstddef>
@@ -52,8 +53,9 @@ struct LinkConfig {
 };
 
 /// The chain of posts (indices into `sites`) from `start_m` toward `target`: each the site on
-/// the way (detour at most detour_m) farthest from the start within spacing_m of the last
-/// post, until the target is within spacing_m. Stops early where no site is on the way.
+/// the way (detour at most detour_m) farthest from the start that hears the last post by
+/// config.radio (without one: within spacing_m of travel), until the target hears the last
+/// post. Stops early where no site is on the way.
 std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
                                     const std::vector<Job>& sites, const TravelCost& cost,
                                     const LinkConfig& config);

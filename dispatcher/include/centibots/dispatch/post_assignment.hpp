@@ -28,7 +28,7 @@ struct FreeRobot {
 /// Rows x columns travel costs in metres (+infinity: unreachable). For each row, the column it
 /// is given, or none: as many rows as possible get a column of their own (a maximum matching
 /// over the finite costs); among those matchings, the largest cost is the least possible, and
-/// among those the sum is. Ties go to the lower index, so the same input gives the same plan.
+/// among those the sum is. Deterministic: the same input gives the same plan.
 [[nodiscard]] std::vector<std::optional<std::size_t>> bottleneck_assignment(
     const std::vector<std::vector<double>>& cost_m);
 

@@ -71,5 +71,8 @@ void read_world_config(ConfigReader& reader, WorldConfig& out);
 /// Appends every invalid field with its key path (prefixed by `path`) to `errors`.
 void validate_world_config(const WorldConfig& config, const std::string& path,
                            ConfigErrors& errors);
+/// The radio part of validate_world_config, for the services that model the radio too (the
+/// dispatcher's link chains).
+void validate_radio_config(const RadioConfig& config, const std::string& path, ConfigErrors& errors);
 
 }  // namespace centibots::world

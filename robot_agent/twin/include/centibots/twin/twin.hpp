@@ -45,7 +45,7 @@ struct TwinConfig {
   /// Guard posts: at most this fraction of the live robots (MissionConfig::guard_fraction).
   double guard_fraction = 0.8;
   double max_sim_s = 3600.0;
-  /// Stop the search when the OOI is found (the paper's mission) instead of finishing it.
+  /// Start the protect stage once the whole search is done (else as soon as the OOI is found).
   bool protect_after_search = true;
   double requeue_after_s = 30.0;
   /// The mission YAML's `dispatcher` section, when one was given: every team dispatcher starts
