@@ -1,9 +1,12 @@
 #include "centibots/spare/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace centibots::spare {
 
@@ -53,17 +56,20 @@ bool line_of_sight(const OccupancyGrid& g, CellIndex a, CellIndex b) {
 std::optional<int> Planner::nearest_vertex(const Eigen::Vector2d& p_m) const {
   const TopoGraph& g = build_->graph;
   const OccupancyGrid& grid = build_->work_grid;
-  std::optional<int> best;
-  double best_d2 = std::numeric_limits<double>::infinity();
+  // The nearest vertex in straight sight: candidates nearest first (ties: the lower index),
+  // so the line tests, the costly part, stop at the first one seen (the robots' and the
+  // dispatchers' travel costs ask this for every position).
+  if (!p_m.allFinite()) return g.nearest_vertex(p_m);  // as before: no distance compares
   const CellIndex from = grid.cell_at(p_m);
+  std::vector<std::pair<double, int>> by_distance(static_cast<std::size_t>(g.vertex_count()));
   for (int v = 0; v < g.vertex_count(); ++v) {
-    const double d2 = (g.vertex(v).position_m - p_m).squaredNorm();
-    if (d2 < best_d2 && line_of_sight(grid, from, grid.cell_at(g.vertex(v).position_m))) {
-      best_d2 = d2;
-      best = v;
-    }
+    by_distance[static_cast<std::size_t>(v)] = {(g.vertex(v).position_m - p_m).squaredNorm(), v};
   }
-  return best ? best : g.nearest_vertex(p_m);
+  std::sort(by_distance.begin(), by_distance.end());
+  for (const auto& [d2, v] : by_distance) {
+    if (line_of_sight(grid, from, grid.cell_at(g.vertex(v).position_m))) return v;
+  }
+  return g.nearest_vertex(p_m);
 }
 
 Expected<std::shared_ptr<const CostModel>, SpareError> Planner::model_for(const PlaceRequest& r,
