@@ -27,6 +27,14 @@ PathPlanner::PathPlanner(OccupancyGrid inflated, double snap_radius_m)
       square_free_[k] = free_[k] & free_[k + 1] & free_[k + static_cast<std::size_t>(stride_)] &
                         free_[k + static_cast<std::size_t>(stride_) + 1];
     }
+  const std::size_t sw = static_cast<std::size_t>(stride_) + 1;
+  const auto rows = static_cast<std::size_t>(grid_.height() + 2);
+  blocked_sum_.assign(sw * (rows + 1), 0);
+  for (std::size_t py = 0; py < rows; ++py)
+    for (std::size_t px = 0; px < static_cast<std::size_t>(stride_); ++px)
+      blocked_sum_[(py + 1) * sw + px + 1] = (free_[py * static_cast<std::size_t>(stride_) + px] == 0 ? 1 : 0) +
+                                            blocked_sum_[py * sw + px + 1] + blocked_sum_[(py + 1) * sw + px] -
+                                            blocked_sum_[py * sw + px];
   // Room: the exact distance transform of the inflated walls (unknown counts as wall), in
   // cells; a map without walls leaves it unbounded.
   room_.assign(free_.size(), 0.0F);
@@ -222,7 +230,21 @@ bool PathPlanner::line_of_sight(CellIndex a, CellIndex b) const {
   return true;
 }
 
+bool PathPlanner::all_free(int x0, int y0, int x1, int y1) const {
+  // Padded coordinates are one more; the integral image one more again.
+  const std::size_t sw = static_cast<std::size_t>(stride_) + 1;
+  const auto at = [&](int px, int py) {
+    return blocked_sum_[static_cast<std::size_t>(py) * sw + static_cast<std::size_t>(px)];
+  };
+  return at(x1 + 2, y1 + 2) - at(x0 + 1, y1 + 2) - at(x1 + 2, y0 + 1) + at(x0 + 1, y0 + 1) == 0;
+}
+
 bool PathPlanner::body_clear(CellIndex a, CellIndex b, bool with_obstacles) const {
+  // Every cell the samples below look at lies in the rectangle spanned by a and b: when all of
+  // it is free, so is the segment (the same answer, in four look-ups: string pulling asks
+  // this for every longer segment from its anchor, most of them along free corridors).
+  if (!with_obstacles && all_free(std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)))
+    return true;
   // Sampled at a quarter of a cell, in cell coordinates (cell centres on the integers). At a
   // sample on a grid line (integer division keeps one exactly there) the two centres of that
   // edge, elsewhere the four corners of the grid square the sample lies in. A square the

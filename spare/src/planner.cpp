@@ -65,8 +65,12 @@ std::optional<int> Planner::nearest_vertex(const Eigen::Vector2d& p_m) const {
   for (int v = 0; v < g.vertex_count(); ++v) {
     by_distance[static_cast<std::size_t>(v)] = {(g.vertex(v).position_m - p_m).squaredNorm(), v};
   }
-  std::sort(by_distance.begin(), by_distance.end());
-  for (const auto& [d2, v] : by_distance) {
+  // A heap, not a sort: the first few candidates are all it usually takes.
+  const auto farther = [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return b < a; };
+  std::make_heap(by_distance.begin(), by_distance.end(), farther);
+  for (auto end = by_distance.end(); end != by_distance.begin(); --end) {
+    std::pop_heap(by_distance.begin(), end, farther);
+    const int v = (end - 1)->second;
     if (line_of_sight(grid, from, grid.cell_at(g.vertex(v).position_m))) return v;
   }
   return g.nearest_vertex(p_m);

@@ -150,6 +150,11 @@ class PathPlanner {
   int stride_;                  ///< padded row length: width + 2
   std::vector<std::uint8_t> free_;  ///< 1 where free, padded by a blocked border
   std::vector<std::uint8_t> square_free_;  ///< [padded(x, y)]: cells (x..x+1, y..y+1) all free
+  /// Blocked cells of the padded mask before each (x, y), summed over rows and columns (an
+  /// integral image, one row and column larger): a rectangle's count in four look-ups.
+  std::vector<std::int32_t> blocked_sum_;
+  /// True when every cell of the rectangle [x0, x1] x [y0, y1] (grid cells) is free.
+  [[nodiscard]] bool all_free(int x0, int y0, int x1, int y1) const;
   std::vector<float> room_;         ///< room in cells, padded like free_ (0 on the border)
   mutable std::size_t plans_ = 0;
   mutable std::vector<std::int32_t> cost_;  ///< g in tenths of a cell
