@@ -467,12 +467,13 @@ void Dispatcher::on_claim(const JobClaim& m, double now_s, Out& out) {
 
 std::vector<Job> Dispatcher::offerable(RobotId robot, double now_s) const {
   auto open = book_.open_jobs();
-  std::erase_if(open, [&](const Job& j) {
-    const auto it = gave_up_.find(j.id);
-    return it != gave_up_.end() && it->second.first == robot &&
-           now_s - it->second.second < config_.requeue_after_s;
-  });
+  std::erase_if(open, [&](const Job& j) { return gave_up_recently(robot, j.id, now_s); });
   return open;
+}
+
+bool Dispatcher::gave_up_recently(RobotId robot, JobId job, double now_s) const {
+  const auto it = gave_up_.find(job);
+  return it != gave_up_.end() && it->second.first == robot && now_s - it->second.second < config_.requeue_after_s;
 }
 
 void Dispatcher::on_abandoned(const JobAbandoned& m, double now_s, [[maybe_unused]] Out& out) {

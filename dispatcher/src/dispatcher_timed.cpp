@@ -126,6 +126,11 @@ double Dispatcher::silence_allowed_s(RobotId robot, const RobotRecord& r) const 
   return allowed_s;
 }
 
+bool Dispatcher::fit_for_a_post(RobotId robot, const RobotRecord& r) const {
+  return !r.lost && r.has_position && r.battery >= config_.protect.replace_below_battery &&
+         !roster_.is_guarding(robot) && book_.held_by(robot).empty();
+}
+
 void Dispatcher::replace_guards(double now_s, Out& out) {
   GuardQueueState queue;
   queue.under_way = [this](JobId id) {
@@ -142,10 +147,8 @@ void Dispatcher::replace_guards(double now_s, Out& out) {
     std::optional<RobotId> best;
     double best_c = std::numeric_limits<double>::infinity();
     for (const auto& [id, r] : robots_.all()) {
-      const bool fit = !r.lost && r.has_position && r.task_status == TaskStatus::idle &&
-                       now_s - r.last_heard_s <= config_.protect.guard_silent_after_s &&
-                       r.battery >= config_.protect.replace_below_battery &&
-                       !roster_.is_guarding(id) && book_.held_by(id).empty() && j.replaces != id;
+      const bool fit = fit_for_a_post(id, r) && r.task_status == TaskStatus::idle &&
+                       now_s - r.last_heard_s <= config_.protect.guard_silent_after_s && j.replaces != id;
       if (!fit) continue;
       const double c = cost_->to_job_m(r.position_m, j);
       if (c < best_c) {
@@ -175,16 +178,11 @@ void Dispatcher::plan_guard_posts(double now_s, std::optional<RobotId> asking, O
   std::vector<FreeRobot> free;
   for (const auto& [id, r] : robots_.all()) {
     const bool idle = r.task_status == TaskStatus::idle || id == asking;
-    const bool fit = r.client && !r.lost && r.has_position && idle &&
-                     now_s - r.last_heard_s <= config_.protect.plan_heard_within_s &&
-                     r.battery >= config_.protect.replace_below_battery && !roster_.is_guarding(id) &&
-                     book_.held_by(id).empty();
+    const bool fit = fit_for_a_post(id, r) && r.client && idle &&
+                     now_s - r.last_heard_s <= config_.protect.plan_heard_within_s;
     if (fit) free.push_back({id, r.position_m});
   }
-  const auto gave_up = [&](RobotId robot, JobId job) {
-    const auto it = gave_up_.find(job);
-    return it != gave_up_.end() && it->second.first == robot && now_s - it->second.second < config_.requeue_after_s;
-  };
+  const auto gave_up = [&](RobotId robot, JobId job) { return gave_up_recently(robot, job, now_s); };
   for (const auto& [robot, post] : plan_posts(posts, free, *cost_, gave_up)) assign(robot, post, out);
 }
 

@@ -7,6 +7,16 @@
 #include <utility>
 
 namespace centibots::dispatch {
+namespace {
+
+/// Whether a robot at `a` hears one at `b`: by the radio model when there is one, else when
+/// the travel between them (asked only then) is within spacing_m.
+template <class Travel>
+bool hears(const LinkConfig& config, const Point2& a, const Point2& b, Travel travel_m) {
+  return config.radio ? config.radio->hears(a, b) : travel_m() <= config.spacing_m;
+}
+
+}  // namespace
 
 std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
                                     const std::vector<Job>& sites, const TravelCost& cost,
@@ -24,10 +34,7 @@ std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
   std::optional<std::size_t> last;
   double reached_m = 0.0;  // the last post's travel from the start
   const auto at = [&](std::optional<std::size_t> i) { return i ? sites[*i].position_m : start_m; };
-  const auto reaches = [&](std::optional<std::size_t> post, const Job& to_site, double hop_m) {
-    return config.radio ? config.radio->hears(at(post), to_site.position_m) : hop_m <= config.spacing_m;
-  };
-  while (!reaches(last, target, last ? to[*last] : total)) {
+  while (!hears(config, at(last), target.position_m, [&] { return last ? to[*last] : total; })) {
     // The site on the way that gets farthest from the start in one hop (a strictly farther
     // one each time, so the chain ends).
     std::optional<std::size_t> best;
@@ -35,8 +42,8 @@ std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
     for (std::size_t i = 0; i < n; ++i) {
       if (sites[i].id == target.id || !(from[i] + to[i] <= total + config.detour_m)) continue;
       if (!(from[i] > best_from)) continue;
-      const double hop = last ? cost.between_jobs_m(sites[*last], sites[i]) : from[i];
-      if (!reaches(last, sites[i], hop)) continue;
+      const auto hop_m = [&] { return last ? cost.between_jobs_m(sites[*last], sites[i]) : from[i]; };
+      if (!hears(config, at(last), sites[i].position_m, hop_m)) continue;
       best = i;
       best_from = from[i];
     }
@@ -58,8 +65,8 @@ std::vector<std::optional<Job>> tour_link_posts(const Point2& start_m, const std
   for (std::size_t r = 0; r < tours.size(); ++r) {
     if (!tours[r].last) continue;
     const double d = cost.to_job_m(start_m, *tours[r].last);
-    const bool heard = config.radio ? config.radio->hears(start_m, tours[r].last->position_m) : d <= config.spacing_m;
-    if (std::isfinite(d) && !heard) order.emplace_back(-d, r);
+    if (std::isfinite(d) && !hears(config, start_m, tours[r].last->position_m, [d] { return d; }))
+      order.emplace_back(-d, r);
   }
   std::sort(order.begin(), order.end());
   std::vector<std::size_t> wanted;

@@ -77,9 +77,12 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
       // were to take turned back through the start room, 40 to 60 m round, and held the last
       // posts long after the jam had cleared (seeds 1 and 4: the stage took 104 s, 58 and 70 s
       // without the long way round).
-      auto direct = planner_.plan(p, goal_m_);
+      // The direct way is planned only when it could be the shorter by more than that.
       const double detour_limit_m = params_.nominal_speed_mps * params_.bump_memory_s;
-      if (direct && (!path || path->length_m > direct->length_m + detour_limit_m)) path = std::move(direct);
+      if (!path || path->length_m > planner_.shortest_possible_m(p, goal_m_) + detour_limit_m) {
+        auto direct = planner_.plan(p, goal_m_);
+        if (direct && (!path || path->length_m > direct->length_m + detour_limit_m)) path = std::move(direct);
+      }
     }
     if (!path) {
       return give_up(p, d, drive, "no path to the goal");

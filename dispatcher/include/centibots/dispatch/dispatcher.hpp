@@ -129,6 +129,10 @@ class Dispatcher {
   void refresh_region(const RobotStatus& m, Out& out);
   /// The open jobs this robot may be offered (not one it has just given back).
   [[nodiscard]] std::vector<Job> offerable(RobotId robot, double now_s) const;
+  /// The robot gave the job back within requeue_after_s: not to be offered it again yet.
+  [[nodiscard]] bool gave_up_recently(RobotId robot, JobId job, double now_s) const;
+  /// What a robot needs for any post: alive, located, charged, not on a post, holding nothing.
+  [[nodiscard]] bool fit_for_a_post(RobotId robot, const RobotRecord& r) const;
   std::vector<JobId> home_jobs(RobotId robot, double now_s);
   /// Where a robot is or will be: its held job's position, else its last known position.
   [[nodiscard]] std::optional<Point2> whereabouts(RobotId robot) const;

@@ -4,6 +4,7 @@
 // the body as clear of the walls as the cell path does. The paper's robots planned on the map
 // they had built (section 3); the twin gives them the true map, inflated by the body radius.
 #include <Eigen/Core>
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -81,6 +82,12 @@ class PathPlanner {
   /// True when the straight segment crosses only free cells.
   [[nodiscard]] bool line_of_sight(CellIndex a, CellIndex b) const;
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
+  /// No plan from p to g is shorter than this: the straight line, less the snaps of both
+  /// ends to free cells, at the grid's diagonal step (14 for 10 sqrt 2).
+  [[nodiscard]] double shortest_possible_m(const Eigen::Vector2d& p, const Eigen::Vector2d& g) const {
+    const double slack_m = 2.0 * (snap_cells_ + 1) * grid_.resolution_m();
+    return 0.98 * std::max(0.0, (p - g).norm() - slack_m);
+  }
   /// The room at a point, m: the least distance from any of the four cell centres around it
   /// to the nearest inflated wall cell's centre (0 when one of them is a wall cell: then the
   /// point is not safe for the body; a resolution or more: safe).
