@@ -77,9 +77,14 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
       // were to take turned back through the start room, 40 to 60 m round, and held the last
       // posts long after the jam had cleared (seeds 1 and 4: the stage took 104 s, 58 and 70 s
       // without the long way round).
-      // The direct way is planned only when it could be the shorter by more than that.
+      // The direct way is planned only when it could be the shorter by more than that, and
+      // not once it led into the same body again and again (ActParams::bumps_before_long_way):
+      // that one stays where it is (a guard on its post in a corridor), and the direct way
+      // would end in "jammed".
       const double detour_limit_m = params_.nominal_speed_mps * params_.bump_memory_s;
-      if (!path || path->length_m > planner_.shortest_possible_m(p, goal_m_) + detour_limit_m) {
+      const bool stays = std::any_of(bumped_into_.begin(), bumped_into_.end(),
+                                     [](const Bumped& b) { return b.again; });
+      if (!stays && (!path || path->length_m > planner_.shortest_possible_m(p, goal_m_) + detour_limit_m)) {
         auto direct = planner_.plan(p, goal_m_);
         if (direct && (!path || path->length_m > direct->length_m + detour_limit_m)) path = std::move(direct);
       }
@@ -112,8 +117,12 @@ ActStatus GoTo::step(const ActInput& in, Drive& drive) {
       ++evasions_;
       const double yaw = in.body.odometry_pose.yaw_rad;
       const Eigen::Vector2d ahead(std::cos(yaw), std::sin(yaw));
-      bumped_into_.push_back({{p + params_.bump_obstacle_ahead_m * ahead, params_.bump_obstacle_radius_m},
-                              in.now_s + params_.bump_memory_s});
+      const Eigen::Vector2d body_m = p + params_.bump_obstacle_ahead_m * ahead;
+      const auto before = std::count_if(bumped_into_.begin(), bumped_into_.end(), [&](const Bumped& b) {
+        return (b.obstacle.center_m - body_m).norm() <= b.obstacle.radius_m;
+      });
+      const bool again = params_.bumps_before_long_way > 0 && before >= params_.bumps_before_long_way;
+      bumped_into_.push_back({{body_m, params_.bump_obstacle_radius_m}, in.now_s + params_.bump_memory_s, again});
       drive.velocity(-0.15, (evasions_ % 2 == 0 ? 1.0 : -1.0) * 0.8);
       evade_until_s_ = in.now_s + params_.evade_s;
       phase_ = Phase::kEvading;

@@ -100,46 +100,59 @@ OccupancyGrid corridor_under_a_wall(bool near_gap) {
   return g;
 }
 
-// Pressed against a body ahead in the corridor for longer than evade_after_bumped_s: the act
-// backs off and plans again, keeping clear of where it bumped. The highest y of that plan.
-double replanned_after_a_bump_max_y(const PathPlanner& planner) {
+// Pressed against a body ahead in the corridor for longer than evade_after_bumped_s, `bumps`
+// times at the same place (the body does not move): each time the act backs off and plans
+// again, keeping clear of where it bumped. The highest y of the last plan.
+double replanned_after_bumps_max_y(const PathPlanner& planner, int bumps = 1) {
   test::FakeRobot bot;
-  bot.s.odometry_pose = {2.0, 0.6, 0.0};
   ActParams params;
+  params.evade_s = 0.5;  // the bumps' memory outlasts them all
   GoTo go(planner, {10.0, 0.6}, params);
   double t = 0.0;
-  go.step({t, bot.state(), {}}, bot);
-  bot.waypoints.clear();  // the body stays where it is
-  bot.s.waypoints_done = false;
-  bot.s.bumped = true;
-  for (int i = 0; i < 20 && go.state() != GoTo::Phase::kEvading; ++i) {
-    go.step({t, bot.state(), {}}, bot);
-    t += 0.1;
-  }
-  EXPECT_EQ(go.state(), GoTo::Phase::kEvading);
-  bot.s.odometry_pose.x_m = 1.7;  // backed off (the fake body does not integrate velocity)
-  bot.s.bumped = false;
-  for (int i = 0; i < 30 && go.state() != GoTo::Phase::kDriving; ++i) {
-    go.step({t, bot.state(), {}}, bot);
-    bot.waypoints.clear();
-    bot.s.waypoints_done = false;
-    t += 0.1;
-  }
-  EXPECT_EQ(go.state(), GoTo::Phase::kDriving);
   double max_y = 0.0;
-  if (const auto* cells = go.planned_path())
-    for (const auto& c : *cells) max_y = std::max(max_y, c.y());
+  for (int bump = 0; bump < bumps; ++bump) {
+    bot.s.odometry_pose = {2.0, 0.6, 0.0};  // back where the body stops it
+    go.step({t, bot.state(), {}}, bot);
+    bot.waypoints.clear();  // the body stays where it is
+    bot.s.waypoints_done = false;
+    bot.s.bumped = true;
+    for (int i = 0; i < 20 && go.state() != GoTo::Phase::kEvading; ++i) {
+      go.step({t, bot.state(), {}}, bot);
+      t += 0.1;
+    }
+    EXPECT_EQ(go.state(), GoTo::Phase::kEvading);
+    bot.s.odometry_pose.x_m = 1.7;  // backed off (the fake body does not integrate velocity)
+    bot.s.bumped = false;
+    for (int i = 0; i < 30 && go.state() != GoTo::Phase::kDriving; ++i) {
+      go.step({t, bot.state(), {}}, bot);
+      bot.waypoints.clear();
+      bot.s.waypoints_done = false;
+      t += 0.1;
+    }
+    EXPECT_EQ(go.state(), GoTo::Phase::kDriving);
+    max_y = 0.0;
+    if (const auto* cells = go.planned_path())
+      for (const auto& c : *cells) max_y = std::max(max_y, c.y());
+  }
   return max_y;
 }
 
 TEST(GoTo, AfterABumpAShortWayRoundIsTakenALongOneIsNot) {
   // Round through the gap just past the goal: a few metres more, taken.
   const PathPlanner near(inflate_obstacles(corridor_under_a_wall(true), 0.2));
-  EXPECT_GT(replanned_after_a_bump_max_y(near), 1.3);
+  EXPECT_GT(replanned_after_bumps_max_y(near), 1.3);
   // Round only by the far end, 60 m more: the corridor as the map has it (the body is a
   // robot, and a crowd moves on).
   const PathPlanner far(inflate_obstacles(corridor_under_a_wall(false), 0.2));
-  EXPECT_LT(replanned_after_a_bump_max_y(far), 1.1);
+  EXPECT_LT(replanned_after_bumps_max_y(far), 1.1);
+}
+
+TEST(GoTo, BumpedIntoTheSameBodyAgainAndAgainItTakesTheLongWayRound) {
+  // The body did not move on (a guard on its post): the corridor would jam the act for good.
+  const PathPlanner far(inflate_obstacles(corridor_under_a_wall(false), 0.2));
+  const int before = ActParams{}.bumps_before_long_way;
+  EXPECT_LT(replanned_after_bumps_max_y(far, before), 1.1);  // a crowd may yet move on
+  EXPECT_GT(replanned_after_bumps_max_y(far, before + 1), 1.3);
 }
 
 TEST(RotateAct, StartingTurningDone) {

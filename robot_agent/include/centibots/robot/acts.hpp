@@ -37,6 +37,12 @@ struct ActParams {
   double bump_obstacle_ahead_m = 0.5;
   double bump_obstacle_radius_m = 0.55;
   double bump_memory_s = 30.0;
+  /// Pressed against the same place this many times before (bumps remembered): the body there
+  /// does not move on (a guard on its post), so the way round it is taken however long,
+  /// rather than the direct way into it until the jam gives up (at 2 max_replans evasions).
+  /// Fewer is worse in a crowd that does move on: 1, the twin's 100-robot mission took 245 s
+  /// against 230 s (seeds 1-7); 6 gave 226 s. 0: never.
+  int bumps_before_long_way = 6;
   /// A drive may take this many times its planned length at nominal speed (plus 30 s);
   /// then it ends as if stuck (the body's follower may orbit a waypoint it cannot settle on).
   double time_budget_factor = 3.0;
@@ -126,6 +132,9 @@ class GoTo final : public Act {
   struct Bumped {
     PlanObstacle obstacle;
     double until_s;
+    /// Bumped into where a body was remembered ActParams::bumps_before_long_way times: it
+    /// did not move on, so the way round it is taken however long (see step).
+    bool again = false;
   };
   std::vector<Bumped> bumped_into_;
   std::vector<Eigen::Vector2d> path_cells_;  ///< of the last plan
