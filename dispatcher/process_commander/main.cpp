@@ -6,6 +6,7 @@
 // line, and streams the run record (record_files.hpp) as the mission goes.
 #include <chrono>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -32,7 +33,7 @@ constexpr double kProgressWallS = 5.0;
 
 struct TeamState {
   std::vector<dispatch::Job> jobs;  ///< everything given to this team so far
-  std::uint32_t robots = 0;         ///< the robots expected to prefer it (TeamJobs::robots)
+  std::optional<std::uint32_t> robots;  ///< the robots expected to prefer it (TeamJobs::robots)
   std::optional<twin::DispatcherReport> report;
   double last_sent_s = -1e9;
   bool seen = false;  ///< its dispatcher was in the registry once
@@ -147,7 +148,7 @@ class CommandCenter {
     for (const auto& tj : split) {
       auto& team = teams_[tj.team];
       team.jobs.insert(team.jobs.end(), tj.jobs.begin(), tj.jobs.end());
-      if (tj.robots > 0) team.robots = static_cast<std::uint32_t>(tj.robots);
+      if (tj.robots) team.robots = static_cast<std::uint32_t>(*tj.robots);  // a hand-over's: not known
       team.last_sent_s = -1e9;  // send at once
     }
   }

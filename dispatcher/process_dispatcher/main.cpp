@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     });
     radios.wired().on<twin::TeamJobList>([&](const radio::Envelope&, const twin::TeamJobList& m) {
       if (m.team != static_cast<dispatch::TeamId>(team)) return;
-      if (m.robots > 0) dispatcher.expect_robots(m.robots);
+      if (m.robots) dispatcher.expect_robots(*m.robots);
       const auto added = dispatcher.add_jobs(m.jobs);
       if (added > 0) ctx.log().info("{} new jobs from the commander ({} known)", added, dispatcher.jobs().size());
     });

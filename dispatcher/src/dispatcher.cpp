@@ -86,7 +86,7 @@ void Dispatcher::ensure_partition(double now_s) {
   // beyond k share the region with the most open jobs per owner; regions nobody owns (an
   // expected robot that never asks) are free for all to steal (PartitionPlan::stealable).
   const std::size_t clients = std::max<std::size_t>(
-      {std::size_t{1}, robots_.active_clients(now_s, config_.requeue_after_s), expected_robots_});
+      {std::size_t{1}, robots_.active_clients(now_s, config_.requeue_after_s), expected_robots_.value_or(0)});
   std::size_t k = clients;
   if (config_.partition.regions) k = static_cast<std::size_t>(*config_.partition.regions);
   if (plan_.built()) {
@@ -117,9 +117,8 @@ void Dispatcher::ensure_partition(double now_s) {
   pp.job_cost_m = config_.partition.job_cost_m;
   pp.kicks = static_cast<std::size_t>(config_.partition.kicks);
   pp.links = config_.partition.links;
-  pp.links.radio = config_.partition.links.by_radio ? link_model_.get() : nullptr;
-  plan_.build(open, k, config_.start_m, *cost_, pp,
-              [this](RobotId robot) { return whereabouts(robot); });
+  plan_.build(open, k, config_.start_m, *cost_, pp, [this](RobotId robot) { return whereabouts(robot); },
+              config_.partition.links.by_radio ? link_model_.get() : nullptr);
   plan_built_at_s_ = now_s;
   rebuild_pending_ = false;
   for (const auto& [id, r] : robots_.all()) stale_ahead_.insert(id);

@@ -10,7 +10,7 @@ namespace {
 std::vector<TeamJobs> split_by(const std::vector<Job>& jobs, const std::vector<TeamId>& teams,
                                const std::vector<JobCluster>& clusters) {
   std::vector<TeamJobs> out;
-  for (TeamId t : teams) out.push_back(TeamJobs{t, {}, 0});
+  for (TeamId t : teams) out.push_back(TeamJobs{t, {}, std::nullopt});
   std::map<JobId, const Job*> by_id;
   for (const Job& j : jobs) by_id[j.id] = &j;
   for (std::size_t c = 0; c < clusters.size() && c < teams.size(); ++c) {

@@ -12,15 +12,15 @@ namespace {
 /// Whether a robot at `a` hears one at `b`: by the radio model when there is one, else when
 /// the travel between them (asked only then) is within spacing_m.
 template <class Travel>
-bool hears(const LinkConfig& config, const Point2& a, const Point2& b, Travel travel_m) {
-  return config.radio ? config.radio->hears(a, b) : travel_m() <= config.spacing_m;
+bool hears(const LinkConfig& config, const LinkModel* radio, const Point2& a, const Point2& b, Travel travel_m) {
+  return radio ? radio->hears(a, b) : travel_m() <= config.spacing_m;
 }
 
 }  // namespace
 
 std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
                                     const std::vector<Job>& sites, const TravelCost& cost,
-                                    const LinkConfig& config) {
+                                    const LinkConfig& config, const LinkModel* radio) {
   std::vector<std::size_t> chain;
   if (!(config.spacing_m > 0.0)) return chain;
   const double total = cost.to_job_m(start_m, target);
@@ -34,7 +34,7 @@ std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
   std::optional<std::size_t> last;
   double reached_m = 0.0;  // the last post's travel from the start
   const auto at = [&](std::optional<std::size_t> i) { return i ? sites[*i].position_m : start_m; };
-  while (!hears(config, at(last), target.position_m, [&] { return last ? to[*last] : total; })) {
+  while (!hears(config, radio, at(last), target.position_m, [&] { return last ? to[*last] : total; })) {
     // The site on the way that gets farthest from the start in one hop (a strictly farther
     // one each time, so the chain ends).
     std::optional<std::size_t> best;
@@ -43,7 +43,7 @@ std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
       if (sites[i].id == target.id || !(from[i] + to[i] <= total + config.detour_m)) continue;
       if (!(from[i] > best_from)) continue;
       const auto hop_m = [&] { return last ? cost.between_jobs_m(sites[*last], sites[i]) : from[i]; };
-      if (!hears(config, at(last), sites[i].position_m, hop_m)) continue;
+      if (!hears(config, radio, at(last), sites[i].position_m, hop_m)) continue;
       best = i;
       best_from = from[i];
     }
@@ -57,7 +57,7 @@ std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
 
 std::vector<std::optional<Job>> tour_link_posts(const Point2& start_m, const std::vector<TourEnd>& tours,
                                                 const std::vector<Job>& sites, const TravelCost& cost,
-                                                const LinkConfig& config) {
+                                                const LinkConfig& config, const LinkModel* radio) {
   std::vector<std::optional<Job>> posts(tours.size());
   if (!(config.spacing_m > 0.0)) return posts;
   // Farthest tour end first: its robot reports last, so its chain matters most.
@@ -65,14 +65,14 @@ std::vector<std::optional<Job>> tour_link_posts(const Point2& start_m, const std
   for (std::size_t r = 0; r < tours.size(); ++r) {
     if (!tours[r].last) continue;
     const double d = cost.to_job_m(start_m, *tours[r].last);
-    if (std::isfinite(d) && !hears(config, start_m, tours[r].last->position_m, [d] { return d; }))
+    if (std::isfinite(d) && !hears(config, radio, start_m, tours[r].last->position_m, [d] { return d; }))
       order.emplace_back(-d, r);
   }
   std::sort(order.begin(), order.end());
   std::vector<std::size_t> wanted;
   std::set<JobId> seen;
   for (const auto& [minus_d, r] : order) {
-    for (const std::size_t i : link_chain(start_m, *tours[r].last, sites, cost, config)) {
+    for (const std::size_t i : link_chain(start_m, *tours[r].last, sites, cost, config, radio)) {
       if (seen.insert(sites[i].id).second) wanted.push_back(i);
     }
   }

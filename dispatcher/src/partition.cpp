@@ -190,7 +190,8 @@ std::vector<std::size_t> open_tour(const std::vector<Job>& jobs, std::vector<std
 
 /// The tours' link posts (link_posts.hpp) as indices into `jobs`: posts are job places.
 RoutePosts tour_posts(const std::vector<Job>& jobs, const std::vector<std::vector<std::size_t>>& tours,
-                      const Point2& start_m, const TravelCost& cost, const PartitionParams& params) {
+                      const Point2& start_m, const TravelCost& cost, const PartitionParams& params,
+                      const LinkModel* radio) {
   std::vector<TourEnd> ends(tours.size());
   for (std::size_t c = 0; c < tours.size(); ++c) {
     if (tours[c].empty()) continue;
@@ -199,7 +200,7 @@ RoutePosts tour_posts(const std::vector<Job>& jobs, const std::vector<std::vecto
   std::map<JobId, std::size_t> index_of;
   for (std::size_t i = 0; i < jobs.size(); ++i) index_of.emplace(jobs[i].id, i);
   RoutePosts posts(tours.size());
-  const auto chosen = tour_link_posts(start_m, ends, jobs, cost, params.links);
+  const auto chosen = tour_link_posts(start_m, ends, jobs, cost, params.links, radio);
   for (std::size_t c = 0; c < tours.size(); ++c) {
     if (chosen[c]) posts[c] = index_of.at(chosen[c]->id);
   }
@@ -210,7 +211,7 @@ RoutePosts tour_posts(const std::vector<Job>& jobs, const std::vector<std::vecto
 
 std::vector<JobCluster> partition_jobs(const std::vector<Job>& jobs, std::size_t k,
                                        const Point2& start_m, const TravelCost& cost,
-                                       const PartitionParams& params) {
+                                       const PartitionParams& params, const LinkModel* radio) {
   if (jobs.empty()) return {};
   k = std::clamp<std::size_t>(k, 1, jobs.size());
   std::vector<std::size_t> medoids = seed_medoids(jobs, k, start_m, cost);
@@ -255,7 +256,7 @@ std::vector<JobCluster> partition_jobs(const std::vector<Job>& jobs, std::size_t
   }
   RoutePosts posts(k);
   if (links) {
-    posts = tour_posts(jobs, tours, start_m, cost, params);
+    posts = tour_posts(jobs, tours, start_m, cost, params, radio);
     if (balance) tours = balance_routes(jobs, std::move(tours), start_m, cost, rb, &posts);
   }
   std::vector<JobCluster> out(k);

@@ -16,14 +16,15 @@ double finite(double c) { return std::isfinite(c) ? c : std::numeric_limits<doub
 
 void PartitionPlan::build(const std::vector<Job>& jobs, std::size_t k, const Point2& start_m,
                           const TravelCost& cost, const PartitionParams& params,
-                          const std::function<std::optional<Point2>(RobotId)>& where) {
+                          const std::function<std::optional<Point2>(RobotId)>& where,
+                          const LinkModel* radio) {
   std::vector<std::pair<RobotId, Point2>> previous;
   if (where) {
     for (const auto& [robot, c] : home_) {
       if (auto at = where(robot)) previous.emplace_back(robot, *at);
     }
   }
-  clusters_ = partition_jobs(jobs, k, start_m, cost, params);
+  clusters_ = partition_jobs(jobs, k, start_m, cost, params, radio);
   owners_.assign(clusters_.size(), 0);
   home_.clear();
   away_.clear();

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <memory>
 #include <set>
+#include <string>
 
 #include "centibots/dispatch/dispatcher_chooser.hpp"
 #include "centibots/dispatch/hierarchy.hpp"
@@ -55,6 +57,53 @@ TEST(Split, EveryJobGoesToExactlyOneTeamBySpace) {
     }
   }
   EXPECT_EQ(seen.size(), 18U);
+}
+
+TEST(Split, EachTeamsDispatcherPlansForTheRobotsThatPreferIt) {
+  // As the commander does (Commander::start_search): each team's count is robots_preferring,
+  // and its dispatcher, told it (expect_robots), plans a region for each from the first
+  // request. Eight robots, three teams: robots 0, 3, 6 prefer team 0; 1, 4, 7 team 1; 2, 5 team 2.
+  const std::vector<TeamId> teams{0, 1, 2};
+  constexpr std::size_t kRobots = 8;
+  TeamLedger ledger;
+  auto split = ledger.split(three_rooms(), teams, {0, 0}, kEuclid);
+  ASSERT_EQ(split.size(), teams.size());
+  for (auto& tj : split) {
+    EXPECT_FALSE(tj.robots.has_value()) << "the split alone does not know the robots";
+    tj.robots = robots_preferring(tj.team, kRobots, teams);
+  }
+  std::map<TeamId, std::unique_ptr<Dispatcher>> live;
+  for (const auto& tj : split) {
+    DispatcherConfig c;
+    c.team = tj.team;
+    c.mode = DispatchMode::managed;
+    c.strategy = StrategyKind::partition;
+    c.nearby.enabled = false;
+    auto d = std::make_unique<Dispatcher>(c, testing::euclid());
+    d->expect_robots(*tj.robots);
+    d->add_jobs(tj.jobs);
+    // The first robot that prefers the team asks.
+    const RobotId first = static_cast<RobotId>(tj.team);
+    ASSERT_EQ(preferred_team(first, teams), tj.team);
+    ASSERT_EQ(of_type<JobAssignment>(d->handle(testing::request(first, 0, 0), 0.0)).size(), 1U);
+    live[tj.team] = std::move(d);
+  }
+  const std::map<TeamId, std::size_t> preferring{{0, 3}, {1, 3}, {2, 2}};
+  for (const auto& [team, d] : live) {
+    SCOPED_TRACE("team " + std::to_string(team));
+    EXPECT_EQ(d->expected_robots(), preferring.at(team));
+    EXPECT_EQ(d->partition().regions_requested(), preferring.at(team));
+    EXPECT_EQ(d->partition().clusters().size(), preferring.at(team));
+  }
+  // Team 1 dies: the hand-over says nothing of robots, and the others keep their counts.
+  live.erase(1);
+  const auto moved = ledger.team_died(1, kEuclid);
+  ASSERT_FALSE(moved.empty());
+  for (const auto& tj : moved) {
+    EXPECT_FALSE(tj.robots.has_value());
+    live.at(tj.team)->add_jobs(tj.jobs);
+    EXPECT_EQ(live.at(tj.team)->expected_robots(), preferring.at(tj.team));
+  }
 }
 
 ChooserConfig chooser_config() {

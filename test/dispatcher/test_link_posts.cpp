@@ -2,6 +2,7 @@
 // tour stands on which post, and the post riding along with a partition assignment.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <set>
 
 #include "centibots/dispatch/dispatcher.hpp"
@@ -61,9 +62,8 @@ TEST(LinkChain, ByARadioModelEveryPostHearsTheOneBeforeAndTheTargetTheLast) {
   const auto sites = corridor(40);
   const Job target = sites.back();
   const WallAtTwenty radio;
-  LinkConfig c = spaced(7.5);  // switches posts on; the radio decides the hops
-  c.radio = &radio;
-  const auto chain = link_chain({0, 0}, target, sites, kEuclid, c);
+  const LinkConfig c = spaced(7.5);  // switches posts on; the radio decides the hops
+  const auto chain = link_chain({0, 0}, target, sites, kEuclid, c, &radio);
   ASSERT_FALSE(chain.empty());
   Point2 last{0, 0};
   bool crossed_short = false;
@@ -81,8 +81,7 @@ TEST(LinkChain, ByARadioModelEveryPostHearsTheOneBeforeAndTheTargetTheLast) {
   for (const std::size_t i : chain) xs.push_back(sites[i].position_m.x_m);
   EXPECT_EQ(xs, (std::vector<double>{12, 19, 23, 35}));
   // by_radio is the dispatcher's switch; link_chain follows the model it is given.
-  c.radio = nullptr;
-  EXPECT_EQ(link_chain({0, 0}, target, sites, kEuclid, c).size(), 5U);
+  EXPECT_EQ(link_chain({0, 0}, target, sites, kEuclid, c, nullptr).size(), 5U);
 }
 
 TEST(LinkChain, SitesOffTheWayAreNeverPostsAndAGapEndsTheChain) {
@@ -160,6 +159,44 @@ TEST(PartitionLinks, AnAssignmentCarriesItsRegionsLinkPostAndOnlyWithLinksOn) {
     EXPECT_EQ(again[0].link_post_m, a[0].link_post_m);
   }
   EXPECT_FALSE(posts_x.empty()) << "no link toward the far region";
+}
+
+/// A radio that hears everywhere: no tour end needs a link.
+class HearsEverywhere final : public LinkModel {
+ public:
+  [[nodiscard]] bool hears(const Point2&, const Point2&) const override { return true; }
+};
+
+/// The link posts (job ids; 0: none) of the regions a dispatcher plans at its first two
+/// requests, with `model` set (or none) and partition.links.by_radio as given.
+std::vector<JobId> planned_posts(bool by_radio, std::shared_ptr<const LinkModel> model) {
+  DispatcherConfig c;
+  c.mode = DispatchMode::managed;
+  c.strategy = StrategyKind::partition;
+  c.partition.regions = 2;
+  c.partition.links.spacing_m = 8.0;
+  c.partition.links.max_walk_m = 20.0;
+  c.partition.links.by_radio = by_radio;
+  Dispatcher d(c, testing::euclid());
+  if (model) d.set_link_model(std::move(model));
+  std::vector<Job> jobs;
+  for (JobId i = 1; i <= 30; ++i) jobs.push_back(job_at(i, static_cast<double>(i), 0.0));
+  d.add_jobs(jobs);
+  for (RobotId r = 1; r <= 2; ++r) EXPECT_EQ(of_type<JobAssignment>(d.handle(request(r, 0, 0), 0.0)).size(), 1U);
+  std::vector<JobId> posts;
+  for (const auto& region : d.partition().clusters()) posts.push_back(region.post ? region.post->id : 0);
+  return posts;
+}
+
+TEST(PartitionLinks, ByRadioSwitchesBetweenTheLinkModelAndTravelSpacing) {
+  const auto by_travel = planned_posts(true, nullptr);  // no model: travel spacing either way
+  ASSERT_EQ(by_travel.size(), 2U);
+  ASSERT_NE(by_travel, (std::vector<JobId>{0, 0})) << "no link toward the far region by 8 m of travel";
+  const auto everywhere = std::make_shared<HearsEverywhere>();
+  // Off: the model is there but the posts are laid by travel, as without one.
+  EXPECT_EQ(planned_posts(false, everywhere), by_travel);
+  // On: by the model, which hears the far tour end from the start: no post is needed.
+  EXPECT_EQ(planned_posts(true, everywhere), (std::vector<JobId>{0, 0}));
 }
 
 TEST(PartitionLinks, ConfigIsReadAndBadValuesAreNamed) {

@@ -166,5 +166,199 @@ TEST(PostAssignment, AnOpenPostGoesToAFreeRobotAtTheNextTickWithoutAskingAndNotT
   EXPECT_TRUE(of_type<JobAssignment>(d.tick(20.1)).empty());  // assigned once
 }
 
+// ---- Who is free for a post (Dispatcher::plan_guard_posts, fit_for_a_post): robot 1 stands
+// next to the post, robot 9 far from it; robot 1 is made unfit one way at a time and the post
+// must go to robot 9 (the control case: to robot 1).
+
+constexpr JobId kPost = 100;  ///< the guard post, at (10, 0)
+constexpr RobotId kNear = 1;  ///< at (9, 0)
+constexpr RobotId kFar = 9;   ///< at (-30, 0)
+
+/// Robot 9 asked for work at 0 s (none yet: it is a client) and is heard idle at 9.5 s.
+void far_robot_asks(Dispatcher& d) {
+  d.handle(request(kFar, -30, 0), 0.0);
+  d.handle(status(kFar, -30, 0), 9.5);
+}
+
+/// The post appears at `at_s`; the robots the plan gives it to at the next tick.
+std::vector<RobotId> post_goes_to(Dispatcher& d, double at_s = 10.0) {
+  d.add_jobs({job_at(kPost, 10, 0, JobKind::guard)});
+  std::vector<RobotId> to;
+  for (const auto& a : of_type<JobAssignment>(d.tick(at_s))) {
+    if (a.job.id == kPost) to.push_back(a.robot);
+  }
+  return to;
+}
+
+TEST(PostPlanFilters, TheNearestFreeRobotGetsThePost) {
+  Dispatcher d(protect_config(), testing::euclid());
+  d.handle(request(kNear, 9, 0), 0.0);
+  far_robot_asks(d);
+  d.handle(status(kNear, 9, 0), 9.5);
+  EXPECT_EQ(post_goes_to(d), std::vector<RobotId>{kNear});
+}
+
+TEST(PostPlanFilters, ARobotTooWeakForAPostIsNotPlanned) {
+  Dispatcher d(protect_config(), testing::euclid());
+  d.handle(request(kNear, 9, 0), 0.0);
+  far_robot_asks(d);
+  d.handle(status(kNear, 9, 0, protect_config().protect.replace_below_battery - 0.05), 9.5);
+  EXPECT_EQ(post_goes_to(d), std::vector<RobotId>{kFar});
+}
+
+TEST(PostPlanFilters, ARobotThatNeverAskedUsForWorkIsNotPlanned) {
+  // Its status is overheard (another team's robot): no offer to work for us.
+  Dispatcher d(protect_config(), testing::euclid());
+  far_robot_asks(d);
+  d.handle(status(kNear, 9, 0), 9.5);
+  EXPECT_EQ(post_goes_to(d), std::vector<RobotId>{kFar});
+}
+
+TEST(PostPlanFilters, ABusyRobotIsNotPlannedUnlessItIsTheOneAsking) {
+  Dispatcher d(protect_config(), testing::euclid());
+  d.handle(request(kNear, 9, 0), 0.0);
+  far_robot_asks(d);
+  d.handle(status(kNear, 9, 0, 1.0, TaskStatus::travelling), 9.5);
+  EXPECT_EQ(post_goes_to(d), std::vector<RobotId>{kFar});
+
+  // The same, but robot 1 asks for work when the post appears: its status is older news.
+  Dispatcher asks(protect_config(), testing::euclid());
+  asks.handle(request(kNear, 9, 0), 0.0);
+  far_robot_asks(asks);
+  asks.handle(status(kNear, 9, 0, 1.0, TaskStatus::travelling), 9.5);
+  asks.add_jobs({job_at(kPost, 10, 0, JobKind::guard)});
+  const auto a = of_type<JobAssignment>(asks.handle(request(kNear, 9, 0), 10.0));
+  ASSERT_EQ(a.size(), 1U);
+  EXPECT_EQ(a[0].robot, kNear);
+  EXPECT_EQ(a[0].job.id, kPost);
+}
+
+TEST(PostPlanFilters, ARobotNeverLocatedIsNotPlanned) {
+  Dispatcher d(protect_config(), testing::euclid());
+  JobRequest blind = request(kNear, 9, 0);
+  blind.position_m.reset();  // and no status: where it is, nobody knows
+  d.handle(blind, 9.5);
+  far_robot_asks(d);
+  EXPECT_EQ(post_goes_to(d), std::vector<RobotId>{kFar});
+}
+
+TEST(PostPlanFilters, ARobotHoldingAJobIsNotPlanned) {
+  Dispatcher d(protect_config(), testing::euclid());
+  d.add_jobs({job_at(50, 9, 0)});
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(kNear, 9, 0), 0.0)).size(), 1U);  // job 50
+  far_robot_asks(d);
+  // Idle on its job (it has just arrived; its JobDone is on the way).
+  RobotStatus s = status(kNear, 9, 0);
+  s.current_job = 50;
+  d.handle(s, 9.5);
+  EXPECT_EQ(post_goes_to(d), std::vector<RobotId>{kFar});
+}
+
+TEST(PostPlanFilters, AGuardOnAnotherPostIsNotPlanned) {
+  Dispatcher d(protect_config(), testing::euclid());
+  d.add_jobs({job_at(60, 9, 0, JobKind::guard)});
+  const auto first = of_type<JobAssignment>(d.handle(request(kNear, 9, 0), 0.0));
+  ASSERT_EQ(first.size(), 1U);
+  ASSERT_EQ(first[0].job.id, 60U);
+  d.handle(JobDone{kNear, 60}, 1.0);
+  ASSERT_TRUE(d.guards().is_guarding(kNear));
+  far_robot_asks(d);
+  d.handle(status(kNear, 9, 0), 9.5);  // idle on its post: it holds no job, it guards
+  EXPECT_EQ(post_goes_to(d), std::vector<RobotId>{kFar});
+}
+
+TEST(PostPlanFilters, ARobotGivenUpOnIsNotPlannedThoughHeardWithinThePlansWindow) {
+  // Heard within plan_heard_within_s, but silent for longer than requeue_after_s: the same
+  // tick's re-queue marks it lost first.
+  DispatcherConfig c = protect_config();
+  c.requeue_after_s = 30.0;
+  c.protect.plan_heard_within_s = 100.0;
+  Dispatcher d(c, testing::euclid());
+  d.handle(request(kNear, 9, 0), 0.0);
+  d.handle(request(kFar, -30, 0), 0.0);
+  d.handle(status(kFar, -30, 0), 35.0);
+  EXPECT_EQ(post_goes_to(d, 40.0), std::vector<RobotId>{kFar});
+  EXPECT_TRUE(d.robots().find(kNear)->lost);
+}
+
+TEST(PostPlanFilters, APostGivenBackIsNotPlannedForTheSameRobotAgainForAWhile) {
+  // Partition, managed: a job given back is not offered to its robot again for
+  // requeue_after_s (Dispatcher::gave_up_recently), and a post is not planned for it either.
+  // Robot 1 is 4 m from the post, robot 9 5 m: nearer, but not twice as near (a robot much
+  // nearer would take the held post over, Dispatcher::overtakeable, gave it back or not).
+  DispatcherConfig c = protect_config();
+  c.mode = DispatchMode::managed;
+  c.strategy = StrategyKind::partition;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(50, 6, 0)});
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(kNear, 6, 0), 0.0)).size(), 1U);  // job 50
+  d.handle(request(kFar, 15, 0), 0.0);
+  d.handle(JobDone{kNear, 50}, 1.0);
+  d.add_jobs({job_at(kPost, 10, 0, JobKind::guard)});
+  const auto taken = of_type<JobAssignment>(d.handle(request(kNear, 6, 0), 2.0));
+  ASSERT_EQ(taken.size(), 1U);
+  ASSERT_EQ(taken[0].robot, kNear);
+  ASSERT_EQ(taken[0].job.id, kPost);
+  d.handle(JobAbandoned{kNear, kPost}, 3.0);  // it could not get there
+  ASSERT_TRUE(d.jobs().is_open(kPost));
+  d.handle(status(kFar, 15, 0), 3.5);
+  const auto out = d.handle(request(kNear, 6, 0), 4.0);
+  const auto again = of_type<JobAssignment>(out);
+  ASSERT_EQ(again.size(), 1U);
+  EXPECT_EQ(again[0].robot, kFar);
+  EXPECT_EQ(again[0].job.id, kPost);
+  EXPECT_EQ(of_type<NoJob>(out).size(), 1U);  // robot 1: nothing else to do
+}
+
+// ---- Auction mode: the posts are pushed too (plan_guard_posts from tick), no round needed.
+
+DispatcherConfig auction_protect_config() {
+  DispatcherConfig c = protect_config();
+  c.mode = DispatchMode::auction;
+  c.auction.timeout_s = 2.0;
+  return c;
+}
+
+TEST(PostPlanAuction, OpenPostsArePushedToIdleClientsAtTheTickWithoutARound) {
+  Dispatcher d(auction_protect_config(), testing::euclid());
+  // Two robots asked for work during the search (no job left: they are clients).
+  EXPECT_EQ(of_type<NoJob>(d.handle(OpenJobsQuery{1}, 0.0)).size(), 1U);
+  EXPECT_EQ(of_type<NoJob>(d.handle(OpenJobsQuery{2}, 0.0)).size(), 1U);
+  d.handle(status(1, 1, 0), 9.5);
+  d.handle(status(2, 38, 0), 9.5);
+  d.add_jobs({job_at(100, 2, 0, JobKind::guard), job_at(101, 40, 0, JobKind::guard)});
+  std::map<RobotId, JobId> got;
+  for (const auto& a : of_type<JobAssignment>(d.tick(10.0))) got[a.robot] = a.job.id;
+  EXPECT_EQ(got, (std::map<RobotId, JobId>{{1, 100}, {2, 101}}));  // each the post it is near
+  EXPECT_FALSE(d.open_round());
+  EXPECT_EQ(d.stats().rounds_opened, 0U);
+}
+
+TEST(PostPlanAuction, APostOfferedInARoundIsPushedAtTheTickAndTheBidGetsItAgain) {
+  // A robot that queries while a post is open is offered it in a round (auction mode's
+  // answer to a query); the next tick plans the post for it at once, and when its bid
+  // closes the round it is sent the post it holds again, not a NoJob.
+  Dispatcher d(auction_protect_config(), testing::euclid());
+  d.handle(status(3, 4, 0), 9.5);
+  d.add_jobs({job_at(102, 5, 0, JobKind::guard)});
+  const auto offers = of_type<OpenJobsOffer>(d.handle(OpenJobsQuery{3}, 10.0));
+  ASSERT_EQ(offers.size(), 1U);
+  ASSERT_EQ(offers[0].jobs.size(), 1U);
+  EXPECT_EQ(offers[0].jobs[0].id, 102U);
+  const auto pushed = of_type<JobAssignment>(d.tick(10.1));
+  ASSERT_EQ(pushed.size(), 1U);
+  EXPECT_EQ(pushed[0].robot, 3U);
+  EXPECT_EQ(pushed[0].job.id, 102U);
+  ASSERT_TRUE(d.open_round());
+  const auto closed = d.handle(Bid{3, offers[0].round, {102}}, 10.2);
+  EXPECT_FALSE(d.open_round());
+  const auto resent = of_type<JobAssignment>(closed);
+  ASSERT_EQ(resent.size(), 1U);
+  EXPECT_EQ(resent[0].job.id, 102U);
+  EXPECT_TRUE(of_type<NoJob>(closed).empty());
+  EXPECT_EQ(d.jobs().holder(102), 3U);
+  EXPECT_EQ(d.stats().assignments, 1U);  // pushed once, re-sent after the round
+}
+
 }  // namespace
 }  // namespace centibots::dispatch

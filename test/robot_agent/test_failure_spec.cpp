@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "centibots/twin/failure_spec.hpp"
+#include "centibots/twin/commander.hpp"
 #include "centibots/twin/mission_config.hpp"
+#include "centibots/twin/twin.hpp"
 
 namespace centibots::twin {
 namespace {
@@ -84,6 +86,20 @@ TEST(MissionConfig, LinkPostHoldIsReadAndValidated) {
   for (const char* bad : {"-1", "long"})
     EXPECT_TRUE(has_error(errors_of(std::string("mission: {link_post_hold_s: ") + bad + "}"),
                           "mission.link_post_hold_s"))
+        << bad;
+}
+
+TEST(MissionConfig, GuardFractionHasOneDefaultForTheMissionTheCommanderAndTheTwin) {
+  ConfigErrors ok;
+  EXPECT_DOUBLE_EQ(read_mission_config(YAML::Load("mission: {}"), ok).guard_fraction, kDefaultGuardFraction);
+  EXPECT_DOUBLE_EQ(CommanderConfig{}.guard_fraction, kDefaultGuardFraction);
+  EXPECT_DOUBLE_EQ(TwinConfig{}.guard_fraction, kDefaultGuardFraction);
+  EXPECT_GT(kDefaultGuardFraction, 0.0);
+  EXPECT_LT(kDefaultGuardFraction, 1.0) << "some idle robots must remain to replace dying guards";
+  EXPECT_DOUBLE_EQ(read_mission_config(YAML::Load("mission: {guard_fraction: 0.5}"), ok).guard_fraction, 0.5);
+  EXPECT_TRUE(ok.empty()) << ok.to_string();
+  for (const char* bad : {"0", "1.5", "most"})
+    EXPECT_TRUE(has_error(errors_of(std::string("mission: {guard_fraction: ") + bad + "}"), "mission.guard_fraction"))
         << bad;
 }
 

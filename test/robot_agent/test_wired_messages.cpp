@@ -28,7 +28,34 @@ TEST(WiredMessages, ATeamJobListKeepsItsJobsAndItsExpectedRobots) {
 TEST(WiredMessages, ATeamJobListWithoutACountExpectsNobodyInParticular) {
   nlohmann::json j = TeamJobList{1, {job(3, 0.0, 0.0)}, 5};
   j.erase("robots");
-  EXPECT_EQ(j.get<TeamJobList>().robots, 0U);
+  EXPECT_FALSE(j.get<TeamJobList>().robots.has_value());
+  // Not known: not written, so the reader sees what an older sender's message gives it.
+  const nlohmann::json unknown = TeamJobList{1, {job(3, 0.0, 0.0)}, std::nullopt};
+  EXPECT_FALSE(unknown.contains("robots"));
+  EXPECT_FALSE(unknown.get<TeamJobList>().robots.has_value());
+  // A count of none (no robot prefers the team) is a count, over the radio's msgpack too.
+  const auto zero = nlohmann::json::from_msgpack(nlohmann::json::to_msgpack(TeamJobList{1, {}, 0})).get<TeamJobList>();
+  EXPECT_EQ(zero.robots, std::optional<std::uint32_t>{0});
+}
+
+TEST(WiredMessages, ATeamJobListWithAGarbageCountIsMalformedAndSaysWhy) {
+  // A type_error like nlohmann's own, so the radio drops the frame as malformed (Radio::
+  // receive) and logs the message; get<std::uint32_t> alone took -3 for 4294967293.
+  for (const char* bad : {"-3", "2.5", "\"many\"", "null", "4294967296", "[1]"}) {
+    nlohmann::json j = TeamJobList{1, {job(3, 0.0, 0.0)}, 5};
+    j["robots"] = nlohmann::json::parse(bad);
+    try {
+      (void)j.get<TeamJobList>();
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const nlohmann::json::type_error& e) {
+      EXPECT_NE(std::string(e.what()).find("TeamJobList.robots"), std::string::npos) << e.what();
+    }
+  }
+  nlohmann::json top = TeamJobList{1, {}, 5};
+  top["robots"] = 4294967295U;
+  EXPECT_EQ(top.get<TeamJobList>().robots, std::optional<std::uint32_t>{4294967295U});
+  top["robots"] = 7;  // a signed JSON integer, as json(int) makes it
+  EXPECT_EQ(top.get<TeamJobList>().robots, std::optional<std::uint32_t>{7});
 }
 
 }  // namespace

@@ -357,7 +357,7 @@ void Mission::add_jobs(const std::vector<dispatch::TeamJobs>& split) {
   for (const auto& tj : split)
     for (auto& t : teams_)
       if (t.team == tj.team && t.alive) {
-        if (tj.robots > 0) t.dispatcher->expect_robots(tj.robots);
+        if (tj.robots) t.dispatcher->expect_robots(*tj.robots);
         t.dispatcher->add_jobs(tj.jobs);
       }
 }

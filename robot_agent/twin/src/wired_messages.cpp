@@ -2,6 +2,9 @@
 
 #include <zlib.h>
 
+#include <cstdint>
+#include <limits>
+
 #include "centibots/robot/messages.hpp"
 
 namespace centibots::twin {
@@ -9,6 +12,16 @@ using nlohmann::json;
 namespace {
 json pt(const dispatch::Point2& p) { return json::array({p.x_m, p.y_m}); }
 dispatch::Point2 pt(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
+/// A JSON integer in [0, 2^32), else none: get<std::uint32_t> would take -3 for 4294967293,
+/// 2.5 for 2 and 2^32 for 0.
+std::optional<std::uint32_t> count_of(const json& v) {
+  constexpr auto kMax = std::numeric_limits<std::uint32_t>::max();
+  if (v.is_number_unsigned() && v.get<std::uint64_t>() <= kMax)
+    return static_cast<std::uint32_t>(v.get<std::uint64_t>());
+  if (v.is_number_integer() && v.get<std::int64_t>() >= 0 && v.get<std::int64_t>() <= std::int64_t{kMax})
+    return static_cast<std::uint32_t>(v.get<std::int64_t>());
+  return std::nullopt;
+}
 }  // namespace
 
 Expected<MapOffer, std::string> encode_map(const OccupancyGrid& grid, std::uint32_t version, bool final) {
@@ -95,12 +108,19 @@ void from_json(const json& j, PlacementReply& m) {
 }
 
 void to_json(json& j, const TeamJobList& m) {
-  j = json{{"team", m.team}, {"jobs", robot::jobs_json(m.jobs)}, {"robots", m.robots}};
+  j = json{{"team", m.team}, {"jobs", robot::jobs_json(m.jobs)}};
+  if (m.robots) j["robots"] = *m.robots;
 }
 void from_json(const json& j, TeamJobList& m) {
   m.team = j.at("team").get<dispatch::TeamId>();
   m.jobs = robot::jobs_of(j.at("jobs"));
-  m.robots = j.value("robots", std::uint32_t{0});
+  m.robots.reset();
+  const auto it = j.find("robots");
+  if (it == j.end()) return;
+  m.robots = count_of(*it);
+  // A type_error, as nlohmann's own: the radio drops the frame as malformed and logs why.
+  if (!m.robots)
+    throw json::type_error::create(302, "TeamJobList.robots: must be a count in [0, 2^32), got " + it->dump(), &j);
 }
 
 void to_json(json& j, const DispatcherReport& m) {

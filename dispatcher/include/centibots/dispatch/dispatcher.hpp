@@ -62,10 +62,13 @@ class Dispatcher {
   /// The commander's count of the robots that prefer this team (TeamJobs::robots). The
   /// partition strategy plans that many regions from the first request on, instead of
   /// growing its plan with the requests (robots ask one after the other at the start); more
-  /// robots asking than expected (fallbacks from another team) still grow it.
+  /// robots asking than expected (fallbacks from another team) still grow it. Never called:
+  /// the plan grows with the requests alone.
   void expect_robots(std::size_t robots) { expected_robots_ = robots; }
+  /// What expect_robots last said; none when it was never called.
+  [[nodiscard]] std::optional<std::size_t> expected_robots() const { return expected_robots_; }
   /// The building's radio as predicted from its map: the partition's link chains are laid
-  /// by it (LinkConfig::radio). None: by travel spacing alone.
+  /// by it when partition.links.by_radio is on. None: by travel spacing alone.
   void set_link_model(std::shared_ptr<const LinkModel> model) { link_model_ = std::move(model); }
   /// One incoming message at sim time now_s.
   std::vector<Outgoing> handle(const Incoming& message, double now_s);
@@ -144,7 +147,7 @@ class Dispatcher {
   GuardRoster roster_;
   PartitionPlan plan_;
   double plan_built_at_s_ = 0.0;
-  std::size_t expected_robots_ = 0;  ///< expect_robots; 0: unknown
+  std::optional<std::size_t> expected_robots_;  ///< expect_robots; none: not known
   std::shared_ptr<const LinkModel> link_model_;
   /// Robots whose region's next jobs (JobAssignment::ahead) predate the last rebuild of the
   /// plan: their next status gets their held job again with the new ones.

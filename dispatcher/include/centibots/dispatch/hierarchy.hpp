@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -19,9 +20,10 @@ namespace centibots::dispatch {
 struct TeamJobs {
   TeamId team = 0;
   std::vector<Job> jobs;  ///< job.team set to `team`
-  /// The robots that prefer this team (robots_preferring), 0 when not known: the dispatcher
-  /// plans its regions for that many from the first request (Dispatcher::expect_robots).
-  std::size_t robots = 0;
+  /// The robots that prefer this team (robots_preferring; it may be 0): the dispatcher plans
+  /// its regions for that many from the first request (Dispatcher::expect_robots). None: not
+  /// known (a dead team's jobs handed over, TeamLedger::team_died).
+  std::optional<std::size_t> robots;
 };
 
 /// The team a robot prefers (paper 4.2: a robot registers with several dispatchers, one of

@@ -46,19 +46,18 @@ struct LinkConfig {
   /// Lay the chains by the dispatcher's radio model when it has one (Dispatcher::
   /// set_link_model): the next post is the site on the way farthest out that hears the last
   /// one, and the chain ends once the target hears it; spacing_m then only switches posts on.
-  /// Off, or without a model: neighbouring posts are spacing_m of travel apart.
+  /// Off, or without a model: neighbouring posts are spacing_m of travel apart. (The
+  /// Dispatcher's switch: the functions below follow the model they are given.)
   bool by_radio = true;
-  /// The model by_radio uses (not owned; the Dispatcher sets it from its link model).
-  const LinkModel* radio = nullptr;
 };
 
 /// The chain of posts (indices into `sites`) from `start_m` toward `target`: each the site on
 /// the way (detour at most detour_m) farthest from the start that hears the last post by
-/// config.radio (without one: within spacing_m of travel), until the target hears the last
-/// post. Stops early where no site is on the way.
+/// `radio` (none: within spacing_m of travel), until the target hears the last post. Stops
+/// early where no site is on the way.
 std::vector<std::size_t> link_chain(const Point2& start_m, const Job& target,
                                     const std::vector<Job>& sites, const TravelCost& cost,
-                                    const LinkConfig& config);
+                                    const LinkConfig& config, const LinkModel* radio = nullptr);
 
 /// A tour as link_posts sees it: its last job (none: an empty tour) and its planned length
 /// (travel-equivalent metres, partition_routes.hpp), when its robot is done.
@@ -70,9 +69,9 @@ struct TourEnd {
 /// One post or none per tour. The chains toward the farthest tour ends are laid first,
 /// innermost post first; each post goes to the tour without a post whose robot gets there
 /// first (its length plus the walk from its end, the walk within max_walk_m): a chain is of
-/// use only once all its posts are held.
+/// use only once all its posts are held. The chains are laid by `radio` as link_chain's.
 std::vector<std::optional<Job>> tour_link_posts(const Point2& start_m, const std::vector<TourEnd>& tours,
                                                 const std::vector<Job>& sites, const TravelCost& cost,
-                                                const LinkConfig& config);
+                                                const LinkConfig& config, const LinkModel* radio = nullptr);
 
 }  // namespace centibots::dispatch

@@ -69,9 +69,10 @@ struct PartitionParams {
 /// capacities cover all n jobs and spacing the mean nearest-neighbour distance: every region
 /// then takes about the same time T, which is what the makespan needs. Capacities yield to
 /// geography: no job goes more than 2 (job_cost_m + spacing) farther than its nearest medoid.
-/// k is clamped to [1, jobs.size()].
+/// k is clamped to [1, jobs.size()]. The link posts (params.links) are laid by `radio`
+/// (tour_link_posts; none: by travel spacing).
 std::vector<JobCluster> partition_jobs(const std::vector<Job>& jobs, std::size_t k,
                                        const Point2& start_m, const TravelCost& cost,
-                                       const PartitionParams& params);
+                                       const PartitionParams& params, const LinkModel* radio = nullptr);
 
 }  // namespace centibots::dispatch

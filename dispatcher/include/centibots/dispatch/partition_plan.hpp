@@ -19,9 +19,11 @@ class PartitionPlan {
   /// (Re)builds the regions. Robots bound before keep a region: `where` gives their current
   /// position (or their job's), and each gets the free region nearest to it (greedy over all
   /// robot-region pairs by travel), so a rebuild does not send robots across the building.
+  /// The link posts are laid by `radio` (partition_jobs).
   void build(const std::vector<Job>& jobs, std::size_t k, const Point2& start_m,
              const TravelCost& cost, const PartitionParams& params,
-             const std::function<std::optional<Point2>(RobotId)>& where = {});
+             const std::function<std::optional<Point2>(RobotId)>& where = {},
+             const LinkModel* radio = nullptr);
   /// A job that arrives later (hand-over) joins the region of the nearest medoid, at the
   /// cheapest place in its tour.
   void add_job(const Job& job, const TravelCost& cost);

@@ -25,6 +25,10 @@ class PlacementSource {
       const std::string& mission, int robots, const std::optional<dispatch::Point2>& ooi_m) = 0;
 };
 
+/// The default cap on the guard posts, a fraction of the live robots (CommanderConfig::
+/// guard_fraction): the mission config and the twin's take theirs from it.
+inline constexpr double kDefaultGuardFraction = 0.8;
+
 struct CommanderConfig {
   std::vector<dispatch::TeamId> teams{0};
   dispatch::Point2 start_m;
@@ -33,7 +37,7 @@ struct CommanderConfig {
   bool protect = true;
   /// Guard posts are capped at this fraction of the live robots, so idle robots remain to
   /// replace dying guards.
-  double guard_fraction = 0.8;
+  double guard_fraction = kDefaultGuardFraction;
   /// Protect-stage job ids start here (apart from the search ids).
   dispatch::JobId protect_first_id = 100000;
 };

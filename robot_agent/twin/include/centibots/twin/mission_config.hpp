@@ -10,6 +10,7 @@
 #include "centibots/common/expected.hpp"
 #include "centibots/common/occupancy_grid.hpp"
 #include "centibots/dispatch/job.hpp"
+#include "centibots/twin/commander.hpp"
 #include "centibots/twin/failure_spec.hpp"
 
 namespace centibots::twin {
@@ -31,7 +32,7 @@ struct MissionConfig {
   bool protect = true;
   /// Protect only once every search job is done (else as soon as the OOI is reported).
   bool protect_after_search = true;
-  double guard_fraction = 0.8;
+  double guard_fraction = kDefaultGuardFraction;  ///< CommanderConfig::guard_fraction
   /// Posts all occupied this long (sim seconds) ends the mission.
   double protect_hold_s = 20.0;
   /// The commander ends the mission at this sim time whatever happened.

@@ -9,6 +9,7 @@
 #include "centibots/common/expected.hpp"
 #include "centibots/common/occupancy_grid.hpp"
 #include "centibots/dispatch/dispatcher_config.hpp"
+#include "centibots/twin/commander.hpp"
 #include "centibots/twin/failure_spec.hpp"
 #include "centibots/twin/mission_record.hpp"
 
@@ -43,7 +44,7 @@ struct TwinConfig {
   /// The protect stage ends this long after every post is occupied.
   double protect_hold_s = 10.0;
   /// Guard posts: at most this fraction of the live robots (MissionConfig::guard_fraction).
-  double guard_fraction = 0.8;
+  double guard_fraction = kDefaultGuardFraction;
   double max_sim_s = 3600.0;
   /// Start the protect stage once the whole search is done (else as soon as the OOI is found).
   bool protect_after_search = true;

@@ -66,7 +66,10 @@ struct TeamJobList {
   static constexpr const char* kName = "TeamJobList";
   dispatch::TeamId team = 0;
   std::vector<dispatch::Job> jobs;  ///< every job the commander gave this team so far
-  std::uint32_t robots = 0;  ///< the robots expected to prefer this team (0: not known)
+  /// The robots expected to prefer this team (TeamJobs::robots). On the wire: absent when
+  /// not known; senders before it was optional wrote 0 then, which a dispatcher reads as an
+  /// expectation of none and plans the same (for the robots that ask).
+  std::optional<std::uint32_t> robots;
 };
 
 struct DispatcherReport {
