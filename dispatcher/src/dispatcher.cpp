@@ -363,7 +363,7 @@ void Dispatcher::on_request(const JobRequest& m, double now_s, Out& out) {
   PreferenceInput in = overheard_preference(m.robot, now_s);
   auto candidates = offerable(m.robot, now_s);
   if (in.stealable) {
-    for (const Job& j : overtakeable(m.robot, in.position_m)) {
+    for (const Job& j : overtakeable(m.robot, in.position_m, now_s)) {
       candidates.push_back(j);
       in.stealable->push_back(j.id);
     }
@@ -381,13 +381,15 @@ void Dispatcher::on_request(const JobRequest& m, double now_s, Out& out) {
   assign(m.robot, choice->job, out);
 }
 
-std::vector<Job> Dispatcher::overtakeable(RobotId robot, const Point2& from_m) const {
+std::vector<Job> Dispatcher::overtakeable(RobotId robot, const Point2& from_m, double now_s) const {
   // The departure from a common start is staggered by the crowd: a robot that got a far job
   // at t = 0 may still be at the start when others are done nearby. Its job goes to a robot
   // that is clearly closer; the holder asks again and gets work near where it really is.
+  // Not a job this robot gave back a moment ago: it took a guard post straight back from the
+  // robot the post plan had just given it to (review, H3).
   std::vector<Job> out;
   for (const auto& [job, holder] : book_.assigned_jobs()) {
-    if (holder == robot || job.kind == JobKind::replace) continue;
+    if (holder == robot || job.kind == JobKind::replace || gave_up_recently(robot, job.id, now_s)) continue;
     const RobotRecord* h = robots_.find(holder);
     if (h == nullptr || !h->has_position) continue;
     const double mine = cost_->to_job_m(from_m, job);

@@ -310,6 +310,30 @@ TEST(PostPlanFilters, APostGivenBackIsNotPlannedForTheSameRobotAgainForAWhile) {
   EXPECT_EQ(of_type<NoJob>(out).size(), 1U);  // robot 1: nothing else to do
 }
 
+TEST(PostPlanFilters, APostGivenBackIsNotTakenBackFromTheRobotItWentTo) {
+  // As above, but robot 1 (1 m from the post) is more than twice as near as robot 9 (5 m),
+  // which the post went to: a held job a robot reaches in under half its holder's travel is
+  // taken over (Dispatcher::overtakeable), not one this robot gave back a moment ago.
+  DispatcherConfig c = protect_config();
+  c.mode = DispatchMode::managed;
+  c.strategy = StrategyKind::partition;
+  Dispatcher d(c, testing::euclid());
+  d.add_jobs({job_at(50, 9, 0)});
+  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(kNear, 9, 0), 0.0)).size(), 1U);  // job 50
+  d.handle(request(kFar, 15, 0), 0.0);
+  d.handle(JobDone{kNear, 50}, 1.0);
+  d.add_jobs({job_at(kPost, 10, 0, JobKind::guard)});
+  const auto taken = of_type<JobAssignment>(d.handle(request(kNear, 9, 0), 2.0));
+  ASSERT_EQ(taken.size(), 1U);
+  ASSERT_EQ(taken[0].job.id, kPost);
+  d.handle(JobAbandoned{kNear, kPost}, 3.0);
+  d.handle(status(kFar, 15, 0), 3.5);
+  const auto out = d.handle(request(kNear, 9, 0), 4.0);
+  for (const auto& a : of_type<JobAssignment>(out)) EXPECT_NE(a.robot, kNear) << "job " << a.job.id;
+  EXPECT_TRUE(of_type<JobRevoked>(out).empty());
+  EXPECT_EQ(d.jobs().holder(kPost), std::optional<RobotId>{kFar});
+}
+
 // ---- Auction mode: the posts are pushed too (plan_guard_posts from tick), no round needed.
 
 DispatcherConfig auction_protect_config() {

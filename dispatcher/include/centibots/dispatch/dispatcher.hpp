@@ -106,7 +106,8 @@ class Dispatcher {
 
   /// Partition, managed modes: held jobs whose holder is still far away (stuck in a crowd)
   /// and that `robot` at `from_m` could reach in under half the holder's travel.
-  std::vector<Job> overtakeable(RobotId robot, const Point2& from_m) const;
+  /// Not those it gave back within requeue_after_s (gave_up_recently).
+  std::vector<Job> overtakeable(RobotId robot, const Point2& from_m, double now_s) const;
   void close_round(bool timed_out, Out& out);
   void requeue_silent(double now_s, Out& out);
   /// How long `robot` may be silent before its jobs go back (requeue_silent).
