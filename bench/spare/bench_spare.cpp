@@ -8,6 +8,12 @@
 // machine; for a profiler, the annealing then dominates the run).
 // --seeds N: seeds 1..N timed (7 when absent; s_med7 and s_worst7 are then over N seeds);
 // with --placements, the per-seed costs for a median gap over more seeds.
+// --legacy-reference: s_best_all is the best of the 60 long runs the reference took until
+// session 14 (these 20, 20 single runs, 20 without greedy_parent); the JSON's best_of_20
+// stays the issue's (20 long runs of the config's pipeline). Without it s_best_all is s_best20.
+// s_mv/ms: the search's moves (AnnealResult::moves: picks, toggles and subsets the descents
+// try) per ms of all threads' CPU time, the median over the timed seeds: the annealer's
+// throughput, which a speed-up that keeps every placement raises.
 // sa_*_ms is the annealer's critical path in thread CPU time (AnnealResult::critical_cpu_ms:
 // with annealing.threads 1, the caller's thread CPU time); the row also shows the wall time
 // (*_w) and all threads' CPU time (sa_s_all, sa_p_all).
@@ -69,6 +75,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> maps;
   bool quick = false;  // --quick: skip the 20 long runs (best_of_20 = the short run)
   bool placements = false;
+  bool legacy_reference = false;  // --legacy-reference: see the reference below
   int repeat = 1;
   int seeds = 7;
   // --mission NAME: anneal only that mission (for a profiler: callgrind --toggle-collect on
@@ -80,6 +87,8 @@ int main(int argc, char** argv) {
       quick = true;
     } else if (a == "--placements") {
       placements = true;
+    } else if (a == "--legacy-reference") {
+      legacy_reference = true;
     } else if (a == "--repeat" && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--seeds" && i + 1 < argc) {
@@ -105,9 +114,9 @@ int main(int argc, char** argv) {
   out["maps"] = nlohmann::json::array();
   // CPU columns are thread CPU time (the issue's figures; sa_*_ms along the annealer's
   // critical path); *_w columns are wall time; *_all all threads' CPU time.
-  std::printf("%-16s %9s %5s %6s %7s %7s %8s %8s %8s %8s %9s %9s %9s %9s %8s %6s %8s %8s %8s %8s %8s %6s %8s %8s\n", "map", "cells", "nodes",
+  std::printf("%-16s %9s %5s %6s %7s %7s %8s %8s %8s %8s %9s %9s %9s %9s %8s %6s %8s %8s %8s %8s %8s %6s %8s %8s %10s %8s\n", "map", "cells", "nodes",
               "robots", "tg_ms", "tg_w", "sa_s_ms", "sa_s_w", "sa_p_ms", "sa_p_w", "search", "s_random", "s_best20",
-              "protect", "p_random", "cover", "s_greedy", "p_greedy", "s_med7", "s_worst7", "tg_cover", "placed", "sa_s_all", "sa_p_all");
+              "protect", "p_random", "cover", "s_greedy", "p_greedy", "s_med7", "s_worst7", "tg_cover", "placed", "sa_s_all", "sa_p_all", "s_best_all", "s_mv/ms");
   for (const std::string& path : maps) {
     auto grid = load_map_server(path);
     if (!grid) {
@@ -161,10 +170,12 @@ int main(int argc, char** argv) {
           extra[k] = 0.0;
         }
         extra[mission + "_placed"] = 0;
+        extra[mission + "_moves_per_ms"] = 0.0;
         if (mission == "search") {
           row["best_of_20_search_cost"] = 0.0;
           row["coverage"] = 0.0;
           extra["tg_coverage"] = 0.0;
+          extra["search_best_all_cost"] = 0.0;
         }
         continue;
       }
@@ -177,6 +188,7 @@ int main(int argc, char** argv) {
       std::vector<double> times;
       std::vector<double> walls;
       std::vector<double> totals;
+      std::vector<double> rates;  // moves (AnnealResult::moves) per ms of all threads' CPU time
       std::vector<double> costs;
       AnnealResult first;
       for (int s = 1; s <= seeds; ++s) {
@@ -200,18 +212,20 @@ int main(int argc, char** argv) {
         times.push_back(cpu);
         walls.push_back(wall);
         totals.push_back(total);
+        rates.push_back(total > 0 ? static_cast<double>(r->moves) / total : 0.0);
         costs.push_back(r->cost);
         if (placements) {
           std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the placed vertex ids
           for (const int v : r->placements) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ULL;
-          std::fprintf(stderr, "placements %s %s seed %d cost %a robots %zu hash %016llx\n", name.c_str(),
-                       mission.c_str(), s, r->cost, r->placements.size(), static_cast<unsigned long long>(h));
+          std::fprintf(stderr, "placements %s %s seed %d cost %a robots %zu hash %016llx moves %ld\n", name.c_str(),
+                       mission.c_str(), s, r->cost, r->placements.size(), static_cast<unsigned long long>(h), r->moves);
         }
         if (s == 1) first = *r;
       }
       row["sa_" + mission + "_ms"] = median(times);
       extra["sa_" + mission + "_wall_ms"] = median(walls);
       extra["sa_" + mission + "_total_cpu_ms"] = median(totals);
+      extra[mission + "_moves_per_ms"] = median(rates);
       extra[mission + "_median7_cost"] = median(costs);  // seed 1 alone can be lucky
       extra[mission + "_worst7_cost"] = *std::max_element(costs.begin(), costs.end());
       row[mission + "_cost"] = first.cost;
@@ -219,14 +233,15 @@ int main(int argc, char** argv) {
       row[mission + "_random_cost"] = random_baseline(**model, 1).cost;
       extra[mission + "_greedy_cost"] = greedy_baseline(**model).cost;
       if (mission == "search") {
-        // The reference: 20x the levels, each with the paper's n picks (at least), so a lighter
-        // annealing schedule in the config does not weaken the yardstick it is measured by; for
-        // the same reason at least the local search of the shipped config (3 kicks per robot,
-        // 20,000 toggles) after it. Twenty such runs of the config's pipeline (with its
-        // crossover parents, when it has them) and, so that a stronger pipeline never makes
-        // the yardstick weaker than it was, twenty of the single run as before (one parent,
-        // the same seeds) and, with greedy_parent, twenty of the pipeline without it (the
-        // random start for every parent, as before): the best of all.
+        // The reference, as the issue defines it: the best of 20 long, differently seeded runs
+        // (seeds 101..120) of the config's pipeline. Long: 20x the levels, each with at least
+        // the paper's n picks (picks_per_vertex >= 1, min_moves >= 20,000), so a lighter
+        // annealing schedule in the config does not weaken the yardstick it is measured by, and
+        // at least the local search of the shipped config (3 kicks per robot, 20,000 toggles)
+        // after it; on willow_garage that is 100x the shipped config's annealing picks. The
+        // seed-1 run competes too (a gap is never negative). Until session 14 the reference
+        // also took 20 long single runs and 20 long runs without greedy_parent (60 runs of
+        // three pipelines); --legacy-reference adds them again, for comparison (s_best_all).
         AnnealOptions longer = cfg.annealing;
         longer.cooling_steps *= 20;
         longer.picks_per_vertex = std::max(longer.picks_per_vertex, 1.0);
@@ -238,14 +253,17 @@ int main(int argc, char** argv) {
         AnnealOptions random_parents = longer;
         random_parents.greedy_parent = false;
         double best = first.cost;
+        double best_all = first.cost;
         for (int s = 101; s <= (quick ? 100 : 120); ++s) {
           const auto seed = static_cast<std::uint64_t>(s);
-          best = std::min(best, anneal(**model, single, seed)->cost);
-          if (longer.crossover_parents > 1) best = std::min(best, anneal(**model, longer, seed)->cost);
+          best = std::min(best, anneal(**model, longer, seed)->cost);
+          if (!legacy_reference) continue;
+          best_all = std::min(best_all, anneal(**model, single, seed)->cost);
           if (longer.crossover_parents > 1 && longer.greedy_parent) {
-            best = std::min(best, anneal(**model, random_parents, seed)->cost);
+            best_all = std::min(best_all, anneal(**model, random_parents, seed)->cost);
           }
         }
+        extra["search_best_all_cost"] = std::min(best, best_all);
         row["best_of_20_search_cost"] = best;
         std::vector<Eigen::Vector2d> views;
         for (const int v : first.placements) views.push_back(tg.vertex(v).position_m);
@@ -261,7 +279,7 @@ int main(int argc, char** argv) {
                                    .fraction();
       }
     }
-    std::printf("%-16s %9zu %5d %6d %7.1f %7.1f %8.2f %8.2f %8.2f %8.2f %9.0f %9.0f %9.0f %9.0f %8.0f %6.3f %8.0f %8.0f %8.0f %8.0f %8.3f %6d %8.2f %8.2f\n",
+    std::printf("%-16s %9zu %5d %6d %7.1f %7.1f %8.2f %8.2f %8.2f %8.2f %9.0f %9.0f %9.0f %9.0f %8.0f %6.3f %8.0f %8.0f %8.0f %8.0f %8.3f %6d %8.2f %8.2f %10.0f %8.0f\n",
                 name.c_str(), grid->cell_count(), tg.vertex_count(), rq.robots, row["tg_ms"].get<double>(), tg_wall_ms,
                 row["sa_search_ms"].get<double>(), extra["sa_search_wall_ms"].get<double>(),
                 row["sa_protect_ms"].get<double>(), extra["sa_protect_wall_ms"].get<double>(), row["search_cost"].get<double>(),
@@ -271,7 +289,8 @@ int main(int argc, char** argv) {
                 extra["protect_greedy_cost"].get<double>(), extra["search_median7_cost"].get<double>(),
                 extra["search_worst7_cost"].get<double>(), extra["tg_coverage"].get<double>(),
                 extra["search_placed"].get<int>(), extra["sa_search_total_cpu_ms"].get<double>(),
-                extra["sa_protect_total_cpu_ms"].get<double>());
+                extra["sa_protect_total_cpu_ms"].get<double>(),
+                extra["search_best_all_cost"].get<double>(), extra["search_moves_per_ms"].get<double>());
     std::fflush(stdout);
     out["maps"].push_back(row);
   }

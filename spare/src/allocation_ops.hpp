@@ -3,6 +3,16 @@
 // walks (tracked.hpp) call them millions of times per second, and each is a short walk over
 // one vertex's c5 neighbours and what it sees (costs.hpp explains the bookkeeping).
 // Allocation::toggle and delta_toggle are these, out of line, for everyone else.
+//
+// Much of what the walk costs is mispredicted branches (callgrind's branch simulation of
+// anneal() on willow_garage, shipped config, seeds 1-7, one thread: 1.96 M for 164 M
+// instructions), so it has few: the c5 change of a neighbour is added masked (masked,
+// below), and the neighbours and what v sees are one loop over CostModel::walk_ (one loop end
+// to mispredict, not two). With the bitset seeds and the greedy fill's heap (baselines.cpp):
+// 0.92 M mispredictions for 200 M instructions, and anneal() takes 23 % less CPU time on
+// willow_garage, 18 % less on ipa_lab_a and 36 % less on the shipped office (interleaved
+// runs, the fastest of each), with every placement of scripts/bench/spare bit for bit the
+// same (the same floats are added, or +0).
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -20,6 +30,14 @@ static_assert(kMaxC5Levels < 31, "the far bit must stay below kOnBit");
 // c5 of a vertex whose non-empty levels are `mask`: the lowest one, or the far level.
 inline float c5_of_mask(const std::array<float, 32>& level_c5, std::uint32_t mask, std::uint32_t far_bit) {
   return level_c5[static_cast<std::size_t>(std::countr_zero(mask | far_bit))];
+}
+
+// x when keep, else +0: the bits masked, not a branch. Whether a neighbour's c5 changes
+// (v nearer than its nearest robot) follows no pattern the branch predictor learns: as a
+// branch it was a third of the walk's mispredictions. The difference is computed every time
+// (one more table read); alone, this took 9 % off willow_garage's annealing time.
+inline float masked(float x, bool keep) {
+  return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) & (0U - static_cast<std::uint32_t>(keep)));
 }
 
 // With a fixed level shift (c5 with up to 4 intervals, the shipped ones have 3), the entry
@@ -55,33 +73,32 @@ inline double AllocationOps::walk(std::conditional_t<kApply, Allocation, const A
   const std::uint32_t level_of = (1U << shift) - 1;
   const std::uint32_t far_bit = 1U << m.levels_;
   const auto& table = m.level_c5_;
-  const std::uint32_t* e = m.near_packed_.data() + m.near_begin_[sv];
-  const std::uint32_t* e_end = m.near_packed_.data() + m.near_begin_[sv + 1];
-  const std::int32_t* x = m.sees_flat_.data() + m.sees_begin_[sv];
-  const std::int32_t* x_end = m.sees_flat_.data() + m.sees_begin_[sv + 1];
+  const CostModel::WalkSlot* e = m.walk_.data() + m.walk_begin_[sv];
+  const CostModel::WalkSlot* e_end = m.walk_.data() + m.walk_begin_[sv + 1];
   double c5 = c5_of_mask(table, mask[sv], far_bit);  // v's own term, + when added, - when removed
   int charged = 0;  // vertices whose uncovered charge appears (+) or goes (-)
   double d = 0.0;
   if (a.on_[sv] == 0) {
-    // Each robot u near v: its c5 with v's level set.
+    // Coverage: v stops being charged.
+    charged -= static_cast<int>(cover[sv] == 0);
+    if constexpr (kApply) cover[sv] += 1;
     for (; e != e_end; ++e) {
-      const std::size_t u = *e >> shift;
-      const std::uint32_t level = *e & level_of;
+      // Each robot u near v: its c5 with v's level set.
+      const std::uint32_t entry = e->near;
+      const std::size_t u = entry >> shift;
+      const std::uint32_t level = entry & level_of;
       const std::uint32_t before = mask[u];
       if constexpr (kApply) {
         mask[u] = before | level_bit[level];
-        ++count[*e];
+        ++count[entry];
       }
       // A robot's c5 changes only when v is nearer than its nearest (no level at or below
-      // v's set): seldom, so one branch on one compare.
-      if ((before & level_below[level]) == kOnBit) c5 += table[level] - c5_of_mask(table, before, far_bit);
-    }
-    // Coverage: v and the vertices only v will see stop being charged.
-    charged -= static_cast<int>(cover[sv] == 0);
-    if constexpr (kApply) cover[sv] += 1;
-    for (; x != x_end; ++x) {
-      charged -= static_cast<int>(cover[*x] == 0);
-      if constexpr (kApply) cover[*x] += 2;
+      // v's set). Added without a branch (masked, above).
+      c5 += masked(table[level] - c5_of_mask(table, before, far_bit), (before & level_below[level]) == kOnBit);
+      // Coverage: the vertices only v will see stop being charged.
+      const auto x = static_cast<std::size_t>(e->sees);
+      charged -= static_cast<int>(cover[x] == 0);
+      if constexpr (kApply) cover[x] += 2;
     }
     d = m.static_weighted(v) + w[9] * a.c10_delta(+1);
     if constexpr (kApply) {
@@ -91,29 +108,30 @@ inline double AllocationOps::walk(std::conditional_t<kApply, Allocation, const A
     }
   } else {
     c5 = -c5;
-    // Each robot u near v: its c5 with v's level cleared when v was its only robot there.
+    // Coverage: v (allocated, seen by no other) starts being charged.
+    const std::int32_t left_v = cover[sv] - 1;
+    if constexpr (kApply) cover[sv] = left_v;
+    charged += static_cast<int>(left_v == 0);
     for (; e != e_end; ++e) {
-      const std::size_t u = *e >> shift;
-      const std::uint32_t level = *e & level_of;
+      // Each robot u near v: its c5 with v's level cleared when v was its only robot there.
+      const std::uint32_t entry = e->near;
+      const std::size_t u = entry >> shift;
+      const std::uint32_t level = entry & level_of;
       const std::uint32_t before = mask[u];
-      const std::int32_t left = count[*e] - 1;
+      const std::int32_t left = count[entry] - 1;
       const std::uint32_t cleared = (0U - static_cast<std::uint32_t>(left == 0)) & level_bit[level];  // bit or 0
       const std::uint32_t after = before & ~cleared;
       if constexpr (kApply) {
-        count[*e] = left;
+        count[entry] = left;
         mask[u] = after;
       }
       // Changes only when v was alone at the robot's lowest level (bit set, as v is counted:
       // equality needs cleared == bit).
-      if ((before & level_below[level]) == (kOnBit | cleared)) c5 += c5_of_mask(table, after, far_bit) - table[level];
-    }
-    // Coverage: v (allocated, seen by no other) and the vertices only v saw start being charged.
-    const std::int32_t left_v = cover[sv] - 1;
-    if constexpr (kApply) cover[sv] = left_v;
-    charged += static_cast<int>(left_v == 0);
-    for (; x != x_end; ++x) {
-      const std::int32_t c = cover[*x] - 2;
-      if constexpr (kApply) cover[*x] = c;
+      c5 += masked(c5_of_mask(table, after, far_bit) - table[level], (before & level_below[level]) == (kOnBit | cleared));
+      // Coverage: the vertices only v saw start being charged.
+      const auto x = static_cast<std::size_t>(e->sees);
+      const std::int32_t c = cover[x] - 2;
+      if constexpr (kApply) cover[x] = c;
       charged += static_cast<int>(c == 0);
     }
     d = -m.static_weighted(v) + w[9] * a.c10_delta(-1);

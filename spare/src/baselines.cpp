@@ -35,36 +35,52 @@ long greedy_fill(const CostModel& m, Tracked& t) {
   // vertex's delta cached: adding b changes only the deltas for_each_affected lists, and the
   // c10 term, which is the same for every vertex and changes only when the count crosses
   // N_R*. The cached values are the ones a full scan would compute, so the allocation is that
-  // of the plain rescanning greedy, at a fraction of the evaluations.
+  // of the plain rescanning greedy, at a fraction of the evaluations. The best is the top of
+  // a heap of (delta, vertex), the smallest delta first and ties to the smallest id (the
+  // first minimum of a scan in id order); an entry is stale when its vertex was allocated or
+  // its delta refreshed since, and is dropped when it comes up. A scan of every vertex per
+  // robot added took a twentieth of an annealing of willow_garage, its branch mispredicted.
   const int n = m.size();
   const auto sn = static_cast<std::size_t>(n);
   std::vector<double> delta(sn, 0.0);
   std::vector<std::uint32_t> mark(sn, 0);
   std::uint32_t stamp = 0;
   long moves = 0;
+  struct Entry {
+    double d;
+    int v;
+  };
+  const auto after = [](const Entry& a, const Entry& b) { return a.d > b.d || (a.d == b.d && a.v > b.v); };
+  std::vector<Entry> heap;
   const auto refresh = [&](int v) {
     if (t.a.allocated(v)) return;
-    delta[static_cast<std::size_t>(v)] = t.delta_toggle(v);
+    const double d = t.delta_toggle(v);
+    delta[static_cast<std::size_t>(v)] = d;
     ++moves;
+    if (d < -1e-9) {  // only improving additions can be chosen
+      heap.push_back({d, v});
+      std::push_heap(heap.begin(), heap.end(), after);
+    }
+  };
+  const auto refresh_all = [&] {
+    heap.clear();
+    for (int v = 0; v < n; ++v) refresh(v);
   };
   // Only additions: the c10 term of an addition changes when the count reaches N_R*.
   const auto c10_step = [&] { return t.a.count() < m.desired_robots(); };
-  for (int v = 0; v < n; ++v) refresh(v);
+  refresh_all();
   bool step = c10_step();
   while (true) {
-    int best = -1;
-    double best_d = -1e-9;
-    for (int v = 0; v < n; ++v) {
-      if (!t.a.allocated(v) && delta[static_cast<std::size_t>(v)] < best_d) {
-        best_d = delta[static_cast<std::size_t>(v)];
-        best = v;
-      }
+    while (!heap.empty() && (t.a.allocated(heap.front().v) || delta[static_cast<std::size_t>(heap.front().v)] != heap.front().d)) {
+      std::pop_heap(heap.begin(), heap.end(), after);
+      heap.pop_back();
     }
-    if (best < 0) break;
+    if (heap.empty()) break;
+    const int best = heap.front().v;
     t.toggle(best);
     if (c10_step() != step) {  // reached N_R*: every delta's c10 term changed
       step = c10_step();
-      for (int v = 0; v < n; ++v) refresh(v);
+      refresh_all();
       continue;
     }
     ++stamp;
@@ -244,13 +260,44 @@ bool best_window(const CostModel& m, Tracked& t, int c, int window, std::vector<
   return cheapest_subset(t, w, moves, journal);
 }
 
+// A set of vertex ids as a bitset, read out in increasing order: the windows' seed lists are
+// sorted and without duplicates, and a std::sort and std::unique of each list took ~3 % of
+// an annealing of willow_garage; this gives the same lists.
+class VertexSet {
+ public:
+  explicit VertexSet(int n) : words_((static_cast<std::size_t>(n) + 63) / 64, 0) {}
+  void insert(int v) {
+    const auto w = static_cast<std::size_t>(v) >> 6;
+    words_[w] |= std::uint64_t{1} << (static_cast<unsigned>(v) & 63U);
+    lo_ = std::min(lo_, w);
+    hi_ = std::max(hi_, w + 1);
+  }
+  /// Appends the set's ids to out in increasing order and empties the set.
+  void drain(std::vector<int>& out) {
+    for (std::size_t w = lo_; w < hi_; ++w) {
+      for (std::uint64_t b = words_[w]; b != 0; b &= b - 1) out.push_back(static_cast<int>(w * 64 + static_cast<std::size_t>(std::countr_zero(b))));
+      words_[w] = 0;
+    }
+    lo_ = words_.size();
+    hi_ = 0;
+  }
+  void clear() {
+    std::fill(words_.begin() + static_cast<std::ptrdiff_t>(std::min(lo_, hi_)), words_.begin() + static_cast<std::ptrdiff_t>(hi_), 0);
+    lo_ = words_.size();
+    hi_ = 0;
+  }
+
+ private:
+  std::vector<std::uint64_t> words_;
+  std::size_t lo_ = words_.size();
+  std::size_t hi_ = 0;
+};
+
 // Scratch reused across window descents.
 struct WindowScratch {
-  std::vector<std::uint32_t> mark;  // stamped per pass (no clearing)
-  std::uint32_t stamp = 0;
+  VertexSet next;
   std::vector<int> w;
-  std::vector<int> next;
-  explicit WindowScratch(int n) : mark(static_cast<std::size_t>(n), 0) {}
+  explicit WindowScratch(int n) : next(n) {}
 };
 
 // Windows centred on the robots among `seeds`, then on the robots near any change, until
@@ -262,32 +309,23 @@ struct WindowScratch {
 long window_descent(const CostModel& m, Tracked& t, std::vector<int>& seeds, int window, int max_passes,
                     Journal* journal, WindowScratch& s) {
   long moves = 0;
-  auto& mark = s.mark;
-  auto& stamp = s.stamp;
   auto& w = s.w;
   auto& next = s.next;
   for (int pass = 0; pass < max_passes && !seeds.empty(); ++pass) {
-    next.clear();
-    ++stamp;
     for (const int c : seeds) {
       if (!t.a.allocated(c)) continue;  // moved by an earlier window of this pass
       if (!best_window(m, t, c, window, w, moves, journal)) continue;
-      if (journal != nullptr && journal->back_at_start()) return moves;
+      if (journal != nullptr && journal->back_at_start()) {
+        next.clear();  // for the next descent
+        return moves;
+      }
       for (const int x : w) {
-        for (const CostModel::Near& nb : m.near(x)) {
-          if (mark[static_cast<std::size_t>(nb.v)] != stamp) {
-            mark[static_cast<std::size_t>(nb.v)] = stamp;
-            next.push_back(nb.v);
-          }
-        }
-        if (mark[static_cast<std::size_t>(x)] != stamp) {
-          mark[static_cast<std::size_t>(x)] = stamp;
-          next.push_back(x);
-        }
+        for (const CostModel::Near& nb : m.near(x)) next.insert(nb.v);
+        next.insert(x);
       }
     }
-    std::sort(next.begin(), next.end());
-    seeds.swap(next);
+    seeds.clear();
+    next.drain(seeds);
   }
   return moves;
 }
@@ -380,11 +418,10 @@ long kick_search(const CostModel& m, Tracked& t, Fast& f, int window, long kicks
     journal.push(v);
     t.toggle(u);
     t.toggle(v);
-    seeds.push_back(v);
-    for (const CostModel::Near& nb : m.near(v)) seeds.push_back(nb.v);
-    for (const CostModel::Near& nb : near) seeds.push_back(nb.v);
-    std::sort(seeds.begin(), seeds.end());
-    seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+    scratch.next.insert(v);
+    for (const CostModel::Near& nb : m.near(v)) scratch.next.insert(nb.v);
+    for (const CostModel::Near& nb : near) scratch.next.insert(nb.v);
+    scratch.next.drain(seeds);
     // In id order. The kicked robot's own window last (the windows around it adapting to the
     // kick first) lowered the mean search cost over 31 seeds on 11 of 12 benchmark maps
     // (willow_garage 1965 -> 1939) but raised the shipped office's (-1386 -> -1382), and the

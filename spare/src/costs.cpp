@@ -140,12 +140,16 @@ CostModel::CostModel(const TopoGraph& g, const GraphFacts& facts, const CostWeig
     }
   }
   near_begin_.assign(n + 1, 0);
-  sees_begin_.assign(n + 1, 0);
+  walk_begin_.assign(n + 1, 0);
+  const auto spare = static_cast<std::uint32_t>(n);
   for (std::size_t v = 0; v < n; ++v) {
     near_packed_.insert(near_packed_.end(), rev[v].begin(), rev[v].end());
     near_begin_[v + 1] = static_cast<std::uint32_t>(near_packed_.size());
-    sees_flat_.insert(sees_flat_.end(), sees_[v].begin(), sees_[v].end());
-    sees_begin_[v + 1] = static_cast<std::uint32_t>(sees_flat_.size());
+    const std::size_t slots = std::max(rev[v].size(), sees_[v].size());
+    for (std::size_t i = 0; i < slots; ++i) {
+      walk_.push_back({i < rev[v].size() ? rev[v][i] : spare << level_shift_, i < sees_[v].size() ? sees_[v][i] : static_cast<std::int32_t>(spare)});
+    }
+    walk_begin_[v + 1] = static_cast<std::uint32_t>(walk_.size());
   }
 }
 
@@ -213,9 +217,11 @@ Allocation::Allocation(const CostModel& model, std::vector<std::uint8_t> alloc) 
   const auto n = static_cast<std::size_t>(model.size());
   const int shift = model.level_shift_;
   on_.resize(n, 0);
-  level_count_.assign(n << shift, 0);
-  level_mask_.assign(n, 0);
-  cover_.assign(n, 0);
+  // the spare slot n for the walk's pads (CostModel::walk_): its cover never reaches 0
+  level_count_.assign((n + 1) << shift, 0);
+  level_mask_.assign(n + 1, 0);
+  cover_.assign(n + 1, 0);
+  cover_[n] = 1 << 29;
   for (int v = 0; v < model.size(); ++v) {
     if (!allocated(v)) continue;
     const auto sv = static_cast<std::size_t>(v);

@@ -216,6 +216,30 @@ TEST_F(Costs, IncrementalDeltasAreExactForAnyNumberOfIntervals) {
   }
 }
 
+// The toggle's walk pairs each c5 neighbour of a vertex with a vertex it sees (one loop) and
+// pads the shorter list with entries on a spare slot: exact deltas when a vertex sees far
+// beyond c5's horizon (0, 5), sees nothing (4), or both lists are empty on a lone vertex.
+TEST_F(Costs, IncrementalDeltasAreExactWhateverTheListLengths) {
+  p.c5_intervals = {{-0.5, 3.0}, {0.0, -1.0}};  // horizon d <= R = 2 m
+  p.c5_far_cost = 1.0;
+  p.c5_uncovered_cost = 2.0;
+  std::vector<std::vector<int>> sees = {{1, 2, 3, 4, 5}, {0}, {1, 3}, {2}, {}, {0, 1, 2, 3, 4}};
+  MissionFacts mf;
+  mf.sees = &sees;
+  const CostModel m(g, f, {0, 0, 0, 0, 3, 0, 0, 1, 0, 2}, p, mf);
+  Allocation a(m, alloc_of({0, 4}));
+  Rng rng = make_rng(7, "padded walk");
+  for (int i = 0; i < 400; ++i) {
+    const int v = static_cast<int>(rng() % 6);
+    std::vector<std::uint8_t> alt = a.flags();
+    alt[static_cast<std::size_t>(v)] ^= 1;
+    const double full = m.total(alt) - m.total(a.flags());
+    EXPECT_NEAR(a.delta_toggle(v), full, 1e-9) << "vertex " << v;
+    EXPECT_NEAR(a.toggle(v), full, 1e-9) << "vertex " << v;
+    EXPECT_NEAR(a.cost(), m.total(a.flags()), 1e-9);
+  }
+}
+
 // A bit per level and one for "allocated" in a 32-bit word: more intervals are a
 // configuration error naming the key.
 TEST(CostsConfig, TooManyC5IntervalsAreRejected) {

@@ -139,8 +139,16 @@ class CostModel {
   std::array<float, 32> level_c5_{};  // c5 per level, index levels_ = far
   std::vector<std::uint32_t> near_begin_;  // n + 1 offsets
   std::vector<std::uint32_t> near_packed_;
-  std::vector<std::uint32_t> sees_begin_;
-  std::vector<std::int32_t> sees_flat_;
+  // The toggle's walk (allocation_ops.hpp): per v, max(near, sees) slots, each one entry of
+  // near_packed_ and one of sees(v), the shorter list padded with entries on the spare slot
+  // n of Allocation's arrays (a count, a mask without the allocated bit and a cover that
+  // never reaches 0, so a pad changes no delta)
+  struct WalkSlot {
+    std::uint32_t near;
+    std::int32_t sees;
+  };
+  std::vector<std::uint32_t> walk_begin_;  // n + 1 offsets
+  std::vector<WalkSlot> walk_;
 };
 
 /// An allocation with the bookkeeping for local deltas: toggling v touches only v and the
