@@ -58,27 +58,42 @@ std::optional<Eigen::Vector2d> spot_off_way(const PathPlanner& planner, const Ei
   constexpr double kOffWallCost = 1.0;
   // The cheap tests first, on every cell in reach; the line of sight (a walk along the
   // segment) only for the best candidates, in order of cost.
+  // A cell farther than the clearance (and a margin for rounding) outside the box around the
+  // way is clear of it without measuring.
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (const auto& q : way) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const double reach_m = params.clearance_m + 1e-6;
+  const auto near_way = [&](const Eigen::Vector2d& p) {
+    if (p.x() < lo.x() - reach_m || p.x() > hi.x() + reach_m || p.y() < lo.y() - reach_m || p.y() > hi.y() + reach_m)
+      return false;
+    return distance_to_way(p, way) < params.clearance_m;
+  };
   std::vector<std::pair<double, CellIndex>> candidates;
   for (int dy = -r; dy <= r; ++dy) {
     for (int dx = -r; dx <= r; ++dx) {
       if (dx * dx + dy * dy > r * r) continue;
       const CellIndex c{from.x + dx, from.y + dy};
       if (!grid.in_bounds(c) || !grid.is_free(c)) continue;
-      if (distance_to_way(grid.cell_center(c), way) < params.clearance_m) continue;
+      if (near_way(grid.cell_center(c))) continue;
       candidates.emplace_back(std::hypot(dx, dy) * res + (planner.against_wall(c) ? 0.0 : kOffWallCost), c);
     }
   }
-  std::stable_sort(candidates.begin(), candidates.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::optional<CellIndex> best;
-  for (const auto& [cost, c] : candidates) {
-    if (planner.line_of_sight(from, c)) {
-      best = c;
-      break;
-    }
+  // In order of cost, ties in the order found (a stable sort's order), from a heap: the first
+  // few are all it usually takes.
+  std::vector<std::pair<double, std::size_t>> order(candidates.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i) order[i] = {candidates[i].first, i};
+  const auto after = [](const auto& a, const auto& b) { return b < a; };
+  std::make_heap(order.begin(), order.end(), after);
+  for (auto end = order.end(); end != order.begin(); --end) {
+    std::pop_heap(order.begin(), end, after);
+    const CellIndex c = candidates[(end - 1)->second].second;
+    if (planner.line_of_sight(from, c)) return grid.cell_center(c);
   }
-  if (!best) return std::nullopt;
-  return grid.cell_center(*best);
+  return std::nullopt;
 }
 
 }  // namespace centibots::robot

@@ -43,6 +43,74 @@ PathPlanner::PathPlanner(OccupancyGrid inflated, double snap_radius_m)
   for (int y = 0; y < grid_.height(); ++y)
     for (int x = 0; x < grid_.width(); ++x)
       if (free_[padded({x, y})] != 0) room_[padded({x, y})] = std::min(room[grid_.index({x, y})] / res, 1e6F);
+  free_reach_ = chebyshev_reach(free_);
+  // A point passes segment_has_room's test of `cells` of room exactly when every centre
+  // point_room_m takes the least over passes this one.
+  const auto has_room = [&](double cells) {
+    const double need_m = cells * grid_.resolution_m() - 1e-9;
+    std::vector<std::uint8_t> passes(room_.size(), 0);
+    for (std::size_t k = 0; k < room_.size(); ++k) passes[k] = room_[k] * grid_.resolution_m() < need_m ? 0 : 1;
+    return passes;
+  };
+  room1_reach_ = chebyshev_reach(has_room(1.0));
+  arc_reach_ = chebyshev_reach(has_room(kArcRoomCells));
+}
+
+PathPlanner::Reach PathPlanner::chebyshev_reach(const std::vector<std::uint8_t>& passes) const {
+  // Two raster passes over the 8-neighbourhood, each step 1: the exact chessboard distance
+  // (Rosenfeld and Pfaltz's sequential distance transform). The padded border fails.
+  const int w = stride_;
+  const int h = grid_.height() + 2;
+  Reach reach(passes.size(), 0);
+  constexpr std::uint16_t kFar = std::numeric_limits<std::uint16_t>::max() - 1;
+  const auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x); };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t k = at(x, y);
+      if (passes[k] == 0) continue;
+      std::uint16_t v = kFar;
+      if (x > 0) v = std::min(v, reach[at(x - 1, y)]);
+      if (y > 0) {
+        v = std::min(v, reach[at(x, y - 1)]);
+        if (x > 0) v = std::min(v, reach[at(x - 1, y - 1)]);
+        if (x + 1 < w) v = std::min(v, reach[at(x + 1, y - 1)]);
+      }
+      reach[k] = static_cast<std::uint16_t>(std::min<int>(v + 1, kFar));
+    }
+  for (int y = h - 1; y >= 0; --y)
+    for (int x = w - 1; x >= 0; --x) {
+      const std::size_t k = at(x, y);
+      if (reach[k] == 0) continue;
+      int v = reach[k];
+      if (x + 1 < w) v = std::min(v, reach[at(x + 1, y)] + 1);
+      if (y + 1 < h) {
+        v = std::min(v, reach[at(x, y + 1)] + 1);
+        if (x + 1 < w) v = std::min(v, reach[at(x + 1, y + 1)] + 1);
+        if (x > 0) v = std::min(v, reach[at(x - 1, y + 1)] + 1);
+      }
+      reach[k] = static_cast<std::uint16_t>(v);
+    }
+  return reach;
+}
+
+int PathPlanner::samples_sure(double ux, double uy, double step, const Reach& reach, bool with_obstacles) const {
+  // A sample at most k (a whole number of cells) from the centre (cx, cy) in x and in y
+  // looks only at cells at most k from it (the centres around the sample, or the cell it lies
+  // in): within k = reach - 1 (less a margin for rounding) every cell it looks at passes.
+  // The samples the caller skips so would all have passed: the same answer, in one look-up
+  // per run of them (the body of a robot in a corridor a metre wide: a few cells of reach).
+  // (cx, cy): the centre nearest the first sample; any would do.
+  if (!(ux > -0.5 && uy > -0.5 && ux < grid_.width() - 0.5 && uy < grid_.height() - 0.5)) return 0;
+  const int cx = static_cast<int>(ux + 0.5);
+  const int cy = static_cast<int>(uy + 0.5);
+  const double rx = cx, ry = cy;
+  int d = reach[padded({cx, cy})];
+  if (with_obstacles)
+    for (const Marked& o : marked_) d = std::min(d, std::max(std::abs(cx - o.x), std::abs(cy - o.y)) - o.r);
+  const double slack = (d - 1) - std::max(std::abs(ux - rx), std::abs(uy - ry)) - 1e-6;
+  if (slack < 0.0) return 0;
+  constexpr int kMany = 1 << 20;
+  return slack >= step * kMany ? kMany : 1 + static_cast<int>(slack / step);
 }
 
 double PathPlanner::point_room_m(const Eigen::Vector2d& p_m) const {
@@ -67,15 +135,27 @@ double PathPlanner::point_room_m(const Eigen::Vector2d& p_m) const {
 bool PathPlanner::segment_has_room(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double room_cells,
                                    bool with_obstacles) const {
   const double need_m = room_cells * grid_.resolution_m() - 1e-9;
+  const double res = grid_.resolution_m();
   // Quarter-cell steps, as body_clear's.
-  const int steps = std::max(1, static_cast<int>(std::ceil(4.0 * (b - a).norm() / grid_.resolution_m())));
-  for (int i = 0; i <= steps; ++i) {
+  const int steps = std::max(1, static_cast<int>(std::ceil(4.0 * (b - a).norm() / res)));
+  const Reach* reach = room_cells == 1.0 ? &room1_reach_ : room_cells == kArcRoomCells ? &arc_reach_ : nullptr;
+  const double step = (b - a).cwiseAbs().maxCoeff() / res / steps;  // cells per sample, in x or y
+  for (int i = 0; i <= steps;) {
     const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
+    if (reach != nullptr) {  // as point_room_m places the point among the cell centres
+      const Eigen::Vector2d u = (p - grid_.origin_m()) / res - Eigen::Vector2d(0.5, 0.5);
+      if (const int sure = samples_sure(u.x(), u.y(), step, *reach, with_obstacles); sure > 0) {
+        if (sure > steps - i) break;
+        i += sure;
+        continue;
+      }
+    }
     if (point_room_m(p) < need_m) return false;
     if (with_obstacles) {
       const CellIndex c = grid_.cell_at(p);
       if (!grid_.in_bounds(c) || blocked_[padded(c)] == generation_) return false;
     }
+    ++i;
   }
   return true;
 }
@@ -241,9 +321,14 @@ bool PathPlanner::all_free(int x0, int y0, int x1, int y1) const {
 
 bool PathPlanner::body_clear(CellIndex a, CellIndex b, bool with_obstacles) const {
   // Every cell the samples below look at lies in the rectangle spanned by a and b: when all of
-  // it is free, so is the segment (the same answer, in four look-ups: string pulling asks
-  // this for every longer segment from its anchor, most of them along free corridors).
-  if (!with_obstacles && all_free(std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)))
+  // it is free (and off the boxes around this plan's obstacles), so is the segment (the same
+  // answer, in four look-ups: string pulling asks this for every longer segment from its
+  // anchor, most of them along free corridors).
+  const int rx0 = std::min(a.x, b.x), ry0 = std::min(a.y, b.y), rx1 = std::max(a.x, b.x), ry1 = std::max(a.y, b.y);
+  if (all_free(rx0, ry0, rx1, ry1) &&
+      (!with_obstacles || std::none_of(marked_.begin(), marked_.end(), [&](const Marked& o) {
+        return o.x + o.r >= rx0 && o.x - o.r <= rx1 && o.y + o.r >= ry0 && o.y - o.r <= ry1;
+      })))
     return true;
   // Sampled at a quarter of a cell, in cell coordinates (cell centres on the integers). At a
   // sample on a grid line (integer division keeps one exactly there) the two centres of that
@@ -256,6 +341,12 @@ bool PathPlanner::body_clear(CellIndex a, CellIndex b, bool with_obstacles) cons
   for (int i = 0; i <= steps; ++i) {
     const double ux = a.x + static_cast<double>(i * dx) / steps;
     const double uy = a.y + static_cast<double>(i * dy) / steps;
+    // Quarter-cell steps: runs of samples far from any wall are skipped at once.
+    if (const int sure = samples_sure(ux, uy, 0.25, free_reach_, with_obstacles); sure > 1) {
+      if (sure > steps - i) break;
+      i += sure - 1;
+      continue;
+    }
     const int x0 = static_cast<int>(std::floor(ux));
     const int y0 = static_cast<int>(std::floor(uy));
     const int x1 = ux == x0 ? x0 : x0 + 1;
@@ -299,85 +390,78 @@ Expected<PlannedPath, PlanError> PathPlanner::search(const Eigen::Vector2d& star
   if (!g) return unexpected(PlanError{PlanErrorCode::kGoalBlocked, "goal cell blocked"});
   // Scratch reused across plans, valid where stamp == generation (no clearing per plan).
   const auto n = free_.size();
-  if (cost_.size() != n) {
-    cost_.assign(n, 0);
-    parent_.assign(n, -1);
-    stamp_.assign(n, 0);
+  if (node_.size() != n) {
+    node_.assign(n, Node{});
+    for (std::size_t k = 0; k < n; ++k)
+      if (free_[k] == 0) node_[k].stamp = kWallStamp;
     blocked_.assign(n, 0);
   }
   ++generation_;
-  // This plan's obstacles: cells under each disc are impassable for this search only.
+  const std::uint32_t open_stamp = 2 * generation_;
+  const std::uint32_t closed_stamp = 2 * generation_ + 1;
+  Node* node = node_.data();
+  // This plan's obstacles: cells under each disc are impassable for this search only. To
+  // A* they are closed from the start (a closed cell is passed over as a blocked one is);
+  // string pulling reads blocked_.
+  marked_.clear();
   for (const auto& o : avoid) {
     if ((o.center_m - start_m).norm() <= o.radius_m || (o.center_m - goal_m).norm() <= o.radius_m) continue;
     const CellIndex c = grid_.cell_at(o.center_m);
     const int r = static_cast<int>(std::ceil(o.radius_m / grid_.resolution_m()));
+    marked_.push_back({c.x, c.y, r});
     for (int dy = -r; dy <= r; ++dy)
       for (int dx = -r; dx <= r; ++dx) {
         const CellIndex k{c.x + dx, c.y + dy};
         if (dx * dx + dy * dy > r * r || !grid_.in_bounds(k)) continue;
         blocked_[padded(k)] = generation_;
+        if (node[padded(k)].stamp != kWallStamp) node[padded(k)].stamp = closed_stamp;
       }
   }
-  const std::uint32_t open_stamp = 2 * generation_;
-  const std::uint32_t closed_stamp = 2 * generation_ + 1;
-  auto& cost = cost_;
-  auto& parent = parent_;
-  const std::uint8_t* free = free_.data();
   const bool any_blocked = !avoid.empty();
   // Integer octile costs (a straight step 10, a diagonal 14: sqrt(2) within 1 %) so the open
   // list can be a bucket queue (Dial's algorithm): O(1) per push and pop where a binary heap
   // paid a cache-missing log n. The twin spends most of its time here (issue 5: >= 50x).
   constexpr std::int32_t kStraight = 10, kDiagonal = 14;
-  const auto h = [&](CellIndex c) {
-    const std::int32_t ax = std::abs(c.x - g->x);
-    const std::int32_t ay = std::abs(c.y - g->y);
+  const int gx = g->x, gy = g->y;
+  const auto h = [&](int x, int y) {
+    const std::int32_t ax = std::abs(x - gx);
+    const std::int32_t ay = std::abs(y - gy);
     return kStraight * std::max(ax, ay) + (kDiagonal - kStraight) * std::min(ax, ay);
   };
-  // Neighbour offsets in the padded mask; diagonals need both side cells free (no corner
-  // cutting): side_a / side_b are the two orthogonal offsets of each diagonal.
   const auto w = static_cast<std::ptrdiff_t>(stride_);
-  struct Step {
-    std::ptrdiff_t offset, side_a, side_b;
-    std::int32_t length;
-    int dx, dy;
-  };
-  const Step steps[8] = {{1, 0, 0, kStraight, 1, 0},        {-1, 0, 0, kStraight, -1, 0},
-                         {w, 0, 0, kStraight, 0, 1},        {-w, 0, 0, kStraight, 0, -1},
-                         {w + 1, 1, w, kDiagonal, 1, 1},    {w - 1, -1, w, kDiagonal, -1, 1},
-                         {-w + 1, 1, -w, kDiagonal, 1, -1}, {-w - 1, -1, -w, kDiagonal, -1, -1}};
   // The heuristic is consistent, so f never decreases along a pop sequence and a child's f
   // exceeds its parent's by at most 2 * kDiagonal: a ring of that many buckets holds every
   // open f. Within a bucket, last in first out: among equal f, the newest (deepest) cell
-  // goes first, which breaks ties toward the goal.
+  // goes first, which breaks ties toward the goal. Entries carry their cell's coordinates
+  // (no division by the row length per pop).
   constexpr std::size_t kRing = 2 * kDiagonal + 1;
   auto& ring = buckets_;
   if (ring.size() != kRing) ring.assign(kRing, {});
-  for (auto& b : ring) b.clear();
+  for (auto& bk : ring) bk.size = 0;
   const auto si = static_cast<std::int32_t>(padded(*s));
   const auto gi = static_cast<std::int32_t>(padded(*g));
-  cost[static_cast<std::size_t>(si)] = 0;
-  parent[static_cast<std::size_t>(si)] = -1;
-  stamp_[static_cast<std::size_t>(si)] = open_stamp;
-  std::int32_t f_now = h(*s);
-  ring[static_cast<std::size_t>(f_now) % kRing].push_back(si);
+  node[si].cost = 0;
+  node[si].parent = -1;
+  node[si].stamp = open_stamp;
+  std::int32_t f_now = h(s->x, s->y);
+  ring[static_cast<std::size_t>(f_now) % kRing].push({si, s->x, s->y});
   std::size_t open_count = 1;
   std::size_t expanded = 0;
   bool found = false;
   while (open_count > 0) {
     auto& bucket = ring[static_cast<std::size_t>(f_now) % kRing];
-    if (bucket.empty()) {
+    if (bucket.size == 0) {
       ++f_now;
       continue;
     }
-    const auto i = bucket.back();
-    bucket.pop_back();
+    const Open e = bucket.items[--bucket.size];
     --open_count;
-    const auto ui = static_cast<std::size_t>(i);
-    if (stamp_[ui] == closed_stamp) continue;
-    const CellIndex c = unpadded(ui);
-    if (cost[ui] + h(c) != f_now) continue;  // a stale entry: the cell was re-pushed cheaper
-    stamp_[ui] = closed_stamp;
-    if (i == gi) {
+    const auto ui = static_cast<std::ptrdiff_t>(e.i);
+    Node& u = node[ui];
+    if (u.stamp == closed_stamp) continue;
+    if (u.cost + h(e.x, e.y) != f_now) continue;  // a stale entry: the cell was re-pushed cheaper
+    u.stamp = closed_stamp;
+    if (e.i == gi) {
       found = true;
       break;
     }
@@ -387,31 +471,44 @@ Expected<PlannedPath, PlanError> PathPlanner::search(const Eigen::Vector2d& star
       if (stop.deadline && std::chrono::steady_clock::now() > *stop.deadline)
         return unexpected(PlanError{PlanErrorCode::kDeadline, "planning deadline passed"});
     }
-    for (const Step& st : steps) {
-      const auto ni = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(ui) + st.offset);
-      if (free[ni] == 0 || (any_blocked && blocked_[ni] == generation_)) continue;
-      if (st.side_a != 0 && (free[ui + static_cast<std::size_t>(st.side_a)] == 0 ||
-                             free[ui + static_cast<std::size_t>(st.side_b)] == 0))
-        continue;
-      if (stamp_[ni] == closed_stamp) continue;
-      const std::int32_t nc = cost[ui] + st.length;
-      if (stamp_[ni] != open_stamp || nc < cost[ni]) {
-        stamp_[ni] = open_stamp;
-        cost[ni] = nc;
-        parent[ni] = i;
-        const std::int32_t f = nc + h({c.x + st.dx, c.y + st.dy});
-        ring[static_cast<std::size_t>(f) % kRing].push_back(static_cast<std::int32_t>(ni));
+    const std::int32_t cost_u = u.cost;
+    // A neighbour is passed over when a wall, under this plan's obstacles (closed from the
+    // start) or closed (all three stamps at least closed_stamp); otherwise pushed when first
+    // reached or reached cheaper.
+    // (Inlined by force: called out of line, eight times per pop, it cost a fifth of the run.)
+    const auto relax = [&](std::ptrdiff_t ni, std::int32_t length, int x, int y) __attribute__((always_inline)) {
+      Node& v = node[ni];
+      if (v.stamp >= closed_stamp) return;
+      const std::int32_t nc = cost_u + length;
+      if (v.stamp != open_stamp || nc < v.cost) {
+        v.stamp = open_stamp;
+        v.cost = nc;
+        v.parent = e.i;
+        ring[static_cast<std::size_t>(nc + h(x, y)) % kRing].push({static_cast<std::int32_t>(ni), x, y});
         ++open_count;
       }
-    }
+    };
+    // The four straight steps, then the diagonals, each only where both cells beside it are
+    // free (no corner cutting), in the order the search always took them (ties are broken
+    // by push order).
+    const bool east = node[ui + 1].stamp != kWallStamp, west = node[ui - 1].stamp != kWallStamp;
+    const bool north = node[ui + w].stamp != kWallStamp, south = node[ui - w].stamp != kWallStamp;
+    relax(ui + 1, kStraight, e.x + 1, e.y);
+    relax(ui - 1, kStraight, e.x - 1, e.y);
+    relax(ui + w, kStraight, e.x, e.y + 1);
+    relax(ui - w, kStraight, e.x, e.y - 1);
+    if (east && north) relax(ui + w + 1, kDiagonal, e.x + 1, e.y + 1);
+    if (west && north) relax(ui + w - 1, kDiagonal, e.x - 1, e.y + 1);
+    if (east && south) relax(ui - w + 1, kDiagonal, e.x + 1, e.y - 1);
+    if (west && south) relax(ui - w - 1, kDiagonal, e.x - 1, e.y - 1);
   }
   if (!found) return unexpected(PlanError{PlanErrorCode::kNoPath, "goal not reachable"});
   std::vector<CellIndex> cells;
-  for (std::int32_t i = gi; i != -1; i = parent[static_cast<std::size_t>(i)])
+  for (std::int32_t i = gi; i != -1; i = node[i].parent)
     cells.push_back(unpadded(static_cast<std::size_t>(i)));
   std::reverse(cells.begin(), cells.end());
   PlannedPath out;
-  out.length_m = cost[static_cast<std::size_t>(gi)] / static_cast<double>(kStraight) * grid_.resolution_m();
+  out.length_m = node[gi].cost / static_cast<double>(kStraight) * grid_.resolution_m();
   for (const auto& c : cells) out.cells_m.push_back(grid_.cell_center(c));
   // String pulling: from each anchor, jump to the farthest cell the segment to which keeps the
   // body clear (the cell path's own steps always do: no corner cutting).

@@ -61,6 +61,19 @@ std::optional<int> Planner::nearest_vertex(const Eigen::Vector2d& p_m) const {
   // dispatchers' travel costs ask this for every position).
   if (!p_m.allFinite()) return g.nearest_vertex(p_m);  // as before: no distance compares
   const CellIndex from = grid.cell_at(p_m);
+  // Most often the nearest is seen: found by a scan (the heap's first, ties to the lower
+  // index), without the heap's vector and its building.
+  int first = -1;
+  double first_d2 = std::numeric_limits<double>::infinity();
+  for (int v = 0; v < g.vertex_count(); ++v) {
+    const double d2 = (g.vertex(v).position_m - p_m).squaredNorm();
+    if (first < 0 || d2 < first_d2) {
+      first = v;
+      first_d2 = d2;
+    }
+  }
+  if (first < 0) return g.nearest_vertex(p_m);
+  if (line_of_sight(grid, from, grid.cell_at(g.vertex(first).position_m))) return first;
   std::vector<std::pair<double, int>> by_distance(static_cast<std::size_t>(g.vertex_count()));
   for (int v = 0; v < g.vertex_count(); ++v) {
     by_distance[static_cast<std::size_t>(v)] = {(g.vertex(v).position_m - p_m).squaredNorm(), v};
@@ -71,7 +84,7 @@ std::optional<int> Planner::nearest_vertex(const Eigen::Vector2d& p_m) const {
   for (auto end = by_distance.end(); end != by_distance.begin(); --end) {
     std::pop_heap(by_distance.begin(), end, farther);
     const int v = (end - 1)->second;
-    if (line_of_sight(grid, from, grid.cell_at(g.vertex(v).position_m))) return v;
+    if (v != first && line_of_sight(grid, from, grid.cell_at(g.vertex(v).position_m))) return v;
   }
   return g.nearest_vertex(p_m);
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -163,11 +164,53 @@ class PathPlanner {
   /// True when every cell of the rectangle [x0, x1] x [y0, y1] (grid cells) is free.
   [[nodiscard]] bool all_free(int x0, int y0, int x1, int y1) const;
   std::vector<float> room_;         ///< room in cells, padded like free_ (0 on the border)
+  /// [padded(x, y)]: how far, in cells of Chebyshev distance, the nearest cell that fails a
+  /// test lies (0 on such a cell; the blocked border fails every test): every cell nearer
+  /// passes. body_clear and segment_has_room skip the samples that look only at such cells.
+  using Reach = std::vector<std::uint16_t>;
+  [[nodiscard]] Reach chebyshev_reach(const std::vector<std::uint8_t>& passes) const;
+  Reach free_reach_;   ///< the test: free
+  Reach room1_reach_;  ///< the test: room of one cell (segment_has_room's 1.0)
+  Reach arc_reach_;    ///< the test: room of kArcRoomCells
+  /// How many samples from one at (ux, uy) (cell coordinates, cell centres on the integers),
+  /// each at most `step` cells on from the last in x and in y, look only at cells of the
+  /// Chebyshev ball `reach` and this plan's obstacles leave clear (0: not even this one).
+  [[nodiscard]] int samples_sure(double ux, double uy, double step, const Reach& reach, bool with_obstacles) const;
+  /// This plan's obstacles as marked in blocked_: centre cell and radius r (every marked cell
+  /// is within r of the centre in x and in y).
+  struct Marked {
+    int x, y, r;
+  };
+  mutable std::vector<Marked> marked_;
   mutable std::size_t plans_ = 0;
-  mutable std::vector<std::int32_t> cost_;  ///< g in tenths of a cell
-  mutable std::vector<std::vector<std::int32_t>> buckets_;  ///< the open list's ring
-  mutable std::vector<std::int32_t> parent_;
-  mutable std::vector<std::uint32_t> stamp_;
+  /// A* per cell, side by side (one cache line for the tests of a neighbour and the write of
+  /// the step that reached it).
+  struct Node {
+    /// 2 generation_: open this plan; 2 generation_ + 1: closed; kWallStamp: not free, ever
+    /// (the one test of a neighbour, free_ unread).
+    std::uint32_t stamp = 0;
+    std::int32_t cost = 0;     ///< g in tenths of a cell
+    std::int32_t parent = -1;  ///< padded index of the cell it was reached from
+  };
+  static constexpr std::uint32_t kWallStamp = std::numeric_limits<std::uint32_t>::max();
+  mutable std::vector<Node> node_;
+  /// An open-list entry: the padded index and its cell (no division by the row length).
+  struct Open {
+    std::int32_t i, x, y;
+  };
+  /// A bucket of the open list: a stack whose storage only grows (push_back, called out of
+  /// line, took a twentieth of the twin's run).
+  struct Bucket {
+    std::vector<Open> items;
+    std::size_t size = 0;
+    __attribute__((always_inline)) void push(const Open& e) {
+      if (size == items.size()) [[unlikely]]
+        grow();
+      items[size++] = e;
+    }
+    __attribute__((noinline)) void grow() { items.resize(2 * size + 64); }
+  };
+  mutable std::vector<Bucket> buckets_;  ///< the open list's ring
   mutable std::vector<std::uint32_t> blocked_;  ///< == generation_: under an obstacle this plan
   mutable std::uint32_t generation_ = 0;
   mutable std::size_t failures_ = 0;
