@@ -95,7 +95,10 @@ void Dispatcher::requeue_silent(double now_s, Out& out) {
   // Paper 4.2: "put jobs back in the queue if a robot is not heard from for an extended
   // period of time". The revocation is sent in case the robot is alive but unheard.
   for (const auto& [id, r] : robots_.all()) {
-    if (r.lost || now_s - r.last_heard_s <= silence_allowed_s(id, r)) continue;
+    // silence_allowed_s is never below requeue_after_s: most robots are decided without it
+    // (it walks the book for the robot's jobs: 5 % of the 100-robot twin's run, every tick).
+    const double silent_s = now_s - r.last_heard_s;
+    if (r.lost || silent_s <= config_.requeue_after_s || silent_s <= silence_allowed_s(id, r)) continue;
     for (JobId job : book_.held_by(id)) {
       if (book_.reopen(job)) {
         ++stats_.requeued_jobs;
