@@ -21,6 +21,9 @@ dispatcher:
     # Link posts at the tours' ends (dispatch/link_posts.hpp); spacing_m 0: none. by_radio:
     # chains laid by the building's radio rule, else a post every spacing_m of travel.
     links: {spacing_m: 15.0, detour_m: 3.0, max_walk_m: 25.0, by_radio: true}
+    # A robot on its link post is not sent after the jobs of a region whose owner has been
+    # silent this long (at work out of reach, reporting through that post); 0: off.
+    link_holds_for_silent_owner_after_s: 5.0
   protect:
     enabled: false
     replace_below_battery: 0.25

@@ -235,6 +235,38 @@ bool Dispatcher::resend_held(RobotId robot, Out& out) {
   return true;
 }
 
+namespace {
+/// A robot this near its link post stands on it: it stops within its goal tolerance (0.3 m)
+/// of the post as its odometry has it, and odometry drifts.
+constexpr double kOnLinkPostM = 2.0;
+}  // namespace
+
+bool Dispatcher::on_link_post(RobotId robot) const {
+  if (config_.strategy != StrategyKind::partition || !plan_.built()) return false;
+  const auto post = plan_.link_post(robot);
+  const RobotRecord* r = robots_.find(robot);
+  if (!post || r == nullptr || !r->has_position || !book_.held_by(robot).empty()) return false;
+  return std::hypot(r->position_m.x_m - post->x_m, r->position_m.y_m - post->y_m) <= kOnLinkPostM;
+}
+
+void Dispatcher::keep_link_post(RobotId robot, std::vector<Job>& candidates, double now_s) const {
+  const double silent_after_s = config_.partition.link_holds_for_silent_owner_after_s;
+  if (silent_after_s <= 0.0 || !on_link_post(robot)) return;
+  const auto silent = [&](RobotId other) {
+    const RobotRecord* r = robots_.find(other);
+    return other != robot && r != nullptr && now_s - r->last_heard_s > silent_after_s;
+  };
+  std::erase_if(candidates, [&](const Job& j) {
+    if (const auto it = requeued_silent_s_.find(j.id);
+        it != requeued_silent_s_.end() && now_s - it->second < config_.requeue_after_s)
+      return true;
+    const auto region = plan_.region_of(j.id);
+    if (!region) return false;
+    const auto owners = plan_.owners_of(*region, /*with_released=*/true);
+    return std::any_of(owners.begin(), owners.end(), silent);
+  });
+}
+
 std::optional<Point2> Dispatcher::link_post_of(RobotId robot, const Job& job) const {
   // The plan is built and binds robots in the partition strategy only.
   if (job.kind != JobKind::search_for) return std::nullopt;
@@ -362,6 +394,7 @@ void Dispatcher::on_request(const JobRequest& m, double now_s, Out& out) {
 
   PreferenceInput in = overheard_preference(m.robot, now_s);
   auto candidates = offerable(m.robot, now_s);
+  keep_link_post(m.robot, candidates, now_s);
   if (in.stealable) {
     for (const Job& j : overtakeable(m.robot, in.position_m, now_s)) {
       candidates.push_back(j);

@@ -71,6 +71,7 @@ DispatcherConfig read_dispatcher_config(const YAML::Node& node, const std::strin
       p.get("speed_mps", c.partition.speed_mps);
       p.get("job_cost_m", c.partition.job_cost_m);
       p.get("kicks", c.partition.kicks);
+      p.get("link_holds_for_silent_owner_after_s", c.partition.link_holds_for_silent_owner_after_s);
       {
         auto l = p.child("links");
         l.get("spacing_m", c.partition.links.spacing_m);
@@ -135,6 +136,10 @@ void validate(const DispatcherConfig& c, const std::string& path, ConfigErrors& 
   }
   if (!(c.partition.job_cost_m >= 0.0)) {
     errors.add(join(path, "partition.job_cost_m"), "must be >= 0, got " + num(c.partition.job_cost_m));
+  }
+  if (!(c.partition.link_holds_for_silent_owner_after_s >= 0.0)) {
+    errors.add(join(path, "partition.link_holds_for_silent_owner_after_s"),
+               "must be >= 0 (0: off), got " + num(c.partition.link_holds_for_silent_owner_after_s));
   }
   const LinkConfig& l = c.partition.links;
   if (!(l.spacing_m >= 0.0)) {

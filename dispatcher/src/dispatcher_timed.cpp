@@ -102,6 +102,7 @@ void Dispatcher::requeue_silent(double now_s, Out& out) {
     for (JobId job : book_.held_by(id)) {
       if (book_.reopen(job)) {
         ++stats_.requeued_jobs;
+        requeued_silent_s_[job] = now_s;
         out.emplace_back(JobRevoked{id, job, RevokeReason::silent});
       }
     }

@@ -219,10 +219,15 @@ void PartitionPlan::free_job(JobId job) {
   region_of_.erase(it);
 }
 
-std::vector<RobotId> PartitionPlan::owners_of(std::size_t c) const {
+std::vector<RobotId> PartitionPlan::owners_of(std::size_t c, bool with_released) const {
   std::vector<RobotId> out;
   for (const auto& [robot, region] : home_) {
     if (region == c) out.push_back(robot);
+  }
+  if (with_released && c < owners_.size() && owners_[c] == 0) {
+    for (const auto& [robot, region] : away_) {
+      if (region == c) out.push_back(robot);
+    }
   }
   return out;
 }

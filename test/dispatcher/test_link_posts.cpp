@@ -199,6 +199,57 @@ TEST(PartitionLinks, ByRadioSwitchesBetweenTheLinkModelAndTravelSpacing) {
   EXPECT_EQ(planned_posts(true, everywhere), (std::vector<JobId>{0, 0}));
 }
 
+/// What a robot standing on its region's link post is offered when it asks again, its own
+/// region done, while the other region's owner has been silent since 0.5 s (at work out of
+/// reach, or dead), with PartitionConfig::link_holds_for_silent_owner_after_s as given.
+std::vector<Outgoing> link_robot_asks_with_the_far_owner_silent(double holds_after_s) {
+  DispatcherConfig c;
+  c.mode = DispatchMode::managed;
+  c.strategy = StrategyKind::partition;
+  c.partition.regions = 2;
+  c.partition.links.spacing_m = 8.0;
+  c.partition.links.max_walk_m = 20.0;
+  c.partition.link_holds_for_silent_owner_after_s = holds_after_s;
+  Dispatcher d(c, testing::euclid());
+  std::vector<Job> jobs;
+  for (JobId i = 1; i <= 30; ++i) jobs.push_back(job_at(i, static_cast<double>(i), 0.0));
+  d.add_jobs(jobs);
+  std::optional<RobotId> link;
+  std::optional<Point2> post;
+  for (RobotId r = 1; r <= 2; ++r) {
+    const auto a = of_type<JobAssignment>(d.handle(request(r, 0, 0), 0.0));
+    EXPECT_EQ(a.size(), 1U);
+    if (!a.empty() && a[0].link_post_m) {
+      link = r;
+      post = a[0].link_post_m;
+    }
+  }
+  EXPECT_TRUE(link) << "no link toward the far region";
+  if (!link) return {};
+  const RobotId far = *link == 1 ? 2 : 1;
+  d.handle(testing::status(far, 0, 0), 0.5);  // then silent
+  // The link robot does its region's jobs and stands on its post.
+  const auto region = d.partition().region_of(of_type<JobAssignment>(d.handle(request(*link, 0, 0), 1.0))[0].job.id);
+  EXPECT_TRUE(region);
+  for (const Job& j : jobs) {
+    if (d.partition().region_of(j.id) == region) d.handle(JobDone{*link, j.id}, 2.0);
+  }
+  d.handle(testing::status(*link, post->x_m, post->y_m), 9.5);
+  return d.handle(request(*link, post->x_m, post->y_m), 10.0);
+}
+
+TEST(PartitionLinks, ARobotOnItsLinkPostIsNotSentAfterASilentOwnersJobs) {
+  // Its region's jobs in reach of nobody but it, the far owner is presumably at work out of
+  // reach: its reports come back through this post. Off, the link robot steals its jobs.
+  const auto held = link_robot_asks_with_the_far_owner_silent(5.0);
+  EXPECT_TRUE(of_type<JobAssignment>(held).empty());
+  EXPECT_EQ(of_type<NoJob>(held).size(), 1U);
+  const auto off = link_robot_asks_with_the_far_owner_silent(0.0);
+  EXPECT_EQ(of_type<JobAssignment>(off).size(), 1U);
+  // Silent for less than the setting (9.5 s): the owner may just be between two reports.
+  EXPECT_EQ(of_type<JobAssignment>(link_robot_asks_with_the_far_owner_silent(20.0)).size(), 1U);
+}
+
 TEST(PartitionLinks, ConfigIsReadAndBadValuesAreNamed) {
   ConfigErrors errors;
   const auto c = read_dispatcher_config(
@@ -221,6 +272,14 @@ TEST(PartitionLinks, ConfigIsReadAndBadValuesAreNamed) {
     EXPECT_NE(bad.to_string().find(std::string("dispatcher.partition.links.") + key), std::string::npos)
         << bad.to_string();
   }
+  ConfigErrors holds;
+  const auto h = read_dispatcher_config(YAML::Load("{partition: {link_holds_for_silent_owner_after_s: 0}}"), "dispatcher", holds);
+  EXPECT_TRUE(holds.empty());
+  EXPECT_DOUBLE_EQ(h.partition.link_holds_for_silent_owner_after_s, 0.0);
+  ConfigErrors bad_holds;
+  read_dispatcher_config(YAML::Load("{partition: {link_holds_for_silent_owner_after_s: -2}}"), "dispatcher", bad_holds);
+  EXPECT_NE(bad_holds.to_string().find("dispatcher.partition.link_holds_for_silent_owner_after_s"), std::string::npos)
+      << bad_holds.to_string();
   ConfigErrors kicks;
   const auto k = read_dispatcher_config(YAML::Load("{partition: {kicks: 50}}"), "dispatcher", kicks);
   EXPECT_TRUE(kicks.empty());

@@ -158,6 +158,13 @@ class Dispatcher {
   /// Partition: job -> (robot, when) it was given back by; not offered to it again for
   /// requeue_after_s.
   std::map<JobId, std::pair<RobotId, double>> gave_up_;
+  /// Jobs re-queued because their holder went silent, and when (requeue_silent).
+  std::map<JobId, double> requeued_silent_s_;
+  /// Partition: `robot`, idle, stands on its region's link post (within kOnLinkPostM).
+  [[nodiscard]] bool on_link_post(RobotId robot) const;
+  /// Partition: of `candidates`, drops those a robot on its link post must not leave it for
+  /// (PartitionConfig::link_holds_for_silent_owner_after_s).
+  void keep_link_post(RobotId robot, std::vector<Job>& candidates, double now_s) const;
   std::optional<AuctionRound> round_;
   RoundId last_round_ = 0;  ///< ids start at 1
   DispatchStats stats_;

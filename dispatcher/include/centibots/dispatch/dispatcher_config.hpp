@@ -58,6 +58,14 @@ struct PartitionConfig {
   int kicks = 300;
   /// Link posts at the ends of the regions' tours (link_posts.hpp); spacing_m 0: none.
   LinkConfig links;
+  /// A robot standing on its region's link post is not given the jobs of a region whose
+  /// owner has been silent this long (at work out of reach, its reports to come through that
+  /// post), nor jobs re-queued from a silent robot within requeue_after_s: leaving for them,
+  /// the link cut the whole team off from the base (the twin, 20 robots, seed 56 with
+  /// job_cost_m 5.5: every job done at 139 s, heard at 173 s). A dead owner's jobs still go
+  /// to robots off the posts, and to this one once it leaves its post (the brain's
+  /// link_post_hold_s). 0 turns it off.
+  double link_holds_for_silent_owner_after_s = 5.0;
 };
 
 struct ProtectConfig {

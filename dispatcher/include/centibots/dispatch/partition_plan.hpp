@@ -55,8 +55,9 @@ class PartitionPlan {
   [[nodiscard]] std::optional<std::size_t> region_of(JobId job) const;
   /// The job leaves its region (and its tour): it is anybody's, free for all to steal.
   void free_job(JobId job);
-  /// The robots bound to region c now.
-  [[nodiscard]] std::vector<RobotId> owners_of(std::size_t c) const;
+  /// The robots bound to region c now; `with_released`: when none is, also those released
+  /// from it (silent: out of range or dead) who would get it back (release).
+  [[nodiscard]] std::vector<RobotId> owners_of(std::size_t c, bool with_released = false) const;
   /// The robot is gone silent (out of range or dead): its region becomes free for a newcomer,
   /// but when the robot is heard again and nobody has taken the region meanwhile, it gets the
   /// region back. Out of radio range is where partition robots work (they carry their next
