@@ -18,6 +18,7 @@ dispatcher:
     max_iterations: 20
     # regions: 20          # omit for one region per robot asking for work
     rebuild_interval_s: 1.0
+    job_cost_m: 5.5        # one job (stop, sweep, start again) as travel-equivalent metres
     # Link posts at the tours' ends (dispatch/link_posts.hpp); spacing_m 0: none. by_radio:
     # chains laid by the building's radio rule, else a post every spacing_m of travel.
     links: {spacing_m: 15.0, detour_m: 3.0, max_walk_m: 25.0, by_radio: true}

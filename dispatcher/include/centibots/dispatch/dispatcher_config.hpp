@@ -52,8 +52,13 @@ struct PartitionConfig {
   /// how far a robot out of radio range has presumably worked through its region.
   double speed_mps = 0.6;
   /// The time model of the regions' tours: one job (stop, 360-degree sweep at the camera's
-  /// rate, start again) as an equivalent travel distance at speed_mps.
-  double job_cost_m = 5.0;
+  /// rate, start again) as an equivalent travel distance. The sweep turns 2 pi less the
+  /// camera's view at 1 rad/s (~5 s), stopping and starting again cost ~2 s more: ~7 s at the
+  /// robots' 0.75 m/s top speed, 5.5 m. Measured (the twin, 20 robots, managed, congestion off,
+  /// seeds 1-112): 5.5 m 137.0 s against 138.8 s with 5.0; congestion on (28 seeds) 159.7
+  /// against 160.4; 100 robots (28 seeds) search 147.4 against 147.6, whole mission 227.9
+  /// against 228.6; 20 robots auction 142.5 against 141.6 (28 seeds).
+  double job_cost_m = 5.5;
   /// Kicks of the tours' iterated local search (partition_routes.hpp); 0: a descent only.
   int kicks = 300;
   /// Link posts at the ends of the regions' tours (link_posts.hpp); spacing_m 0: none.
