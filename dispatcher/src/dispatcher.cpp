@@ -394,13 +394,13 @@ void Dispatcher::on_request(const JobRequest& m, double now_s, Out& out) {
 
   PreferenceInput in = overheard_preference(m.robot, now_s);
   auto candidates = offerable(m.robot, now_s);
-  keep_link_post(m.robot, candidates, now_s);
   if (in.stealable) {
     for (const Job& j : overtakeable(m.robot, in.position_m, now_s)) {
       candidates.push_back(j);
       in.stealable->push_back(j.id);
     }
   }
+  keep_link_post(m.robot, candidates, now_s);
   const auto choice = choose_job(in, candidates, params(), *cost_);
   if (!choice) {
     out.emplace_back(NoJob{m.robot, NoJobReason::queue_empty});
