@@ -167,21 +167,32 @@ class HearsEverywhere final : public LinkModel {
   [[nodiscard]] bool hears(const Point2&, const Point2&) const override { return true; }
 };
 
-/// The link posts (job ids; 0: none) of the regions a dispatcher plans at its first two
-/// requests, with `model` set (or none) and partition.links.by_radio as given.
-std::vector<JobId> planned_posts(bool by_radio, std::shared_ptr<const LinkModel> model) {
+/// Partition, managed, two regions, a link post every 8 m of travel within a 20 m walk.
+DispatcherConfig two_regions_with_links() {
   DispatcherConfig c;
   c.mode = DispatchMode::managed;
   c.strategy = StrategyKind::partition;
   c.partition.regions = 2;
   c.partition.links.spacing_m = 8.0;
   c.partition.links.max_walk_m = 20.0;
+  return c;
+}
+
+/// Jobs 1..30 at x = 1..30 m along the x axis.
+std::vector<Job> thirty_jobs_along_x() {
+  std::vector<Job> jobs;
+  for (JobId i = 1; i <= 30; ++i) jobs.push_back(job_at(i, static_cast<double>(i), 0.0));
+  return jobs;
+}
+
+/// The link posts (job ids; 0: none) of the regions a dispatcher plans at its first two
+/// requests, with `model` set (or none) and partition.links.by_radio as given.
+std::vector<JobId> planned_posts(bool by_radio, std::shared_ptr<const LinkModel> model) {
+  DispatcherConfig c = two_regions_with_links();
   c.partition.links.by_radio = by_radio;
   Dispatcher d(c, testing::euclid());
   if (model) d.set_link_model(std::move(model));
-  std::vector<Job> jobs;
-  for (JobId i = 1; i <= 30; ++i) jobs.push_back(job_at(i, static_cast<double>(i), 0.0));
-  d.add_jobs(jobs);
+  d.add_jobs(thirty_jobs_along_x());
   for (RobotId r = 1; r <= 2; ++r) EXPECT_EQ(of_type<JobAssignment>(d.handle(request(r, 0, 0), 0.0)).size(), 1U);
   std::vector<JobId> posts;
   for (const auto& region : d.partition().clusters()) posts.push_back(region.post ? region.post->id : 0);
@@ -203,16 +214,10 @@ TEST(PartitionLinks, ByRadioSwitchesBetweenTheLinkModelAndTravelSpacing) {
 /// region done, while the other region's owner has been silent since 0.5 s (at work out of
 /// reach, or dead), with PartitionConfig::link_holds_for_silent_owner_after_s as given.
 std::vector<Outgoing> link_robot_asks_with_the_far_owner_silent(double holds_after_s) {
-  DispatcherConfig c;
-  c.mode = DispatchMode::managed;
-  c.strategy = StrategyKind::partition;
-  c.partition.regions = 2;
-  c.partition.links.spacing_m = 8.0;
-  c.partition.links.max_walk_m = 20.0;
+  DispatcherConfig c = two_regions_with_links();
   c.partition.link_holds_for_silent_owner_after_s = holds_after_s;
   Dispatcher d(c, testing::euclid());
-  std::vector<Job> jobs;
-  for (JobId i = 1; i <= 30; ++i) jobs.push_back(job_at(i, static_cast<double>(i), 0.0));
+  const std::vector<Job> jobs = thirty_jobs_along_x();
   d.add_jobs(jobs);
   std::optional<RobotId> link;
   std::optional<Point2> post;

@@ -281,28 +281,37 @@ TEST(PostPlanFilters, ARobotGivenUpOnIsNotPlannedThoughHeardWithinThePlansWindow
   EXPECT_TRUE(d.robots().find(kNear)->lost);
 }
 
-TEST(PostPlanFilters, APostGivenBackIsNotPlannedForTheSameRobotAgainForAWhile) {
-  // Partition, managed: a job given back is not offered to its robot again for
-  // requeue_after_s (Dispatcher::gave_up_recently), and a post is not planned for it either.
-  // Robot 1 is 4 m from the post, robot 9 5 m: nearer, but not twice as near (a robot much
-  // nearer would take the held post over, Dispatcher::overtakeable, gave it back or not).
-  DispatcherConfig c = protect_config();
-  c.mode = DispatchMode::managed;
-  c.strategy = StrategyKind::partition;
-  Dispatcher d(c, testing::euclid());
-  d.add_jobs({job_at(50, 6, 0)});
-  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(kNear, 6, 0), 0.0)).size(), 1U);  // job 50
+/// Partition, managed: robot 1 at x = `near_x` does a job there, is given the guard post at
+/// (10, 0) and gives it back (it could not get there) at 3 s; robot 9 at (15, 0) is a free
+/// client. What robot 1's next request, at 4 s, brings.
+std::vector<Outgoing> asks_again_after_giving_the_post_back(Dispatcher& d, double near_x) {
+  d.add_jobs({job_at(50, near_x, 0)});
+  EXPECT_EQ(of_type<JobAssignment>(d.handle(request(kNear, near_x, 0), 0.0)).size(), 1U);  // job 50
   d.handle(request(kFar, 15, 0), 0.0);
   d.handle(JobDone{kNear, 50}, 1.0);
   d.add_jobs({job_at(kPost, 10, 0, JobKind::guard)});
-  const auto taken = of_type<JobAssignment>(d.handle(request(kNear, 6, 0), 2.0));
-  ASSERT_EQ(taken.size(), 1U);
-  ASSERT_EQ(taken[0].robot, kNear);
-  ASSERT_EQ(taken[0].job.id, kPost);
-  d.handle(JobAbandoned{kNear, kPost}, 3.0);  // it could not get there
-  ASSERT_TRUE(d.jobs().is_open(kPost));
+  const auto taken = of_type<JobAssignment>(d.handle(request(kNear, near_x, 0), 2.0));
+  EXPECT_EQ(taken.size(), 1U);
+  if (taken.empty() || taken[0].robot != kNear || taken[0].job.id != kPost) ADD_FAILURE() << "post not given";
+  d.handle(JobAbandoned{kNear, kPost}, 3.0);
+  EXPECT_TRUE(d.jobs().is_open(kPost));
   d.handle(status(kFar, 15, 0), 3.5);
-  const auto out = d.handle(request(kNear, 6, 0), 4.0);
+  return d.handle(request(kNear, near_x, 0), 4.0);
+}
+
+DispatcherConfig partition_protect_config() {
+  DispatcherConfig c = protect_config();
+  c.mode = DispatchMode::managed;
+  c.strategy = StrategyKind::partition;
+  return c;
+}
+
+TEST(PostPlanFilters, APostGivenBackIsNotPlannedForTheSameRobotAgainForAWhile) {
+  // A job given back is not offered to its robot again for requeue_after_s (Dispatcher::
+  // gave_up_recently), and a post is not planned for it either. Robot 1 is 4 m from the
+  // post, robot 9 5 m: nearer, but not twice as near (the next test: much nearer).
+  Dispatcher d(partition_protect_config(), testing::euclid());
+  const auto out = asks_again_after_giving_the_post_back(d, 6.0);
   const auto again = of_type<JobAssignment>(out);
   ASSERT_EQ(again.size(), 1U);
   EXPECT_EQ(again[0].robot, kFar);
@@ -311,24 +320,11 @@ TEST(PostPlanFilters, APostGivenBackIsNotPlannedForTheSameRobotAgainForAWhile) {
 }
 
 TEST(PostPlanFilters, APostGivenBackIsNotTakenBackFromTheRobotItWentTo) {
-  // As above, but robot 1 (1 m from the post) is more than twice as near as robot 9 (5 m),
-  // which the post went to: a held job a robot reaches in under half its holder's travel is
-  // taken over (Dispatcher::overtakeable), not one this robot gave back a moment ago.
-  DispatcherConfig c = protect_config();
-  c.mode = DispatchMode::managed;
-  c.strategy = StrategyKind::partition;
-  Dispatcher d(c, testing::euclid());
-  d.add_jobs({job_at(50, 9, 0)});
-  ASSERT_EQ(of_type<JobAssignment>(d.handle(request(kNear, 9, 0), 0.0)).size(), 1U);  // job 50
-  d.handle(request(kFar, 15, 0), 0.0);
-  d.handle(JobDone{kNear, 50}, 1.0);
-  d.add_jobs({job_at(kPost, 10, 0, JobKind::guard)});
-  const auto taken = of_type<JobAssignment>(d.handle(request(kNear, 9, 0), 2.0));
-  ASSERT_EQ(taken.size(), 1U);
-  ASSERT_EQ(taken[0].job.id, kPost);
-  d.handle(JobAbandoned{kNear, kPost}, 3.0);
-  d.handle(status(kFar, 15, 0), 3.5);
-  const auto out = d.handle(request(kNear, 9, 0), 4.0);
+  // Robot 1 (1 m from the post) is more than twice as near as robot 9 (5 m), which the post
+  // went to: a held job a robot reaches in under half its holder's travel is taken over
+  // (Dispatcher::overtakeable), not one this robot gave back a moment ago.
+  Dispatcher d(partition_protect_config(), testing::euclid());
+  const auto out = asks_again_after_giving_the_post_back(d, 9.0);
   for (const auto& a : of_type<JobAssignment>(out)) EXPECT_NE(a.robot, kNear) << "job " << a.job.id;
   EXPECT_TRUE(of_type<JobRevoked>(out).empty());
   EXPECT_EQ(d.jobs().holder(kPost), std::optional<RobotId>{kFar});
