@@ -246,7 +246,7 @@ bool Dispatcher::on_link_post(RobotId robot) const {
   const auto post = plan_.link_post(robot);
   const RobotRecord* r = robots_.find(robot);
   if (!post || r == nullptr || !r->has_position || !book_.held_by(robot).empty()) return false;
-  return std::hypot(r->position_m.x_m - post->x_m, r->position_m.y_m - post->y_m) <= kOnLinkPostM;
+  return euclidean_m(r->position_m, *post) <= kOnLinkPostM;
 }
 
 void Dispatcher::keep_link_post(RobotId robot, std::vector<Job>& candidates, double now_s) const {

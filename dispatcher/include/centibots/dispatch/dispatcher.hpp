@@ -62,8 +62,8 @@ class Dispatcher {
   /// The commander's count of the robots that prefer this team (TeamJobs::robots). The
   /// partition strategy plans that many regions from the first request on, instead of
   /// growing its plan with the requests (robots ask one after the other at the start); more
-  /// robots asking than expected (fallbacks from another team) still grow it. Never called:
-  /// the plan grows with the requests alone.
+  /// robots asking than expected (fallbacks from another team) still grow it. Not called (a
+  /// team the commander gave no count): the plan grows with the requests alone.
   void expect_robots(std::size_t robots) { expected_robots_ = robots; }
   /// What expect_robots last said; none when it was never called.
   [[nodiscard]] std::optional<std::size_t> expected_robots() const { return expected_robots_; }
